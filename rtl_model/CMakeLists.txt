@@ -1,0 +1,2 @@
+add_subdirectory(regs)
+add_library(rg1_core INTERFACE)

@@ -1,0 +1,8 @@
+add_subdirectory(scene)    # rg1_scene: scene file loader, meshes, scene matrices
+add_subdirectory(compare)  # rg1_compare: PNG I/O, image metrics, diff maps
+add_subdirectory(golden)   # rg1_golden: independent double-precision reference renderer
+add_subdirectory(render)   # rg1_render: scene -> driver -> chip, reports
+add_subdirectory(cli)      # rg1: the command-line tool
+if(RG1_BENCH)
+  add_subdirectory(bench)  # rg1_bench: Google Benchmark, against Mesa llvmpipe
+endif()

@@ -1,0 +1,2 @@
+# Placeholder until the library has sources.
+add_library(rg1_golden INTERFACE)
