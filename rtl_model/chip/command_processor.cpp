@@ -1,0 +1,351 @@
+#include "rtl_model/chip/command_processor.h"
+
+#include <cstring>
+
+#include "rtl_model/core/clip.h"
+#include "rtl_model/core/color.h"
+#include "rtl_model/core/raster.h"
+
+namespace rg1::chip {
+
+using namespace rg1::regs;
+using core::ClipVertex;
+
+namespace {
+
+// Post-T&L vertex cache: a small FIFO of recently shaded indices, as T&L chips of the period
+// kept, so shared vertices of an indexed mesh are transformed and lit once.
+class VertexCache {
+ public:
+  static constexpr int kEntries = 16;
+  const ClipVertex* find(uint32_t index) const {
+    for (int i = 0; i < used_; ++i)
+      if (tag_[i] == index) return &data_[i];
+    return nullptr;
+  }
+  const ClipVertex& insert(uint32_t index, const ClipVertex& v) {
+    const int slot = next_;
+    tag_[slot] = index;
+    data_[slot] = v;
+    next_ = (next_ + 1) % kEntries;
+    if (used_ < kEntries) ++used_;
+    return data_[slot];
+  }
+
+ private:
+  uint32_t tag_[kEntries] = {};
+  ClipVertex data_[kEntries];
+  int used_ = 0, next_ = 0;
+};
+
+core::V3 v3(const CommandProcessor& cp, uint32_t addr) {
+  return {cp.reg_f(addr), cp.reg_f(addr + 4), cp.reg_f(addr + 8)};
+}
+
+}  // namespace
+
+CommandProcessor::CommandProcessor(uint32_t memory_bytes)
+    : state_(REGS_SIZE / 4, 0), mem_(memory_bytes) {
+  for (uint32_t i = 0; i < kRegTableSize; ++i) state_[kRegTable[i].addr / 4] = kRegTable[i].reset;
+}
+
+float CommandProcessor::reg_f(uint32_t addr) const { return core::u2f(state_[addr / 4]); }
+
+WorkItem CommandProcessor::execute(const RegInfo* r, const Command& c) {
+  WorkItem w;
+  if (c.addr >= MEMORY_BASE) {
+    w.kind = WorkItem::kMemWrite;
+    if (!mem_.write32(c.addr - MEMORY_BASE, c.data)) ++memory_faults_;
+    return w;
+  }
+  (void)r;
+  switch (c.addr) {
+    case CMD_CLEAR: w.kind = WorkItem::kClear; clear(c.data, w); break;
+    case CMD_DRAW: w.kind = WorkItem::kDraw; draw(cmd_draw::COUNT.get(c.data), w); break;
+    case CMD_SWAP: w.kind = WorkItem::kSwap; swap(cmd_swap::INTERVAL.get(c.data), w); break;
+    case CMD_FENCE: w.kind = WorkItem::kFence; fence_done_ = c.data; break;
+    default: state_[c.addr / 4] = c.data; break;
+  }
+  return w;
+}
+
+DrawState CommandProcessor::decode_draw_state() const {
+  DrawState d;
+  core::TnlState& t = d.tnl;
+  for (int i = 0; i < 16; ++i) {
+    t.modelview.m[i] = reg_f(MODELVIEW + 4 * i);
+    t.projection.m[i] = reg_f(PROJECTION + 4 * i);
+  }
+  for (int i = 0; i < 9; ++i) t.normal_matrix.m[i] = reg_f(NORMAL_MATRIX + 4 * i);
+  t.global_ambient = v3(*this, GLOBAL_AMBIENT);
+  t.emissive = v3(*this, MAT_EMISSIVE);
+  t.ambient = v3(*this, MAT_AMBIENT);
+  t.diffuse = v3(*this, MAT_DIFFUSE);
+  t.specular = v3(*this, MAT_SPECULAR);
+  t.shininess = reg_f(MAT_SHININESS);
+  const uint32_t tc = reg(TNL_CTRL);
+  t.lighting = tnl_ctrl::LIGHTING.get(tc);
+  t.spec_needs_ndotl = tnl_ctrl::SPEC_NEEDS_NDOTL.get(tc);
+  t.local_viewer = tnl_ctrl::LOCAL_VIEWER.get(tc);
+  t.light_mask = tnl_ctrl::LIGHT_ENABLE.get(tc);
+  for (uint32_t n = 0; n < 8; ++n) {
+    core::LightState& l = t.lights[n];
+    l.kind = static_cast<core::LightKind>(light_ctrl::TYPE.get(reg(light(n, LIGHT_CTRL))));
+    l.position = v3(*this, light(n, LIGHT_POSITION));
+    l.direction = v3(*this, light(n, LIGHT_DIRECTION));
+    l.diffuse = v3(*this, light(n, LIGHT_DIFFUSE));
+    l.specular = v3(*this, light(n, LIGHT_SPECULAR));
+    l.att0 = reg_f(light(n, LIGHT_ATTEN));
+    l.att1 = reg_f(light(n, LIGHT_ATTEN) + 4);
+    l.att2 = reg_f(light(n, LIGHT_ATTEN) + 8);
+    l.range = reg_f(light(n, LIGHT_RANGE));
+    l.falloff = reg_f(light(n, LIGHT_FALLOFF));
+  }
+  const uint32_t fc = reg(FOG_CTRL);
+  t.fog = static_cast<core::FogKind>(fog_ctrl::MODE.get(fc));
+  t.fog_radial = fog_ctrl::RADIAL.get(fc);
+  t.fog_start = reg_f(FOG_START);
+  t.fog_end = reg_f(FOG_END);
+  t.fog_density = reg_f(FOG_DENSITY);
+  d.fog = t.fog != core::FogKind::Off;
+
+  const uint32_t size = reg(FB_SIZE), fmt = reg(FB_FORMAT), rc = reg(RENDER_CTRL);
+  core::SetupState& s = d.setup;
+  s.width = static_cast<int>(fb_size::WIDTH.get(size));
+  s.height = static_cast<int>(fb_size::HEIGHT.get(size));
+  s.scissor = {static_cast<int>(scissor_min::X.get(reg(SCISSOR_MIN))), static_cast<int>(scissor_min::Y.get(reg(SCISSOR_MIN))),
+               static_cast<int>(scissor_max::X.get(reg(SCISSOR_MAX))), static_cast<int>(scissor_max::Y.get(reg(SCISSOR_MAX)))};
+  s.cull = static_cast<core::CullFace>(render_ctrl::CULL.get(rc));
+  s.flat = render_ctrl::FLAT.get(rc);
+  s.z24 = fb_format::DEPTH.get(fmt) != static_cast<uint32_t>(fb_format::Depth::Z16);
+  s.fog_per_vertex = d.fog;
+
+  core::PixelState& p = d.pixel;
+  p.depth_test = render_ctrl::DEPTH_TEST.get(rc);
+  p.depth_write = render_ctrl::DEPTH_WRITE.get(rc);
+  p.depth_func = static_cast<core::DepthFunc>(render_ctrl::DEPTH_FUNC.get(rc));
+  p.z24 = s.z24;
+  p.rgb565 = fb_format::COLOR.get(fmt) == static_cast<uint32_t>(fb_format::Color::RGB565);
+  p.dither = fb_format::DITHER.get(fmt);
+  p.fog = d.fog;
+  const uint32_t fog_rgb = reg(FOG_COLOR);
+  for (int k = 0; k < 3; ++k) p.fog_rgb[k] = static_cast<uint8_t>(fog_rgb >> (8 * k));
+
+  const auto aa = static_cast<core::AaMode>(fb_format::AA.get(fmt));
+  core::SampleOffset jitter[16];
+  for (int i = 0; i < 16; ++i) {
+    const uint32_t j = reg(JITTER + 4 * static_cast<uint32_t>(i));
+    jitter[i] = {static_cast<uint8_t>(jitter::X.get(j)), static_cast<uint8_t>(jitter::Y.get(j))};
+  }
+  d.pattern = core::sample_pattern(aa, jitter, static_cast<int>(reg(JITTER_SAMPLES)));
+  d.aa = aa != core::AaMode::None;
+  const uint32_t w = static_cast<uint32_t>(s.width), h = static_cast<uint32_t>(s.height);
+  p.depth_pitch = w * core::depth_bytes(p.z24);
+  p.depth_base = reg(DEPTH_BASE);
+  d.depth_plane_bytes = p.depth_pitch * h;
+  if (d.aa) {
+    p.color_pitch = w * core::color_bytes(p.rgb565);
+    p.color_base = reg(SAMPLE_BASE);
+  } else {
+    p.color_pitch = reg(COLOR_STRIDE);
+    p.color_base = reg(COLOR_BASE + 4 * back_);
+  }
+  d.color_plane_bytes = p.color_pitch * h;
+  return d;
+}
+
+bool CommandProcessor::fetch_vertex(uint32_t index, core::VertexIn& v) {
+  const uint64_t addr = uint64_t{reg(VB_BASE)} + uint64_t{index} * reg(VB_STRIDE);
+  if (addr + 24 > mem_.size()) return false;
+  float f[6];
+  std::memcpy(f, mem_.raw(static_cast<uint32_t>(addr)), sizeof f);
+  v.position = {f[0], f[1], f[2]};
+  v.normal = {f[3], f[4], f[5]};
+  return true;
+}
+
+void CommandProcessor::draw(uint32_t count, WorkItem& w) {
+  const DrawState ds = decode_draw_state();
+  const core::Clipper clipper(ds.setup.width, ds.setup.height);
+  const bool u32 = ib_format::WIDTH.get(reg(IB_FORMAT)) == static_cast<uint32_t>(ib_format::Width::U32);
+  const uint32_t ib = reg(IB_BASE), isize = u32 ? 4 : 2;
+  VertexCache cache;
+  for (uint32_t first = 0; first + 3 <= count; first += 3) {
+    ClipVertex tri[3];
+    bool ok = true;
+    for (uint32_t k = 0; k < 3 && ok; ++k) {
+      uint32_t index = 0;
+      const uint32_t at = ib + (first + k) * isize;
+      if (u32) {
+        ok = mem_.read32(at, index);
+      } else {
+        uint16_t i16 = 0;
+        ok = mem_.read16(at, i16);
+        index = i16;
+      }
+      cnt_.add(Counter::VERTICES_IN);
+      if (!ok) break;
+      if (const ClipVertex* hit = cache.find(index)) {
+        tri[k] = *hit;
+        cnt_.add(Counter::VERTEX_CACHE_HITS);
+        ++w.cache_hits;
+        continue;
+      }
+      core::VertexIn vin;
+      ok = fetch_vertex(index, vin);
+      if (!ok) break;
+      tri[k] = cache.insert(index, core::transform_and_light(ds.tnl, vin));
+      cnt_.add(Counter::VERTICES_SHADED);
+      ++w.vertices_shaded;
+    }
+    if (!ok) {
+      ++memory_faults_;
+      continue;
+    }
+    cnt_.add(Counter::TRIANGLES_IN);
+    ++w.triangles;
+    core::ClipPolygon poly;
+    switch (clipper.clip(tri[0], tri[1], tri[2], poly)) {
+      case core::ClipOutcome::NonFinite: cnt_.add(Counter::TRI_NONFINITE); continue;
+      case core::ClipOutcome::Rejected: cnt_.add(Counter::TRI_CLIP_REJECTED); continue;
+      case core::ClipOutcome::Clipped: cnt_.add(Counter::TRI_CLIPPED); break;
+      case core::ClipOutcome::Accepted: break;
+    }
+    const float* flat = &tri[0].a[core::kR];
+    for (int i = 1; i + 1 < poly.count; ++i) raster_triangle(ds, poly.v[0], poly.v[i], poly.v[i + 1], flat, w);
+  }
+}
+
+void CommandProcessor::raster_triangle(const DrawState& ds, const ClipVertex& a, const ClipVertex& b,
+                                       const ClipVertex& c, const float* flat, WorkItem& w) {
+  cnt_.add(Counter::TRI_SETUP_IN);
+  core::Triangle t;
+  switch (core::setup_triangle(ds.setup, a, b, c, flat, t)) {
+    case core::SetupOutcome::CulledBack: cnt_.add(Counter::TRI_CULLED_BACK); return;
+    case core::SetupOutcome::ZeroArea: cnt_.add(Counter::TRI_CULLED_ZERO_AREA); return;
+    case core::SetupOutcome::Offscreen: cnt_.add(Counter::TRI_CULLED_OFFSCREEN); return;
+    case core::SetupOutcome::Ok: break;
+  }
+  cnt_.add(Counter::TRI_RASTERIZED);
+  for (int si = 0; si < ds.pattern.count; ++si) {
+    core::PixelState ps = ds.pixel;
+    ps.depth_base += static_cast<uint32_t>(si) * ds.depth_plane_bytes;
+    if (ds.aa) ps.color_base += static_cast<uint32_t>(si) * ds.color_plane_bytes;
+    core::SpanWalker walker(t, ds.pattern.s[si].x, ds.pattern.s[si].y);
+    core::Span span;
+    while (walker.next(span)) {
+      if (!core::shade_span(span, t, ps, mem_, cnt_)) {
+        ++memory_faults_;
+        continue;
+      }
+      ++w.spans;
+      w.samples += static_cast<uint32_t>(span.x1 - span.x0);
+    }
+  }
+}
+
+void CommandProcessor::clear(uint32_t what, WorkItem& w) {
+  const DrawState ds = decode_draw_state();
+  const uint32_t h = static_cast<uint32_t>(ds.setup.height), wpx = static_cast<uint32_t>(ds.setup.width);
+  const uint32_t planes = static_cast<uint32_t>(ds.pattern.count);
+  auto fill = [&](uint32_t base, uint32_t pitch, uint32_t bpp, uint32_t value, uint32_t rows) {
+    for (uint32_t y = 0; y < rows; ++y) {
+      const uint32_t row = base + y * pitch;
+      if (!mem_.contains(row, wpx * bpp)) {
+        ++memory_faults_;
+        return;
+      }
+      uint8_t* p = mem_.raw(row);
+      for (uint32_t x = 0; x < wpx; ++x) std::memcpy(p + x * bpp, &value, bpp);
+      w.bytes_cleared += wpx * bpp;
+    }
+  };
+  if (cmd_clear::COLOR.get(what)) {
+    const uint32_t c = reg(CLEAR_COLOR);
+    uint32_t value = c | 0xFF000000u;
+    if (ds.pixel.rgb565) value = core::pack565(c & 0xFF, (c >> 8) & 0xFF, (c >> 16) & 0xFF, false, 0, 0);
+    const uint32_t bpp = core::color_bytes(ds.pixel.rgb565);
+    const uint32_t rows = ds.aa ? h * planes : h;  // sample planes are contiguous
+    fill(ds.pixel.color_base, ds.pixel.color_pitch, bpp, value, rows);
+    cnt_.add(Counter::SAMPLES_CLEARED, wpx * rows);
+  }
+  if (cmd_clear::DEPTH.get(what)) {
+    const uint32_t bpp = core::depth_bytes(ds.pixel.z24);
+    fill(ds.pixel.depth_base, ds.pixel.depth_pitch, bpp, reg(CLEAR_DEPTH), h * planes);
+    cnt_.add(Counter::Z_CLEARED, wpx * h * planes);
+  }
+}
+
+void CommandProcessor::resolve(WorkItem& w) {
+  const DrawState ds = decode_draw_state();
+  const int W = ds.setup.width, H = ds.setup.height, n = ds.pattern.count;
+  const bool rgb565 = ds.pixel.rgb565;
+  const uint32_t cb = core::color_bytes(rgb565);
+  const uint32_t out_base = reg(COLOR_BASE + 4 * back_), out_pitch = reg(COLOR_STRIDE);
+  if (!mem_.contains(ds.pixel.color_base, ds.color_plane_bytes * static_cast<uint32_t>(n)) ||
+      !mem_.contains(out_base, out_pitch * static_cast<uint32_t>(H - 1) + static_cast<uint32_t>(W) * cb)) {
+    ++memory_faults_;
+    return;
+  }
+  auto sample = [&](int s, int x, int y, uint32_t rgb[3]) {
+    const uint8_t* p = mem_.raw(ds.pixel.color_base + static_cast<uint32_t>(s) * ds.color_plane_bytes +
+                                static_cast<uint32_t>(y) * ds.pixel.color_pitch + static_cast<uint32_t>(x) * cb);
+    if (rgb565) {
+      uint16_t v;
+      std::memcpy(&v, p, 2);
+      uint8_t c8[3];
+      core::unpack565(v, c8);
+      for (int k = 0; k < 3; ++k) rgb[k] = c8[k];
+    } else {
+      for (int k = 0; k < 3; ++k) rgb[k] = p[k];
+    }
+  };
+  const bool quincunx = static_cast<core::AaMode>(fb_format::AA.get(reg(FB_FORMAT))) == core::AaMode::Quincunx;
+  for (int y = 0; y < H; ++y) {
+    for (int x = 0; x < W; ++x) {
+      uint32_t acc[3] = {0, 0, 0}, c[3];
+      uint32_t out[3];
+      if (quincunx) {
+        // 1/2 centre + 1/8 for each of the four corners; corners past the last row or column
+        // repeat the edge (docs/arithmetic.md, Supersampling).
+        sample(0, x, y, c);
+        for (int k = 0; k < 3; ++k) acc[k] = 4 * c[k];
+        const int xs[2] = {x, x + 1 < W ? x + 1 : x}, ys[2] = {y, y + 1 < H ? y + 1 : y};
+        for (int j = 0; j < 2; ++j)
+          for (int i = 0; i < 2; ++i) {
+            sample(1, xs[i], ys[j], c);
+            for (int k = 0; k < 3; ++k) acc[k] += c[k];
+          }
+        for (int k = 0; k < 3; ++k) out[k] = (acc[k] + 4) / 8;
+      } else {
+        for (int s = 0; s < n; ++s) {
+          sample(s, x, y, c);
+          for (int k = 0; k < 3; ++k) acc[k] += c[k];
+        }
+        for (int k = 0; k < 3; ++k) out[k] = (acc[k] + static_cast<uint32_t>(n) / 2) / static_cast<uint32_t>(n);
+      }
+      uint8_t* dst = mem_.raw(out_base + static_cast<uint32_t>(y) * out_pitch + static_cast<uint32_t>(x) * cb);
+      if (rgb565) {
+        const uint16_t v = core::pack565(out[0], out[1], out[2], ds.pixel.dither, x, y);
+        std::memcpy(dst, &v, 2);
+      } else {
+        const uint32_t v = core::pack8888(out[0], out[1], out[2]);
+        std::memcpy(dst, &v, 4);
+      }
+    }
+  }
+  const uint32_t px = static_cast<uint32_t>(W * H);
+  cnt_.add(Counter::RESOLVED_PIXELS, px);
+  w.resolved_pixels = px;
+}
+
+void CommandProcessor::swap(uint32_t interval, WorkItem& w) {
+  if (decode_draw_state().aa) resolve(w);
+  w.swap_interval = interval;
+  const uint32_t buffers = reg(BUFFER_COUNT);
+  front_ = back_;
+  back_ = (back_ + 1) % buffers;
+  cnt_.add(Counter::FRAMES);
+}
+
+}  // namespace rg1::chip

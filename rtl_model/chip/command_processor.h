@@ -1,0 +1,72 @@
+// The command processor: executes command-FIFO entries in order against the chip's state
+// registers, video memory and the functional cores. It has no notion of time; the functional
+// chip calls it directly and the timing model (rtl_model/sc) charges cycles around it.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "rtl_model/chip/host_if.h"
+#include "rtl_model/core/counters.h"
+#include "rtl_model/core/memory.h"
+#include "rtl_model/core/pixel_pipe.h"
+#include "rtl_model/core/samples.h"
+#include "rtl_model/core/setup.h"
+#include "rtl_model/core/tnl.h"
+
+namespace rg1::chip {
+
+// Work a command caused, for cost models and traces (the functional result is in memory).
+struct WorkItem {
+  enum Kind : uint8_t { kState, kMemWrite, kClear, kDraw, kSwap, kFence } kind = kState;
+  uint32_t vertices_shaded = 0, cache_hits = 0, triangles = 0, spans = 0, samples = 0;
+  uint32_t bytes_cleared = 0, resolved_pixels = 0, swap_interval = 0;
+};
+
+// The render state a draw snapshots from the registers, decoded once per draw so later
+// register writes cannot change work in flight.
+struct DrawState {
+  core::TnlState tnl;
+  core::SetupState setup;
+  core::PixelState pixel;  // bases of sample plane 0
+  core::SamplePattern pattern;
+  bool aa = false;
+  uint32_t depth_plane_bytes = 0, color_plane_bytes = 0;
+  bool fog = false;
+};
+
+class CommandProcessor {
+ public:
+  explicit CommandProcessor(uint32_t memory_bytes);
+
+  WorkItem execute(const regs::RegInfo* reg, const Command& c);
+
+  uint32_t reg(uint32_t addr) const { return state_[addr / 4]; }
+  float reg_f(uint32_t addr) const;
+  core::VideoMemory& memory() { return mem_; }
+  const core::VideoMemory& memory() const { return mem_; }
+  core::Counters& counters() { return cnt_; }
+  uint32_t front_buffer() const { return front_; }
+  uint32_t fence_done() const { return fence_done_; }
+  uint32_t memory_faults() const { return memory_faults_; }
+  DrawState decode_draw_state() const;
+
+ private:
+  void clear(uint32_t what, WorkItem& w);
+  void draw(uint32_t count, WorkItem& w);
+  void swap(uint32_t interval, WorkItem& w);
+  void resolve(WorkItem& w);
+  void raster_triangle(const DrawState& ds, const core::ClipVertex& a, const core::ClipVertex& b,
+                       const core::ClipVertex& c, const float* flat, WorkItem& w);
+  bool fetch_vertex(uint32_t index, core::VertexIn& v);
+
+  std::vector<uint32_t> state_;  // FIFO register words, indexed by address / 4
+  core::VideoMemory mem_;
+  core::Counters cnt_;
+  uint32_t front_ = 0, back_ = 1;
+  uint32_t fence_done_ = 0;
+  uint32_t memory_faults_ = 0;
+};
+
+}  // namespace rg1::chip

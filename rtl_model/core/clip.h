@@ -1,0 +1,37 @@
+// Homogeneous clipper: near, far, w > 0 and the guard band, so that every vertex reaching
+// setup has 0 <= z <= w, w > 0 and window coordinates inside the band where setup's integer
+// arithmetic is exact (docs/arithmetic.md, Clipping).
+#pragma once
+
+#include <cstdint>
+
+#include "rtl_model/core/tnl.h"
+
+namespace rg1::core {
+
+constexpr float kGuardBandPixels = 4096.0f;
+constexpr float kMinW = 1.0f / 1048576.0f;  // 2^-20
+constexpr int kClipPlanes = 7;
+// Sutherland-Hodgman adds at most one vertex per plane.
+constexpr int kMaxClipVertices = 3 + kClipPlanes;
+
+enum class ClipOutcome : uint8_t { Accepted, Clipped, Rejected, NonFinite };
+
+struct ClipPolygon {
+  ClipVertex v[kMaxClipVertices];
+  int count = 0;
+};
+
+struct Clipper {
+  // Guard-band plane coefficients: xc >= -kx_lo * w and xc <= kx_hi * w (same for y).
+  float kx_lo = 0, kx_hi = 0, ky_lo = 0, ky_hi = 0;
+
+  Clipper(int width, int height);
+  // Clips one triangle; on Accepted or Clipped, `out` holds a convex polygon to fan from v[0].
+  ClipOutcome clip(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
+                   ClipPolygon& out) const;
+  // Signed distance to plane `p` (inside when >= 0).
+  float distance(int p, const ClipVertex& v) const;
+};
+
+}  // namespace rg1::core

@@ -1,0 +1,36 @@
+// Integer helpers shared by setup and the interpolator: saturating float-to-int conversion and
+// floor / rounding divisions (C++ '/' truncates towards zero, the hardware's dividers do not).
+#pragma once
+
+#include <cstdint>
+
+namespace rg1::core {
+
+__extension__ typedef __int128 i128;  // GCC and Clang; setup products need 80 bits
+
+// floor(x) as int32, saturating; NaN gives 0 (docs/arithmetic.md, Setup: snap).
+inline int32_t floor_to_i32_sat(float x) {
+  if (!(x == x)) return 0;
+  if (x >= 2147483520.0f) return INT32_MAX;  // largest float below 2^31
+  if (x <= -2147483648.0f) return INT32_MIN;
+  const float f = __builtin_floorf(x);
+  return static_cast<int32_t>(f);
+}
+
+template <typename T>
+inline T floor_div(T n, T d) {  // d > 0
+  T q = n / d;
+  if ((n % d) != 0 && n < 0) q -= 1;
+  return q;
+}
+template <typename T>
+inline T ceil_div(T n, T d) {  // d > 0
+  return -floor_div<T>(-n, d);
+}
+// n / d rounded half up, d > 0.
+template <typename T>
+inline T round_div(T n, T d) {
+  return floor_div<T>(2 * n + d, 2 * d);
+}
+
+}  // namespace rg1::core

@@ -1,0 +1,44 @@
+// The T&L unit's float32 function units: reciprocal, reciprocal square root, log2, exp2, pow.
+//
+// Each is a fixed sequence of IEEE binary32 operations (no libm, no fused multiply-add, see
+// docs/arithmetic.md), so a result is the same bit pattern on every machine and an RTL twin
+// can be checked against it bit for bit.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+namespace rg1::core {
+
+inline uint32_t f2u(float f) {
+  uint32_t u;
+  std::memcpy(&u, &f, sizeof u);
+  return u;
+}
+inline float u2f(uint32_t u) {
+  float f;
+  std::memcpy(&f, &u, sizeof f);
+  return f;
+}
+inline bool is_finite(float f) { return (f2u(f) & 0x7F800000u) != 0x7F800000u; }
+
+// One correctly rounded IEEE division / square root each: exact by construction.
+float rcp(float x);
+float rsqrt(float x);
+
+// log2 of x > 0 (denormals included); -inf for 0, NaN for x < 0 or NaN, +inf for +inf.
+float log2_core(float x);
+// 2^x; +inf above 128, 0 below -150, NaN for NaN.
+float exp2_core(float x);
+// x^y with the contract's special cases: y == 0 -> 1 (0^0 = 1, NaN^0 = 1); x <= 0 or NaN -> 0.
+float pow_core(float x, float y);
+// e^x via exp2_core (fog).
+float exp_core(float x);
+
+// max(x, lo) and min(x, hi) in which a NaN x gives lo (resp. hi): the comparison is written so
+// that NaN fails it, which is how a hardware comparator with "NaN compares false" behaves.
+inline float max_nan_lo(float x, float lo) { return x > lo ? x : lo; }
+inline float min_nan_hi(float x, float hi) { return x < hi ? x : hi; }
+inline float clamp01(float x) { return min_nan_hi(max_nan_lo(x, 0.0f), 1.0f); }
+
+}  // namespace rg1::core

@@ -1,0 +1,78 @@
+#include "rtl_model/core/pixel_pipe.h"
+
+#include <cstring>
+
+#include "rtl_model/core/color.h"
+
+namespace rg1::core {
+
+using regs::Counter;
+
+bool shade_span(const Span& s, const Triangle& t, const PixelState& ps, VideoMemory& mem,
+                Counters& cnt) {
+  const uint32_t n = static_cast<uint32_t>(s.x1 - s.x0);
+  const uint32_t zb = depth_bytes(ps.z24), cb = color_bytes(ps.rgb565);
+  const uint32_t zaddr = ps.depth_base + static_cast<uint32_t>(s.y) * ps.depth_pitch + static_cast<uint32_t>(s.x0) * zb;
+  const uint32_t caddr = ps.color_base + static_cast<uint32_t>(s.y) * ps.color_pitch + static_cast<uint32_t>(s.x0) * cb;
+  const bool need_z = ps.depth_test || ps.depth_write;
+  if ((need_z && !mem.contains(zaddr, n * zb)) || !mem.contains(caddr, n * cb)) return false;
+  uint8_t* zrow = mem.raw(zaddr);
+  uint8_t* crow = mem.raw(caddr);
+
+  int64_t r = s.start[kPlaneR], g = s.start[kPlaneG], b = s.start[kPlaneB], z = s.start[kPlaneZ];
+  int64_t f = t.plane_count > kPlaneFog ? s.start[kPlaneFog] : 0;
+  const int64_t dr = t.plane[kPlaneR].dx, dg = t.plane[kPlaneG].dx, db = t.plane[kPlaneB].dx;
+  const int64_t dz = t.plane[kPlaneZ].dx, df = t.plane_count > kPlaneFog ? t.plane[kPlaneFog].dx : 0;
+  uint32_t zfail = 0, zwrites = 0, written = 0;
+  for (uint32_t i = 0; i < n; ++i, r += dr, g += dg, b += db, z += dz, f += df) {
+    if (need_z) {
+      const uint32_t zin = depth_from_plane(z, ps.z24);
+      uint32_t zold;
+      if (ps.z24) {
+        std::memcpy(&zold, zrow + i * 4, 4);
+      } else {
+        uint16_t z16;
+        std::memcpy(&z16, zrow + i * 2, 2);
+        zold = z16;
+      }
+      if (ps.depth_test && !depth_pass(ps.depth_func, zin, zold)) {
+        ++zfail;
+        continue;
+      }
+      if (ps.depth_write) {
+        if (ps.z24) {
+          std::memcpy(zrow + i * 4, &zin, 4);
+        } else {
+          const uint16_t z16 = static_cast<uint16_t>(zin);
+          std::memcpy(zrow + i * 2, &z16, 2);
+        }
+        ++zwrites;
+      }
+    }
+    uint32_t c[3] = {color_from_plane(r), color_from_plane(g), color_from_plane(b)};
+    if (ps.fog) {
+      // Fog amount in 1/256 steps, 0..256; the blend is exact in integers.
+      int64_t fa = (f + (int64_t{1} << 23)) >> 24;
+      fa = fa < 0 ? 0 : (fa > 256 ? 256 : fa);
+      const uint32_t a = static_cast<uint32_t>(fa);
+      for (int k = 0; k < 3; ++k) c[k] = (c[k] * (256 - a) + ps.fog_rgb[k] * a + 128) >> 8;
+    }
+    const int x = s.x0 + static_cast<int>(i);
+    if (ps.rgb565) {
+      const uint16_t p = pack565(c[0], c[1], c[2], ps.dither, x, s.y);
+      std::memcpy(crow + i * 2, &p, 2);
+    } else {
+      const uint32_t p = pack8888(c[0], c[1], c[2]);
+      std::memcpy(crow + i * 4, &p, 4);
+    }
+    ++written;
+  }
+  cnt.add(Counter::SAMPLES_RASTERIZED, n);
+  cnt.add(Counter::Z_FAILED, zfail);
+  cnt.add(Counter::Z_WRITES, zwrites);
+  cnt.add(Counter::SAMPLES_WRITTEN, written);
+  cnt.add(Counter::SPANS);
+  return true;
+}
+
+}  // namespace rg1::core

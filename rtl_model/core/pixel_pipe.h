@@ -1,0 +1,33 @@
+// The per-sample back end: Z unit, fog blend, colour write, applied to one span.
+#pragma once
+
+#include <cstdint>
+
+#include "rtl_model/core/counters.h"
+#include "rtl_model/core/memory.h"
+#include "rtl_model/core/raster.h"
+#include "rtl_model/core/zunit.h"
+
+namespace rg1::core {
+
+struct PixelState {
+  bool depth_test = true, depth_write = true;
+  DepthFunc depth_func = DepthFunc::LessEqual;
+  bool z24 = false;
+  uint32_t depth_base = 0, depth_pitch = 0;  // bytes; this sample's plane
+  uint32_t color_base = 0, color_pitch = 0;  // bytes; this sample's plane or the back buffer
+  bool rgb565 = false, dither = false;
+  bool fog = false;            // blend with fog_rgb by the fog plane
+  uint8_t fog_rgb[3] = {0, 0, 0};
+};
+
+// Bytes per depth and colour sample.
+inline uint32_t depth_bytes(bool z24) { return z24 ? 4u : 2u; }
+inline uint32_t color_bytes(bool rgb565) { return rgb565 ? 2u : 4u; }
+
+// Runs the span through Z, fog and colour write. Returns false (and writes nothing) when a
+// buffer row of the span lies outside video memory.
+bool shade_span(const Span& s, const Triangle& t, const PixelState& ps, VideoMemory& mem,
+                Counters& cnt);
+
+}  // namespace rg1::core

@@ -1,0 +1,116 @@
+#include "rtl_model/core/setup.h"
+
+#include <algorithm>
+
+namespace rg1::core {
+
+namespace {
+
+// Vertex attribute as the integer the plane equation carries (docs/arithmetic.md).
+int64_t color_fixed(float c) {  // 8.8
+  const float v = clamp01(c) * 65280.0f + 0.5f;
+  return static_cast<int64_t>(__builtin_floorf(v));
+}
+int64_t z_fixed(float zw, bool z24) {
+  const float scale = z24 ? 16777215.0f : 65535.0f;
+  // 256 * scale * zw exceeds float32's mantissa for Z24: compute in double, which represents
+  // every product of a binary32 and a 24-bit integer exactly.
+  const double v = static_cast<double>(clamp01(zw)) * static_cast<double>(scale) * 256.0 + 0.5;
+  return static_cast<int64_t>(__builtin_floor(v));
+}
+int64_t fog_fixed(float f) {  // 0.16
+  return static_cast<int64_t>(__builtin_floorf(clamp01(f) * 65536.0f + 0.5f));
+}
+
+}  // namespace
+
+WindowVertex to_window(const ClipVertex& v, int width, int height) {
+  const float inv_w = rcp(v.a[kW]);
+  const float xn = v.a[kX] * inv_w, yn = v.a[kY] * inv_w;
+  WindowVertex o;
+  o.xw = (xn + 1.0f) * (0.5f * static_cast<float>(width));
+  o.yw = (1.0f - yn) * (0.5f * static_cast<float>(height));
+  o.zw = v.a[kZ] * inv_w;
+  o.xs = floor_to_i32_sat(o.xw * 16.0f + 0.5f);
+  o.ys = floor_to_i32_sat(o.yw * 16.0f + 0.5f);
+  return o;
+}
+
+SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1,
+                            const ClipVertex& v2, const float* flat_color, Triangle& t) {
+  const ClipVertex* cv[3] = {&v0, &v1, &v2};
+  WindowVertex w[3];
+  for (int i = 0; i < 3; ++i) w[i] = to_window(*cv[i], s.width, s.height);
+
+  const int64_t signed_area = static_cast<int64_t>(w[1].xs - w[0].xs) * (w[2].ys - w[0].ys) -
+                              static_cast<int64_t>(w[2].xs - w[0].xs) * (w[1].ys - w[0].ys);
+  if (signed_area == 0) return SetupOutcome::ZeroArea;
+  t.front = signed_area < 0;  // counter-clockwise in NDC (y up) is clockwise in window space
+  if ((s.cull == CullFace::Back && !t.front) || (s.cull == CullFace::Front && t.front)) {
+    return SetupOutcome::CulledBack;
+  }
+  int order[3] = {0, 1, 2};
+  if (signed_area < 0) std::swap(order[1], order[2]);
+  for (int i = 0; i < 3; ++i) {
+    t.x[i] = w[order[i]].xs;
+    t.y[i] = w[order[i]].ys;
+  }
+  t.area2 = signed_area < 0 ? -signed_area : signed_area;
+
+  // Pixels whose area the snapped bounding box touches; sample positions inside a pixel are
+  // then decided exactly by the edge functions.
+  const int32_t xmin = std::min({t.x[0], t.x[1], t.x[2]}), xmax = std::max({t.x[0], t.x[1], t.x[2]});
+  const int32_t ymin = std::min({t.y[0], t.y[1], t.y[2]}), ymax = std::max({t.y[0], t.y[1], t.y[2]});
+  t.bbox.x0 = std::max({floor_div<int32_t>(xmin, 16), 0, s.scissor.x0});
+  t.bbox.y0 = std::max({floor_div<int32_t>(ymin, 16), 0, s.scissor.y0});
+  t.bbox.x1 = std::min({floor_div<int32_t>(xmax, 16) + 1, s.width, s.scissor.x1});
+  t.bbox.y1 = std::min({floor_div<int32_t>(ymax, 16) + 1, s.height, s.scissor.y1});
+  if (t.bbox.empty()) return SetupOutcome::Offscreen;
+
+  for (int k = 0; k < 3; ++k) {
+    const int a = k, b = (k + 1) % 3;
+    t.A[k] = static_cast<int64_t>(t.y[a]) - t.y[b];
+    t.B[k] = static_cast<int64_t>(t.x[b]) - t.x[a];
+    t.C[k] = -(t.A[k] * t.x[a] + t.B[k] * t.y[a]);
+    const bool left = t.y[b] < t.y[a];
+    const bool top = t.y[b] == t.y[a] && t.x[b] > t.x[a];
+    t.bias[k] = (left || top) ? 0 : 1;
+  }
+
+  // Attribute values at the oriented vertices.
+  int64_t val[kPlaneCount][3];
+  for (int i = 0; i < 3; ++i) {
+    const ClipVertex& v = *cv[order[i]];
+    const float* col = (s.flat && flat_color) ? flat_color : &v.a[kR];
+    val[kPlaneR][i] = color_fixed(col[0]);
+    val[kPlaneG][i] = color_fixed(col[1]);
+    val[kPlaneB][i] = color_fixed(col[2]);
+    val[kPlaneZ][i] = z_fixed(w[order[i]].zw, s.z24);
+    val[kPlaneFog][i] = fog_fixed(v.a[kFog]);
+  }
+  t.plane_count = s.fog_per_vertex ? kPlaneCount : kPlaneZ + 1;
+  // Vertex i's barycentric weight is the edge function of the opposite edge.
+  const int opp[3] = {1, 2, 0};
+  const i128 scale = static_cast<i128>(1) << kPlaneExtraBits;
+  for (int p = 0; p < t.plane_count; ++p) {
+    Plane& pl = t.plane[p];
+    pl.nx = pl.ny = pl.nc = 0;
+    for (int i = 0; i < 3; ++i) {
+      pl.nx += static_cast<i128>(val[p][i]) * t.A[opp[i]];
+      pl.ny += static_cast<i128>(val[p][i]) * t.B[opp[i]];
+      pl.nc += static_cast<i128>(val[p][i]) * t.C[opp[i]];
+    }
+    pl.dx = static_cast<int64_t>(round_div<i128>(pl.nx * 16 * scale, t.area2));
+    pl.dy = static_cast<int64_t>(round_div<i128>(pl.ny * 16 * scale, t.area2));
+  }
+  return SetupOutcome::Ok;
+}
+
+int64_t plane_at(const Triangle& t, int attr, int px, int py, int ox, int oy) {
+  const Plane& pl = t.plane[attr];
+  const i128 sx = static_cast<i128>(px) * 16 + ox, sy = static_cast<i128>(py) * 16 + oy;
+  const i128 n = (pl.nx * sx + pl.ny * sy + pl.nc) * (static_cast<i128>(1) << kPlaneExtraBits);
+  return static_cast<int64_t>(round_div<i128>(n, t.area2));
+}
+
+}  // namespace rg1::core

@@ -1,0 +1,68 @@
+// Triangle setup: window transform, 1/16-pixel snap, integer edge functions, culling, and the
+// exact attribute plane equations the interpolator evaluates (docs/arithmetic.md, Setup and
+// Interpolation).
+#pragma once
+
+#include <cstdint>
+
+#include "rtl_model/core/fixed.h"
+#include "rtl_model/core/tnl.h"
+
+namespace rg1::core {
+
+constexpr int kSubpixelBits = 4;  // 1/16 pixel
+constexpr int kPlaneExtraBits = 16;  // fraction bits the plane equations carry beyond the LSB
+
+enum class CullFace : uint8_t { None = 0, Back = 1, Front = 2 };
+enum class SetupOutcome : uint8_t { Ok, CulledBack, ZeroArea, Offscreen };
+
+// Attribute slots of a plane set. Colour in 8.8 (0..255*256), Z in 16.8 (Z16) or 24.8 (Z24),
+// fog amount in 0.16 (0..65536 is 0..1).
+enum PlaneAttr : int { kPlaneR, kPlaneG, kPlaneB, kPlaneZ, kPlaneFog, kPlaneCount };
+
+struct Rect {
+  int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // [x0, x1) x [y0, y1)
+  bool empty() const { return x0 >= x1 || y0 >= y1; }
+};
+
+struct SetupState {
+  int width = 640, height = 480;
+  Rect scissor{0, 0, 2048, 2048};
+  CullFace cull = CullFace::Back;
+  bool flat = false;
+  bool z24 = false;  // Z attribute scale: 2^24 - 1 instead of 2^16 - 1
+  bool fog_per_vertex = false;
+};
+
+struct Plane {
+  i128 nx = 0, ny = 0, nc = 0;  // a(p) = (nx*px + ny*py + nc) / area2, p in 1/16 px
+  int64_t dx = 0, dy = 0;       // per pixel, with kPlaneExtraBits more fraction bits
+};
+
+struct Triangle {
+  int32_t x[3], y[3];     // snapped, 1/16 px, oriented so that area2 > 0
+  int64_t area2 = 0;
+  int64_t A[3], B[3], C[3];  // edge k from vertex k to k+1: E = A*px + B*py + C
+  int64_t bias[3];           // 0 on top and left edges (E == 0 is inside), else 1
+  Rect bbox;                 // pixels, clipped to viewport and scissor
+  Plane plane[kPlaneCount];
+  int plane_count = 0;       // kPlaneZ + 1 without per-vertex fog, kPlaneCount with
+  bool front = true;         // signed area < 0 in window coordinates, before orientation
+};
+
+struct WindowVertex {
+  float xw, yw, zw;  // window coordinates, y down
+  int32_t xs, ys;    // snapped
+};
+
+WindowVertex to_window(const ClipVertex& v, int width, int height);
+
+// Setup of one triangle. `flat_color` is the colour of the primitive's first vertex when
+// flat shading is on.
+SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1,
+                            const ClipVertex& v2, const float* flat_color, Triangle& out);
+
+// The plane's value (with kPlaneExtraBits fraction bits) at the sample (16*px + ox, 16*py + oy).
+int64_t plane_at(const Triangle& t, int attr, int px, int py, int ox, int oy);
+
+}  // namespace rg1::core

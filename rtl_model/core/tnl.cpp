@@ -1,0 +1,103 @@
+#include "rtl_model/core/tnl.h"
+
+namespace rg1::core {
+
+namespace {
+
+V3 clamp01(V3 c) { return {core::clamp01(c.x), core::clamp01(c.y), core::clamp01(c.z)}; }
+
+// One light's contribution (diffuse + specular, times spot / Atten), or zero.
+V3 light_term(const TnlState& s, const LightState& l, V3 p, V3 n, V3 v) {
+  V3 L;
+  float scale = 1.0f;  // spot / Atten
+  if (l.kind == LightKind::Directional) {
+    L = normalize(V3{} - l.direction);
+  } else {
+    const V3 to_light = l.position - p;
+    const float d2 = dot(to_light, to_light);
+    const float d = __builtin_sqrtf(d2);
+    if (!(d <= l.range)) return {};
+    const float atten = (l.att0 + l.att1 * d) + l.att2 * d2;
+    if (!(atten > 0.0f) || !is_finite(atten)) return {};
+    L = normalize(to_light);
+    scale = rcp(atten);
+    if (l.kind == LightKind::Spot) {
+      const V3 axis = normalize(l.direction);
+      if (dot(axis, axis) == 0.0f) return {};
+      const float cos_a = max_nan_lo(0.0f - dot(L, axis), 0.0f);
+      scale = pow_core(cos_a, max_nan_lo(l.falloff, 0.0f)) * scale;
+    }
+  }
+  const float n_dot_l = dot(n, L);
+  const float diff = max_nan_lo(n_dot_l, 0.0f);
+  float spec = 0.0f;
+  if (n_dot_l > 0.0f || !s.spec_needs_ndotl) {
+    const V3 h = normalize(L + v);
+    spec = pow_core(max_nan_lo(dot(n, h), 0.0f), max_nan_lo(s.shininess, 0.0f));
+  }
+  const V3 term = (s.diffuse * l.diffuse) * diff + (s.specular * l.specular) * spec;
+  return term * scale;
+}
+
+}  // namespace
+
+float fog_amount(const TnlState& s, float d) {
+  float f = 0.0f;
+  switch (s.fog) {
+    case FogKind::Off:
+      return 0.0f;
+    case FogKind::Linear:
+      if (s.fog_end == s.fog_start) {
+        f = d >= s.fog_start ? 1.0f : 0.0f;  // a step at d = start
+      } else {
+        f = (d - s.fog_start) * rcp(s.fog_end - s.fog_start);
+      }
+      break;
+    case FogKind::Exp:
+      f = 1.0f - exp_core(0.0f - s.fog_density * d);
+      break;
+    case FogKind::Exp2: {
+      const float rd = s.fog_density * d;
+      f = 1.0f - exp_core(0.0f - rd * rd);
+      break;
+    }
+  }
+  return core::clamp01(f);
+}
+
+V3 light_vertex(const TnlState& s, V3 p, V3 n) {
+  const V3 v = s.local_viewer ? normalize(V3{} - p) : V3{0.0f, 0.0f, 1.0f};
+  V3 c = s.emissive + s.ambient * s.global_ambient;
+  for (uint32_t i = 0; i < s.lights.size(); ++i) {
+    if ((s.light_mask >> i) & 1u) c = c + light_term(s, s.lights[i], p, n, v);
+  }
+  return clamp01(c);
+}
+
+ClipVertex transform_and_light(const TnlState& s, const VertexIn& in) {
+  const V4 p4 = mul(s.modelview, V4{in.position.x, in.position.y, in.position.z, 1.0f});
+  const V3 p{p4.x, p4.y, p4.z};
+  const V4 clip = mul(s.projection, p4);
+  ClipVertex out;
+  out.a[kX] = clip.x;
+  out.a[kY] = clip.y;
+  out.a[kZ] = clip.z;
+  out.a[kW] = clip.w;
+  V3 c = s.diffuse;
+  if (s.lighting) {
+    c = light_vertex(s, p, normalize(mul(s.normal_matrix, in.normal)));
+  } else {
+    c = clamp01(c);
+  }
+  out.a[kR] = c.x;
+  out.a[kG] = c.y;
+  out.a[kB] = c.z;
+  if (s.fog != FogKind::Off) {
+    const float d = s.fog_radial ? __builtin_sqrtf(dot(p, p)) : __builtin_fabsf(p.z);
+    out.a[kDist] = d;
+    out.a[kFog] = fog_amount(s, d);
+  }
+  return out;
+}
+
+}  // namespace rg1::core
