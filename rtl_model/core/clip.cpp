@@ -18,9 +18,20 @@ float Clipper::distance(int p, const ClipVertex& v) const {
     case 2: return w - kMinW;          // w > 0
     case 3: return x + kx_lo * w;      // left guard band
     case 4: return kx_hi * w - x;      // right
-    case 5: return y + ky_lo * w;      // bottom (NDC y up)
-    default: return ky_hi * w - y;     // top
+    case 5: return y + ky_hi * w;      // window y <= +4096 (NDC y points up)
+    default: return ky_lo * w - y;     // window y >= -4096
   }
+}
+
+void Clipper::clamp_inside(ClipVertex& v) const {
+  float& x = v.a[kX];
+  float& y = v.a[kY];
+  float& z = v.a[kZ];
+  float& w = v.a[kW];
+  w = max_nan_lo(w, kMinW);
+  z = min_nan_hi(max_nan_lo(z, 0.0f), w);
+  x = min_nan_hi(max_nan_lo(x, 0.0f - kx_lo * w), kx_hi * w);
+  y = min_nan_hi(max_nan_lo(y, 0.0f - ky_hi * w), ky_lo * w);
 }
 
 ClipOutcome Clipper::clip(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
@@ -68,6 +79,9 @@ ClipOutcome Clipper::clip(const ClipVertex& a, const ClipVertex& b, const ClipVe
     out = tmp;
     if (out.count < 3) return ClipOutcome::Rejected;
   }
+  // An intersection computed from coordinates of 1e7 can land a few units of the last place
+  // outside the plane it was cut against; clamping restores the invariant setup relies on.
+  for (int i = 0; i < out.count; ++i) clamp_inside(out.v[i]);
   return ClipOutcome::Clipped;
 }
 

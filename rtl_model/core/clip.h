@@ -23,7 +23,8 @@ struct ClipPolygon {
 };
 
 struct Clipper {
-  // Guard-band plane coefficients: xc >= -kx_lo * w and xc <= kx_hi * w (same for y).
+  // Guard-band planes: -kx_lo*w <= xc <= kx_hi*w and -ky_hi*w <= yc <= ky_lo*w, which is window
+  // x and y in [-4096, 4096] (window y grows downwards, clip y upwards).
   float kx_lo = 0, kx_hi = 0, ky_lo = 0, ky_hi = 0;
 
   Clipper(int width, int height);
@@ -32,6 +33,9 @@ struct Clipper {
                    ClipPolygon& out) const;
   // Signed distance to plane `p` (inside when >= 0).
   float distance(int p, const ClipVertex& v) const;
+
+ private:
+  void clamp_inside(ClipVertex& v) const;
 };
 
 }  // namespace rg1::core

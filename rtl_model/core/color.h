@@ -14,8 +14,9 @@ inline uint32_t pack8888(uint32_t r, uint32_t g, uint32_t b) {
 
 inline uint32_t to_n_bits(uint32_t c8, uint32_t max_n, bool dither, int x, int y) {
   if (!dither) return (c8 * max_n * 2 + 255) / 510;
+  // floor(c8 * max_n / 255 + (D + 1/2) / 16): the half step keeps the dither unbiased.
   const uint32_t d = kBayer4[y & 3][x & 3];
-  return (c8 * max_n * 16 + d * 255) / 4080;
+  return (c8 * max_n * 32 + (2 * d + 1) * 255) / 8160;
 }
 
 inline uint16_t pack565(uint32_t r, uint32_t g, uint32_t b, bool dither, int x, int y) {

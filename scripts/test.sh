@@ -1,0 +1,19 @@
+#!/bin/sh
+# Install what is missing, build, and run the whole test suite.
+# Usage: scripts/test.sh            plain build in build/
+#        scripts/test.sh --sanitize ASan + UBSan (+ float-cast-overflow) build in build-asan/
+set -eu
+cd "$(dirname "$0")/.."
+scripts/setup.sh
+jobs="$(nproc 2>/dev/null || echo 2)"
+if [ "${1:-}" = "--sanitize" ]; then
+  scripts/build.sh build-asan -DRG1_SANITIZE=ON -DRG1_BENCH=OFF -DCMAKE_BUILD_TYPE=Debug
+  # LeakSanitizer trips over SystemC's coroutine stacks (docs/build.md); UBSan findings stop
+  # the test that hit them.
+  ASAN_OPTIONS=detect_leaks=0:abort_on_error=1 \
+  UBSAN_OPTIONS=halt_on_error=1:print_stacktrace=1:suppressions="$PWD/tests/ubsan.supp" \
+    ctest --test-dir build-asan --output-on-failure -j "$jobs"
+else
+  scripts/build.sh build
+  ctest --test-dir build --output-on-failure -j "$jobs"
+fi

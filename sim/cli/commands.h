@@ -1,0 +1,32 @@
+// The rg1 subcommands as functions, so tests can run them without a process.
+#pragma once
+
+#include <optional>
+#include <ostream>
+#include <string>
+
+namespace rg1::cli {
+
+struct RenderArgs {
+  std::string scene;
+  std::string fidelity = "functional";
+  std::optional<std::string> out, report, diff;
+  bool all_frames = false;
+  bool no_golden = false;
+  bool check = false;
+  int memory_mib = 4;
+};
+
+struct GoldenArgs {
+  std::string scene, out;
+  std::string mode = "spec";
+  std::optional<std::string> shading, aa;
+  int samples_per_axis = 8;
+  int frame = 0;
+};
+
+// Exit codes: 0 done, 1 error (message on stderr via exception), 2 error bound broken (--check).
+int render_command(const RenderArgs& a, std::ostream& out);
+int golden_command(const GoldenArgs& a, std::ostream& out);
+
+}  // namespace rg1::cli

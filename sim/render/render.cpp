@@ -1,0 +1,82 @@
+#include "sim/render/render.h"
+
+#include <chrono>
+
+#include "rtl_model/chip/functional_chip.h"
+#include "sim/render/scene_player.h"
+
+namespace rg1::render {
+
+namespace {
+
+// The functional chip as the driver's bus: a bus error reads as a PCI master abort.
+class FunctionalBus final : public driver::Mmio {
+ public:
+  explicit FunctionalBus(chip::FunctionalChip& c) : chip_(c) {}
+  void write32(uint32_t addr, uint32_t data) override { chip_.write32(addr, data); }
+  uint32_t read32(uint32_t addr) override {
+    uint32_t v = 0;
+    chip_.read32(addr, v);
+    return v;
+  }
+
+ private:
+  chip::FunctionalChip& chip_;
+};
+
+Image capture(const chip::FunctionalChip& c) {
+  Image img;
+  img.rgba = c.capture_front(img.width, img.height);
+  return img;
+}
+
+void read_counters(driver::Device& dev, RenderResult& r) {
+  for (uint32_t i = 0; i < regs::COUNTER_COUNT; ++i) {
+    const auto c = static_cast<regs::Counter>(i);
+    r.counters[regs::counter_name(c)] = dev.read_counter(c);
+  }
+}
+
+}  // namespace
+
+Fidelity parse_fidelity(const std::string& name) {
+  if (name == "functional") return Fidelity::Functional;
+  if (name == "approx") return Fidelity::Approx;
+  if (name == "rtl") return Fidelity::Rtl;
+  throw std::invalid_argument("unknown fidelity '" + name + "' (functional, approx, rtl)");
+}
+
+const char* fidelity_name(Fidelity f) {
+  switch (f) {
+    case Fidelity::Functional: return "functional";
+    case Fidelity::Approx: return "approx";
+    case Fidelity::Rtl: return "rtl";
+  }
+  return "?";
+}
+
+RenderResult render_scene(const scene::Scene& s, const RenderOptions& opt) {
+  if (opt.fidelity != Fidelity::Functional) {
+    throw std::runtime_error(std::string("the ") + fidelity_name(opt.fidelity) +
+                             " fidelity is not built yet; use --fidelity functional");
+  }
+  RenderResult r;
+  const auto t0 = std::chrono::steady_clock::now();
+  chip::FunctionalChip chip({opt.memory_bytes});
+  FunctionalBus bus(chip);
+  driver::Device dev(bus, opt.memory_bytes);
+  ScenePlayer player(s, dev);
+  player.upload();
+  for (int f = 0; f < s.frames; ++f) {
+    player.frame(f);
+    r.frames.push_back(capture(chip));
+  }
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  read_counters(dev, r);
+  r.driver = dev.stats();
+  r.bus_errors = chip.host().bus_errors();
+  r.memory_used = dev.memory_used();
+  return r;
+}
+
+}  // namespace rg1::render

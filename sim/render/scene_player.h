@@ -1,0 +1,30 @@
+// The driver's client for a scene: turns the scene description into driver calls (the
+// "high-level context" of docs/architecture.md). Matrices and light positions are computed in
+// double here and rounded to float32 once, as a real driver would hand them to the chip.
+#pragma once
+
+#include <vector>
+
+#include "driver/device.h"
+#include "sim/scene/scene.h"
+
+namespace rg1::render {
+
+class ScenePlayer {
+ public:
+  ScenePlayer(const scene::Scene& s, driver::Device& dev);
+  // Framebuffer layout and mesh upload; once per run.
+  void upload();
+  // Clears, draws every object and swaps.
+  void frame(int f);
+
+ private:
+  const scene::Scene& s_;
+  driver::Device& dev_;
+  std::vector<driver::MeshBuffer> meshes_;
+};
+
+driver::FramebufferConfig framebuffer_config(const scene::Scene& s);
+uint32_t clear_depth_value(const scene::Scene& s);
+
+}  // namespace rg1::render

@@ -1,0 +1,110 @@
+// Clip: the homogeneous clipper against near, far, w and the guard band.
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "rtl_model/core/clip.h"
+#include "rtl_model/core/setup.h"
+
+using namespace rg1::core;
+
+namespace {
+ClipVertex cv(float x, float y, float z, float w, float r = 0) {
+  ClipVertex v;
+  v.a[kX] = x;
+  v.a[kY] = y;
+  v.a[kZ] = z;
+  v.a[kW] = w;
+  v.a[kR] = r;
+  return v;
+}
+const Clipper kClip(640, 480);
+}  // namespace
+
+TEST(Clip, TrivialAccept) {
+  ClipPolygon p;
+  EXPECT_EQ(kClip.clip(cv(0, 0, 0.5f, 1), cv(1, 0, 0.5f, 1), cv(0, 1, 0.5f, 1), p), ClipOutcome::Accepted);
+  EXPECT_EQ(p.count, 3);
+}
+
+TEST(Clip, TrivialReject) {
+  ClipPolygon p;
+  EXPECT_EQ(kClip.clip(cv(0, 0, -1, 1), cv(1, 0, -2, 1), cv(0, 1, -0.5f, 1), p), ClipOutcome::Rejected);  // before near
+  EXPECT_EQ(kClip.clip(cv(0, 0, 2, 1), cv(1, 0, 3, 1), cv(0, 1, 1.5f, 1), p), ClipOutcome::Rejected);     // past far
+}
+
+TEST(Clip, NearPlaneCutKeepsZInside) {
+  ClipPolygon p;
+  // One vertex behind the eye (w < 0), two in front.
+  ASSERT_EQ(kClip.clip(cv(0, 0, 0.5f, 1, 0), cv(0.5f, 0, 0.5f, 1, 0), cv(0, 0.5f, -2, -1, 1), p), ClipOutcome::Clipped);
+  EXPECT_EQ(p.count, 4);
+  for (int i = 0; i < p.count; ++i) {
+    EXPECT_GE(p.v[i].a[kZ], 0.0f);
+    EXPECT_LE(p.v[i].a[kZ], p.v[i].a[kW]);
+    EXPECT_GT(p.v[i].a[kW], 0.0f);
+  }
+}
+
+TEST(Clip, Attributes) {
+  ClipPolygon p;
+  // Edge from z = 1 (r = 0) to z = -1 (r = 1) crosses z = 0 halfway: r = 0.5 there.
+  ASSERT_EQ(kClip.clip(cv(0, 0, 1, 2, 0), cv(0.1f, 0, -1, 2, 1), cv(0, 0.1f, 1, 2, 0), p), ClipOutcome::Clipped);
+  bool found = false;
+  for (int i = 0; i < p.count; ++i)
+    if (p.v[i].a[kZ] == 0.0f) {
+      EXPECT_FLOAT_EQ(p.v[i].a[kR], 0.5f);
+      found = true;
+    }
+  EXPECT_TRUE(found);
+}
+
+TEST(Clip, SharedEdgesClipIdentically) {
+  // The same edge walked in both directions yields the same new vertex.
+  ClipPolygon p1, p2;
+  const ClipVertex a = cv(0.3f, 0.1f, 0.7f, 1), b = cv(-0.2f, 0.4f, -0.9f, 1), c = cv(0.5f, 0.5f, 0.5f, 1);
+  kClip.clip(a, b, c, p1);
+  kClip.clip(b, a, c, p2);
+  auto has = [](const ClipPolygon& p, const ClipVertex& q) {
+    for (int i = 0; i < p.count; ++i) {
+      bool same = true;
+      for (int k = 0; k < kAttrCount; ++k) same = same && p.v[i].a[k] == q.a[k];
+      if (same) return true;
+    }
+    return false;
+  };
+  for (int i = 0; i < p1.count; ++i) EXPECT_TRUE(has(p2, p1.v[i]));
+}
+
+TEST(Clip, GuardBand) {
+  ClipPolygon p;
+  // Coordinates of 1e7: everything that reaches setup lies inside +-4096 px.
+  ASSERT_EQ(kClip.clip(cv(-1e7f, -1e7f, 0.5f, 1), cv(1e7f, -1e7f, 0.5f, 1), cv(0, 1e7f, 0.5f, 1), p), ClipOutcome::Clipped);
+  for (int i = 0; i < p.count; ++i) {
+    const WindowVertex w = to_window(p.v[i], 640, 480);
+    EXPECT_GE(w.xw, -kGuardBandPixels - 1);
+    EXPECT_LE(w.xw, kGuardBandPixels + 1);
+    EXPECT_GE(w.yw, -kGuardBandPixels - 1);
+    EXPECT_LE(w.yw, kGuardBandPixels + 1);
+  }
+}
+
+TEST(Clip, NonFinite) {
+  ClipPolygon p;
+  EXPECT_EQ(kClip.clip(cv(NAN, 0, 0.5f, 1), cv(1, 0, 0.5f, 1), cv(0, 1, 0.5f, 1), p), ClipOutcome::NonFinite);
+  EXPECT_EQ(kClip.clip(cv(0, 0, 0.5f, INFINITY), cv(1, 0, 0.5f, 1), cv(0, 1, 0.5f, 1), p), ClipOutcome::NonFinite);
+}
+
+TEST(Clip, WNearZero) {
+  ClipPolygon p;
+  // w = 1e-30 with z = 0 is on the near plane but below the w plane: cut away.
+  EXPECT_EQ(kClip.clip(cv(0, 0, 0, 1e-30f), cv(0, 0, 0, 1e-30f), cv(0, 0, 0, 1e-30f), p), ClipOutcome::Rejected);
+}
+
+TEST(Clip, Fan) {
+  ClipPolygon p;
+  // A triangle much larger than the guard band on every side becomes a polygon of up to
+  // 3 + 7 vertices, all inside.
+  ASSERT_EQ(kClip.clip(cv(-1e6f, -1e6f, 0.5f, 1), cv(1e6f, -1e6f, 0.5f, 1), cv(0, 1e6f, 0.5f, 1), p), ClipOutcome::Clipped);
+  EXPECT_GE(p.count, 4);
+  EXPECT_LE(p.count, kMaxClipVertices);
+}

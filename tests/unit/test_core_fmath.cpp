@@ -1,0 +1,86 @@
+// FMath: the T&L unit's function units against double-precision references.
+#include <cmath>
+#include <cstdint>
+#include <random>
+
+#include <gtest/gtest.h>
+
+#include "rtl_model/core/fmath.h"
+
+using namespace rg1::core;
+
+namespace {
+double rel_err(double got, double want) { return std::fabs(got - want) / std::fabs(want); }
+}  // namespace
+
+TEST(FMath, RcpAndRsqrtAreCorrectlyRoundedSteps) {
+  std::mt19937 rng(1);
+  std::uniform_real_distribution<float> d(-30.0f, 30.0f);
+  for (int i = 0; i < 100000; ++i) {
+    const float x = std::ldexp(1.0f + std::fabs(d(rng)) / 30.0f, static_cast<int>(d(rng)));
+    // One IEEE division: the double quotient rounded once to float is the same number.
+    EXPECT_EQ(f2u(rcp(x)), f2u(static_cast<float>(1.0 / static_cast<double>(x))));
+    const float s = static_cast<float>(std::sqrt(static_cast<double>(x)));
+    EXPECT_EQ(f2u(rsqrt(x)), f2u(static_cast<float>(1.0 / static_cast<double>(s))));
+  }
+}
+
+TEST(FMath, Log2OfPowersOfTwoIsExact) {
+  for (int e = -149; e <= 127; ++e) EXPECT_EQ(log2_core(std::ldexp(1.0f, e)), static_cast<float>(e)) << e;
+}
+
+TEST(FMath, Exp2OfIntegersIsExactIncludingDenormals) {
+  for (int n = -149; n <= 127; ++n) EXPECT_EQ(exp2_core(static_cast<float>(n)), std::ldexp(1.0f, n)) << n;
+  EXPECT_EQ(exp2_core(128.0f), INFINITY);
+  EXPECT_EQ(exp2_core(-151.0f), 0.0f);
+  EXPECT_TRUE(std::isnan(exp2_core(NAN)));
+}
+
+// float32 pow(x, y) = exp2(y * log2 x) cannot beat the rounding of the product y * log2 x,
+// so the bound scales with |y log2 x|: relative error <= 2^-20 * (1 + |y log2 x|).
+TEST(FMath, PowRelativeErrorBelowTwoToMinus20) {
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> base(1e-3, 1.0), expo(0.0, 128.0);
+  double worst = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const float x = static_cast<float>(base(rng)), y = static_cast<float>(expo(rng));
+    const double want = std::pow(static_cast<double>(x), static_cast<double>(y));
+    if (want < 1e-30) continue;  // far below any colour LSB, and near the denormal range
+    const double scale = 1.0 + std::fabs(static_cast<double>(y) * std::log2(static_cast<double>(x)));
+    worst = std::max(worst, rel_err(pow_core(x, y), want) / scale);
+  }
+  EXPECT_LT(worst, std::ldexp(1.0, -20)) << "worst relative error " << worst;
+}
+
+TEST(FMath, PowSpecialCases) {
+  EXPECT_EQ(pow_core(0.0f, 0.0f), 1.0f);  // 0^0 = 1
+  EXPECT_EQ(pow_core(NAN, 0.0f), 1.0f);
+  EXPECT_EQ(pow_core(0.0f, 5.0f), 0.0f);
+  EXPECT_EQ(pow_core(-0.5f, 2.0f), 0.0f);  // no negative bases in lighting: clamped to 0
+  EXPECT_EQ(pow_core(NAN, 2.0f), 0.0f);
+  EXPECT_EQ(pow_core(0.5f, NAN), 0.0f);
+  EXPECT_EQ(pow_core(1.0f, 1e4f), 1.0f);
+  EXPECT_EQ(pow_core(0.5f, 1e4f), 0.0f);   // underflows cleanly
+  EXPECT_NEAR(pow_core(0.999f, 1e4f), std::pow(0.999, 1e4), 1e-8);
+}
+
+TEST(FMath, ExpMatchesLibm) {
+  for (float x = -20.0f; x <= 0.0f; x += 0.01f) {
+    EXPECT_LT(rel_err(exp_core(x), std::exp(static_cast<double>(x))), std::ldexp(1.0, -20)) << x;
+  }
+}
+
+TEST(FMath, DenormalsKept) {
+  volatile float tiny = 1e-30f;
+  const float d = tiny * 1e-10f;  // 1e-40 is denormal in binary32
+  EXPECT_GT(d, 0.0f);
+  EXPECT_EQ(std::fpclassify(d), FP_SUBNORMAL);
+  EXPECT_NEAR(log2_core(d), std::log2(static_cast<double>(d)), 1e-5);
+}
+
+TEST(FMath, NanComparisonsClampToTheLowBound) {
+  EXPECT_EQ(clamp01(NAN), 0.0f);
+  EXPECT_EQ(clamp01(2.0f), 1.0f);
+  EXPECT_EQ(clamp01(-1.0f), 0.0f);
+  EXPECT_EQ(clamp01(INFINITY), 1.0f);
+}
