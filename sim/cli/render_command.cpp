@@ -1,4 +1,7 @@
 #include "sim/cli/commands.h"
+#include "sim/cli/subcommand.h"
+#include <iostream>
+#include <memory>
 
 #include <cmath>
 #include <cstdio>
@@ -24,23 +27,6 @@ std::string frame_path(const std::string& out, int f) {
   char buf[16];
   std::snprintf(buf, sizeof buf, "_%04d", f);
   return stem + buf + ".png";
-}
-
-scene::Shading parse_shading(const std::string& s) {
-  if (s == "flat") return scene::Shading::Flat;
-  if (s == "gouraud") return scene::Shading::Gouraud;
-  if (s == "phong") return scene::Shading::Phong;
-  throw std::invalid_argument("unknown shading '" + s + "' (flat, gouraud, phong)");
-}
-
-scene::AAMode parse_aa(const std::string& s) {
-  if (s == "none") return scene::AAMode::None;
-  if (s == "grid2x2") return scene::AAMode::Grid2x2;
-  if (s == "grid4x4") return scene::AAMode::Grid4x4;
-  if (s == "rotated4") return scene::AAMode::Rotated4;
-  if (s == "random") return scene::AAMode::Random;
-  if (s == "quincunx") return scene::AAMode::Quincunx;
-  throw std::invalid_argument("unknown AA mode '" + s + "' (none, grid2x2, grid4x4, rotated4, random, quincunx)");
 }
 
 void write_json(const std::string& path, const nlohmann::json& j) {
@@ -156,27 +142,20 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   return (a.check && !ok) ? 2 : 0;
 }
 
-int golden_command(const GoldenArgs& a, std::ostream& out) {
-  const scene::Scene s = scene::load_scene(a.scene);
-  golden::Options o;
-  if (a.mode == "spec") {
-    o.mode = golden::Mode::Spec;
-  } else if (a.mode == "ideal") {
-    o.mode = golden::Mode::Ideal;
-  } else {
-    throw std::invalid_argument("unknown golden mode '" + a.mode + "' (spec, ideal)");
-  }
-  if (a.shading) o.shading = parse_shading(*a.shading);
-  if (a.aa) o.aa = parse_aa(*a.aa);
-  o.ideal_samples_per_axis = a.samples_per_axis;
-  if (a.frame < 0 || a.frame >= s.frames) throw std::invalid_argument("--frame must be in 0.." + std::to_string(s.frames - 1));
-  const golden::Result g = golden::render(s, o, a.frame);
-  write_png(a.out, g.image);
-  char line[256];
-  std::snprintf(line, sizeof line, "rg1 golden %s (%s): %lld pixels drawn, %.3f s wall -> %s\n", a.scene.c_str(),
-                a.mode.c_str(), static_cast<long long>(g.counts.pixels_drawn), g.wall_seconds, a.out.c_str());
-  out << line;
-  return 0;
+
+Subcommand add_render(CLI::App& app) {
+  auto a = std::make_shared<RenderArgs>();
+  CLI::App* r = app.add_subcommand("render", "Render a scene through the driver and the chip, compare with the golden model");
+  r->add_option("scene", a->scene, "Scene file (JSON)")->required();
+  r->add_option("--fidelity", a->fidelity, "functional | approx | rtl")->default_val("functional");
+  r->add_option("--out", a->out, "PNG of the last frame (frame-numbered files with --all-frames)");
+  r->add_flag("--all-frames", a->all_frames, "Write every frame: OUT becomes NAME_0000.png, ...");
+  r->add_option("--report", a->report, "JSON report file");
+  r->add_option("--diff", a->diff, "Heat map of chip vs golden (PNG)");
+  r->add_flag("--no-golden", a->no_golden, "Skip the golden model and the comparison");
+  r->add_flag("--check", a->check, "Exit with 2 when the image breaks the error bound of docs/arithmetic.md");
+  r->add_option("--memory-mib", a->memory_mib, "Video memory of the board")->default_val(4);
+  return {r, [a] { return render_command(*a, std::cout); }};
 }
 
 }  // namespace rg1::cli
