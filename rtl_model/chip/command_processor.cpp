@@ -44,8 +44,8 @@ core::V3 v3(const CommandProcessor& cp, uint32_t addr) {
 
 }  // namespace
 
-CommandProcessor::CommandProcessor(uint32_t memory_bytes)
-    : state_(REGS_SIZE / 4, 0), mem_(memory_bytes) {
+CommandProcessor::CommandProcessor(uint32_t memory_bytes, int color_bias_lsb)
+    : state_(REGS_SIZE / 4, 0), mem_(memory_bytes), color_bias_lsb_(color_bias_lsb) {
   for (uint32_t i = 0; i < kRegTableSize; ++i) state_[kRegTable[i].addr / 4] = kRegTable[i].reset;
 }
 
@@ -128,6 +128,7 @@ DrawState CommandProcessor::decode_draw_state() const {
   p.rgb565 = fb_format::COLOR.get(fmt) == static_cast<uint32_t>(fb_format::Color::RGB565);
   p.dither = fb_format::DITHER.get(fmt);
   p.fog = d.fog;
+  p.color_bias_lsb = color_bias_lsb_;
   const uint32_t fog_rgb = reg(FOG_COLOR);
   for (int k = 0; k < 3; ++k) p.fog_rgb[k] = static_cast<uint8_t>(fog_rgb >> (8 * k));
 

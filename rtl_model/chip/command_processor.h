@@ -38,7 +38,7 @@ struct DrawState {
 
 class CommandProcessor {
  public:
-  explicit CommandProcessor(uint32_t memory_bytes);
+  explicit CommandProcessor(uint32_t memory_bytes, int color_bias_lsb = 0);
 
   WorkItem execute(const regs::RegInfo* reg, const Command& c);
 
@@ -67,6 +67,7 @@ class CommandProcessor {
   uint32_t front_ = 0, back_ = 1;
   uint32_t fence_done_ = 0;
   uint32_t memory_faults_ = 0;
+  int color_bias_lsb_ = 0;  // fault injection (core::PixelState::color_bias_lsb)
 };
 
 }  // namespace rg1::chip

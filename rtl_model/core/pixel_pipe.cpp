@@ -1,5 +1,6 @@
 #include "rtl_model/core/pixel_pipe.h"
 
+#include <algorithm>
 #include <cstring>
 
 #include "rtl_model/core/color.h"
@@ -56,6 +57,9 @@ bool shade_span(const Span& s, const Triangle& t, const PixelState& ps, VideoMem
       fa = fa < 0 ? 0 : (fa > 256 ? 256 : fa);
       const uint32_t a = static_cast<uint32_t>(fa);
       for (int k = 0; k < 3; ++k) c[k] = (c[k] * (256 - a) + ps.fog_rgb[k] * a + 128) >> 8;
+    }
+    if (ps.color_bias_lsb != 0) {
+      for (uint32_t& ch : c) ch = static_cast<uint32_t>(std::clamp(static_cast<int>(ch) + ps.color_bias_lsb, 0, 255));
     }
     const int x = s.x0 + static_cast<int>(i);
     if (ps.rgb565) {

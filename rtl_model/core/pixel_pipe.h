@@ -19,6 +19,9 @@ struct PixelState {
   bool rgb565 = false, dither = false;
   bool fog = false;            // blend with fog_rgb by the fog plane
   uint8_t fog_rgb[3] = {0, 0, 0};
+  // Fault injection for validation: added to every colour channel before the write, so a
+  // test can show that a 1 LSB error in one core breaks the chip-vs-golden bound.
+  int color_bias_lsb = 0;
 };
 
 // Bytes per depth and colour sample.

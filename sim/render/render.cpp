@@ -62,7 +62,7 @@ RenderResult render_scene(const scene::Scene& s, const RenderOptions& opt) {
   }
   RenderResult r;
   const auto t0 = std::chrono::steady_clock::now();
-  chip::FunctionalChip chip({opt.memory_bytes});
+  chip::FunctionalChip chip({opt.memory_bytes, opt.fault_color_bias_lsb});
   FunctionalBus bus(chip);
   driver::Device dev(bus, opt.memory_bytes);
   ScenePlayer player(s, dev);

@@ -22,6 +22,7 @@ const char* fidelity_name(Fidelity f);
 struct RenderOptions {
   Fidelity fidelity = Fidelity::Functional;
   uint32_t memory_bytes = 4u << 20;
+  int fault_color_bias_lsb = 0;  // fault injection, for tests of the error bound
 };
 
 struct RenderResult {
