@@ -1,6 +1,7 @@
 // Images as the simulator passes them around: 8-bit RGBA, row 0 at the top.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <vector>
 
