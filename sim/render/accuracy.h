@@ -8,20 +8,22 @@
 
 namespace rg1::render {
 
-// Interior pixels may differ by at most this many 8-bit LSBs per channel.
-constexpr int kInteriorBoundLsb = 1;
-// Edge pixels whose coverage moved may differ by anything, but there may be at most this
-// fraction of the pixels the golden model drew.
-constexpr double kEdgePixelFraction = 0.01;
+// Interior pixels may differ by at most one LSB of the colour format, in 8-bit units: 1 for
+// RGBA8888, 9 for RGB565 (neighbouring 5-bit levels expand 8 or 9 apart).
+int interior_bound_lsb(bool rgb565);
+// At most this fraction of the pixels the golden model drew may differ at all: differences
+// come only from values within the interpolator's error of a rounding boundary and from
+// vertices on a snapping boundary, both rare; a systematic 1 LSB error breaks it.
+constexpr double kDifferingPixelFraction = 0.01;
 
 struct Accuracy {
   Comparison cmp;
   int64_t reference_pixels = 0;   // pixels the golden model drew
-  int edge_pixels_over = 0;       // edge pixels beyond the interior bound
+  int interior_bound = 1;         // LSB (8-bit units)
   bool within_bound = false;
   std::string verdict;            // one line for people
 };
 
-Accuracy judge(const Image& chip, const Image& golden, int64_t golden_pixels_drawn);
+Accuracy judge(const Image& chip, const Image& golden, int64_t golden_pixels_drawn, bool rgb565);
 
 }  // namespace rg1::render
