@@ -9,6 +9,19 @@ uint32_t extract(uint32_t value, uint8_t shift, uint8_t width) {
 }
 }  // namespace
 
+const RegInfo* find_register(uint32_t addr) {
+  uint32_t lo = 0, hi = kRegTableSize;
+  while (lo < hi) {
+    const uint32_t mid = (lo + hi) / 2;
+    if (kRegTable[mid].addr < addr) {
+      lo = mid + 1;
+    } else {
+      hi = mid;
+    }
+  }
+  return lo < kRegTableSize && kRegTable[lo].addr == addr ? &kRegTable[lo] : nullptr;
+}
+
 const char* check_value(const RegInfo& reg, uint32_t value) {
   for (uint32_t i = 0; i < reg.field_count; ++i) {
     const FieldInfo& f = reg.fields[i];

@@ -42,6 +42,9 @@ struct RegInfo {
 extern const RegInfo kRegTable[];
 extern const uint32_t kRegTableSize;
 
+// The table entry of a register address, or nullptr (binary search: the table is sorted).
+const RegInfo* find_register(uint32_t addr);
+
 // Checks a value against a register's enum fields and rules; returns the first violated
 // field or rule as text for logs, or nullptr when the value is acceptable.
 const char* check_value(const RegInfo& reg, uint32_t value);

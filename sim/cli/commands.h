@@ -10,7 +10,7 @@ namespace rg1::cli {
 struct RenderArgs {
   std::string scene;
   std::string fidelity = "functional";
-  std::optional<std::string> out, report, diff;
+  std::optional<std::string> out, report, diff, capture;
   bool all_frames = false;
   bool no_golden = false;
   bool check = false;

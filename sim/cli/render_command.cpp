@@ -49,6 +49,7 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   opt.fidelity = render::parse_fidelity(a.fidelity);
   if (a.memory_mib < 1 || a.memory_mib > 16) throw std::invalid_argument("--memory-mib must be 1..16 (the aperture is 16 MiB)");
   opt.memory_bytes = static_cast<uint32_t>(a.memory_mib) << 20;
+  if (a.capture) opt.capture_path = *a.capture;
   const render::RenderResult r = render::render_scene(s, opt);
 
   if (a.out) {
@@ -155,6 +156,7 @@ Subcommand add_render(CLI::App& app) {
   r->add_flag("--no-golden", a->no_golden, "Skip the golden model and the comparison");
   r->add_flag("--check", a->check, "Exit with 2 when the image breaks the error bound of docs/arithmetic.md");
   r->add_option("--memory-mib", a->memory_mib, "Video memory of the board")->default_val(4);
+  r->add_option("--capture", a->capture, "Record every host access into a .rg1cap file (rg1 replay, rg1 dump)");
   return {r, [a] { return render_command(*a, std::cout); }};
 }
 

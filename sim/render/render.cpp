@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "rtl_model/chip/functional_chip.h"
+#include "sim/capture/capture.h"
 #include "sim/render/scene_player.h"
 
 namespace rg1::render {
@@ -63,7 +64,11 @@ RenderResult render_scene(const scene::Scene& s, const RenderOptions& opt) {
   RenderResult r;
   const auto t0 = std::chrono::steady_clock::now();
   chip::FunctionalChip chip({opt.memory_bytes, opt.fault_color_bias_lsb});
-  FunctionalBus bus(chip);
+  FunctionalBus chip_bus(chip);
+  capture::Capture cap;
+  cap.memory_bytes = opt.memory_bytes;
+  capture::Recorder recorder(chip_bus, cap);
+  driver::Mmio& bus = opt.capture_path.empty() ? static_cast<driver::Mmio&>(chip_bus) : recorder;
   driver::Device dev(bus, opt.memory_bytes);
   ScenePlayer player(s, dev);
   player.upload();
@@ -72,6 +77,8 @@ RenderResult render_scene(const scene::Scene& s, const RenderOptions& opt) {
     r.frames.push_back(capture(chip));
   }
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // The capture ends with the last frame: the counter reads below are the tool's, not the run's.
+  if (!opt.capture_path.empty()) capture::write_capture(opt.capture_path, cap);
   read_counters(dev, r);
   r.driver = dev.stats();
   r.bus_errors = chip.host().bus_errors();

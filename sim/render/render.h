@@ -23,6 +23,7 @@ struct RenderOptions {
   Fidelity fidelity = Fidelity::Functional;
   uint32_t memory_bytes = 4u << 20;
   int fault_color_bias_lsb = 0;  // fault injection, for tests of the error bound
+  std::string capture_path;      // non-empty: record every host access into this .rg1cap file
 };
 
 struct RenderResult {

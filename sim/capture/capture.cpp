@@ -1,0 +1,167 @@
+#include "sim/capture/capture.h"
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+
+#include "rg1/regs.h"
+#include "rtl_model/regs/reg_info.h"
+
+namespace rg1::capture {
+
+namespace {
+
+constexpr char kMagic[8] = {'R', 'G', '1', 'C', 'A', 'P', '\r', '\n'};
+constexpr char kTrailer[4] = {'E', 'N', 'D', '!'};
+constexpr uint32_t kVersion = 1;
+constexpr size_t kHeaderBytes = 24, kRecordBytes = 20, kTrailerBytes = 16;
+
+void put32(std::string& b, uint32_t v) {
+  for (int i = 0; i < 4; ++i) b.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
+}
+void put64(std::string& b, uint64_t v) {
+  for (int i = 0; i < 8; ++i) b.push_back(static_cast<char>((v >> (8 * i)) & 0xFF));
+}
+uint32_t get32(const unsigned char* p) {
+  return uint32_t{p[0]} | uint32_t{p[1]} << 8 | uint32_t{p[2]} << 16 | uint32_t{p[3]} << 24;
+}
+uint64_t get64(const unsigned char* p) { return uint64_t{get32(p)} | uint64_t{get32(p + 4)} << 32; }
+
+uint32_t fnv1a(const unsigned char* p, size_t n) {
+  uint32_t h = 2166136261u;
+  for (size_t i = 0; i < n; ++i) h = (h ^ p[i]) * 16777619u;
+  return h;
+}
+
+std::string hex(uint32_t v) {
+  char b[16];
+  std::snprintf(b, sizeof b, "0x%08X", v);
+  return b;
+}
+
+}  // namespace
+
+void write_capture(const std::string& path, const Capture& c) {
+  std::string b(kMagic, sizeof kMagic);
+  put32(b, kVersion);
+  put32(b, c.memory_bytes);
+  put32(b, 0);
+  put32(b, 0);
+  const size_t body = b.size();
+  for (const Record& r : c.records) {
+    b.push_back(static_cast<char>(r.op));
+    b.append(3, '\0');
+    put32(b, r.addr);
+    put32(b, r.data);
+    put64(b, r.time_ps);
+  }
+  const uint32_t hash = fnv1a(reinterpret_cast<const unsigned char*>(b.data()) + body, b.size() - body);
+  b.append(kTrailer, sizeof kTrailer);
+  put64(b, c.records.size());
+  put32(b, hash);
+  std::ofstream f(path, std::ios::binary);
+  f.write(b.data(), static_cast<std::streamsize>(b.size()));
+  if (!f) throw CaptureError(path + ": cannot write the capture");
+}
+
+Capture read_capture(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) throw CaptureError(path + ": cannot open the capture");
+  const std::string b((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const auto* p = reinterpret_cast<const unsigned char*>(b.data());
+  if (b.size() < sizeof kMagic || std::memcmp(p, kMagic, sizeof kMagic) != 0)
+    throw CaptureError(path + ": not an RG-1 capture (bad magic)");
+  if (b.size() < kHeaderBytes + kTrailerBytes) throw CaptureError(path + ": truncated capture (no room for header and trailer)");
+  const uint32_t version = get32(p + 8);
+  if (version != kVersion) throw CaptureError(path + ": capture version " + std::to_string(version) + ", this tool reads version 1");
+  const size_t body = b.size() - kHeaderBytes - kTrailerBytes;
+  const unsigned char* t = p + b.size() - kTrailerBytes;
+  if (body % kRecordBytes != 0 || std::memcmp(t, kTrailer, sizeof kTrailer) != 0)
+    throw CaptureError(path + ": truncated capture (the trailer is missing; was the run interrupted?)");
+  const uint64_t count = get64(t + 4);
+  if (count != body / kRecordBytes)
+    throw CaptureError(path + ": capture says " + std::to_string(count) + " records, the file holds " + std::to_string(body / kRecordBytes));
+  if (get32(t + 12) != fnv1a(p + kHeaderBytes, body)) throw CaptureError(path + ": capture is corrupt (hash mismatch)");
+  Capture c;
+  c.memory_bytes = get32(p + 12);
+  c.records.reserve(count);
+  for (size_t i = 0; i < count; ++i) {
+    const unsigned char* r = p + kHeaderBytes + i * kRecordBytes;
+    if (r[0] != static_cast<uint8_t>(Op::Write) && r[0] != static_cast<uint8_t>(Op::Read))
+      throw CaptureError(path + ": record " + std::to_string(i) + " has unknown op " + std::to_string(r[0]));
+    c.records.push_back({static_cast<Op>(r[0]), get32(r + 4), get32(r + 8), get64(r + 12)});
+  }
+  return c;
+}
+
+Recorder::Recorder(driver::Mmio& inner, Capture& out, std::function<uint64_t()> now_ps)
+    : inner_(inner), out_(out), now_(std::move(now_ps)) {}
+
+void Recorder::write32(uint32_t addr, uint32_t data) {
+  out_.records.push_back({Op::Write, addr, data, now_ ? now_() : 0});
+  inner_.write32(addr, data);
+}
+
+uint32_t Recorder::read32(uint32_t addr) {
+  const uint64_t t = now_ ? now_() : 0;
+  const uint32_t v = inner_.read32(addr);
+  out_.records.push_back({Op::Read, addr, v, t});
+  return v;
+}
+
+ReplayMismatch::ReplayMismatch(size_t i, const Record& r, uint32_t g)
+    : std::runtime_error("replay diverged at " + describe(i, r) + ": the chip returned " + hex(g)),
+      index(i), expected(r), got(g) {}
+
+ReplayStats replay(const Capture& c, driver::Mmio& bus, const std::function<void()>& on_swap) {
+  ReplayStats st;
+  for (size_t i = 0; i < c.records.size(); ++i) {
+    const Record& r = c.records[i];
+    if (r.op == Op::Write) {
+      bus.write32(r.addr, r.data);
+      ++st.writes;
+      if (r.addr == regs::CMD_SWAP) {
+        ++st.swaps;
+        if (on_swap) on_swap();
+      }
+    } else {
+      const uint32_t v = bus.read32(r.addr);
+      ++st.reads;
+      if (v != r.data) throw ReplayMismatch(i, r, v);
+    }
+  }
+  return st;
+}
+
+std::string describe(size_t index, const Record& r) {
+  std::ostringstream o;
+  char t[32];
+  std::snprintf(t, sizeof t, "t=%.6fus", static_cast<double>(r.time_ps) * 1e-6);
+  o << "#" << index << " " << t << (r.op == Op::Write ? " W " : " R ");
+  if (r.addr >= regs::MEMORY_BASE && r.addr - regs::MEMORY_BASE < regs::MEMORY_SIZE) {
+    o << "MEM[" << hex(r.addr - regs::MEMORY_BASE) << "]";
+  } else if (const regs::RegInfo* info = regs::find_register(r.addr)) {
+    o << info->name;
+  } else {
+    o << "UNMAPPED[" << hex(r.addr) << "]";
+  }
+  o << (r.op == Op::Write ? " = " : " -> ") << hex(r.data);
+  const regs::RegInfo* info = regs::find_register(r.addr);
+  if (info && info->is_float) {
+    float f;
+    std::memcpy(&f, &r.data, 4);
+    o << " (" << f << ")";
+  } else if (info && info->field_count > 0) {
+    o << " (";
+    for (uint32_t k = 0; k < info->field_count; ++k) {
+      const regs::FieldInfo& fi = info->fields[k];
+      const uint32_t mask = fi.width >= 32 ? 0xFFFFFFFFu : ((1u << fi.width) - 1u);
+      o << (k ? " " : "") << fi.name << "=" << ((r.data >> fi.shift) & mask);
+    }
+    o << ")";
+  }
+  return o.str();
+}
+
+}  // namespace rg1::capture

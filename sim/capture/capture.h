@@ -1,0 +1,75 @@
+// Register-stream capture and replay. A capture is every host access of a run, in order, with
+// its simulated time and, for reads, the value the chip returned; replaying it on a chip
+// without the driver must reproduce the image and the cycle count, and stops at the first read
+// that returns something else.
+//
+// File format (.rg1cap, little-endian), documented in docs/capture.md:
+//   header  "RG1CAP\r\n", u32 version (1), u32 memory_bytes, u32 flags (0), u32 reserved (0)
+//   record  u8 op (1 write, 2 read), u8 pad[3], u32 addr, u32 data, u64 time_ps   (20 bytes)
+//   trailer "END!", u64 record count, u32 FNV-1a hash of all record bytes
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "driver/mmio.h"
+
+namespace rg1::capture {
+
+enum class Op : uint8_t { Write = 1, Read = 2 };
+
+struct Record {
+  Op op = Op::Write;
+  uint32_t addr = 0;
+  uint32_t data = 0;     // written value, or the value the read returned
+  uint64_t time_ps = 0;  // simulated time of the access (0 in the functional fidelity)
+};
+
+struct Capture {
+  uint32_t memory_bytes = 4u << 20;
+  std::vector<Record> records;
+};
+
+struct CaptureError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+void write_capture(const std::string& path, const Capture& c);  // throws CaptureError
+Capture read_capture(const std::string& path);                  // throws CaptureError
+
+// A bus that records every access it forwards. `now_ps` gives the simulated time.
+class Recorder final : public driver::Mmio {
+ public:
+  Recorder(driver::Mmio& inner, Capture& out, std::function<uint64_t()> now_ps = {});
+  void write32(uint32_t addr, uint32_t data) override;
+  uint32_t read32(uint32_t addr) override;
+
+ private:
+  driver::Mmio& inner_;
+  Capture& out_;
+  std::function<uint64_t()> now_;
+};
+
+// The first read whose value differs from the capture.
+struct ReplayMismatch : std::runtime_error {
+  size_t index;
+  Record expected;
+  uint32_t got;
+  ReplayMismatch(size_t i, const Record& r, uint32_t g);
+};
+
+struct ReplayStats {
+  size_t writes = 0, reads = 0, swaps = 0;
+};
+
+// Issues every access of the capture on `bus`; throws ReplayMismatch at the first read that
+// differs. `on_swap` is called after each CMD_SWAP write.
+ReplayStats replay(const Capture& c, driver::Mmio& bus, const std::function<void()>& on_swap = {});
+
+// One line: "#12 t=1.234567us W MODELVIEW[3] = 0x3F800000 (1)".
+std::string describe(size_t index, const Record& r);
+
+}  // namespace rg1::capture
