@@ -48,7 +48,6 @@ void write_capture(const std::string& path, const Capture& c) {
   put32(b, c.memory_bytes);
   put32(b, 0);
   put32(b, 0);
-  const size_t body = b.size();
   for (const Record& r : c.records) {
     b.push_back(static_cast<char>(r.op));
     b.append(3, '\0');
@@ -56,7 +55,7 @@ void write_capture(const std::string& path, const Capture& c) {
     put32(b, r.data);
     put64(b, r.time_ps);
   }
-  const uint32_t hash = fnv1a(reinterpret_cast<const unsigned char*>(b.data()) + body, b.size() - body);
+  const uint32_t hash = fnv1a(reinterpret_cast<const unsigned char*>(b.data()), b.size());
   b.append(kTrailer, sizeof kTrailer);
   put64(b, c.records.size());
   put32(b, hash);
@@ -82,9 +81,11 @@ Capture read_capture(const std::string& path) {
   const uint64_t count = get64(t + 4);
   if (count != body / kRecordBytes)
     throw CaptureError(path + ": capture says " + std::to_string(count) + " records, the file holds " + std::to_string(body / kRecordBytes));
-  if (get32(t + 12) != fnv1a(p + kHeaderBytes, body)) throw CaptureError(path + ": capture is corrupt (hash mismatch)");
+  if (get32(t + 12) != fnv1a(p, kHeaderBytes + body)) throw CaptureError(path + ": capture is corrupt (hash mismatch)");
   Capture c;
   c.memory_bytes = get32(p + 12);
+  if (c.memory_bytes == 0 || c.memory_bytes > (16u << 20))
+    throw CaptureError(path + ": capture names a board with " + std::to_string(c.memory_bytes) + " bytes of memory (1..16 MiB)");
   c.records.reserve(count);
   for (size_t i = 0; i < count; ++i) {
     const unsigned char* r = p + kHeaderBytes + i * kRecordBytes;

@@ -6,7 +6,7 @@
 // File format (.rg1cap, little-endian), documented in docs/capture.md:
 //   header  "RG1CAP\r\n", u32 version (1), u32 memory_bytes, u32 flags (0), u32 reserved (0)
 //   record  u8 op (1 write, 2 read), u8 pad[3], u32 addr, u32 data, u64 time_ps   (20 bytes)
-//   trailer "END!", u64 record count, u32 FNV-1a hash of all record bytes
+//   trailer "END!", u64 record count, u32 FNV-1a hash of the header and all records
 #pragma once
 
 #include <cstdint>

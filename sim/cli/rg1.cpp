@@ -12,6 +12,8 @@ int main(int argc, char** argv) {
       rg1::cli::add_render(app),
       rg1::cli::add_compare(app),
       rg1::cli::add_golden(app),
+      rg1::cli::add_replay(app),
+      rg1::cli::add_dump(app),
   };
   CLI11_PARSE(app, argc, argv);
   try {

@@ -16,5 +16,7 @@ struct Subcommand {
 Subcommand add_render(CLI::App& app);   // render_command.cpp
 Subcommand add_compare(CLI::App& app);  // compare_command.cpp
 Subcommand add_golden(CLI::App& app);   // golden_command.cpp
+Subcommand add_replay(CLI::App& app);   // capture_command.cpp
+Subcommand add_dump(CLI::App& app);     // capture_command.cpp
 
 }  // namespace rg1::cli

@@ -1,0 +1,95 @@
+// rg1 replay and rg1 dump: run a captured register stream on a chip without the driver, or
+// print it as named register accesses.
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "rtl_model/chip/functional_chip.h"
+#include "sim/capture/capture.h"
+#include "sim/cli/subcommand.h"
+#include "sim/compare/png_io.h"
+
+namespace rg1::cli {
+
+namespace {
+
+class ChipBus final : public driver::Mmio {
+ public:
+  explicit ChipBus(chip::FunctionalChip& c) : c_(c) {}
+  void write32(uint32_t a, uint32_t d) override { c_.write32(a, d); }
+  uint32_t read32(uint32_t a) override {
+    uint32_t v = 0;
+    c_.read32(a, v);
+    return v;
+  }
+
+ private:
+  chip::FunctionalChip& c_;
+};
+
+struct ReplayArgs {
+  std::string file;
+  std::string fidelity = "functional";
+  std::optional<std::string> out, report;
+};
+
+int run_replay(const ReplayArgs& a) {
+  const capture::Capture cap = capture::read_capture(a.file);
+  if (a.fidelity != "functional")
+    throw std::runtime_error("replay in the " + a.fidelity + " fidelity is not built yet; use --fidelity functional");
+  chip::FunctionalChip chip({cap.memory_bytes});
+  ChipBus bus(chip);
+  capture::ReplayStats st;
+  try {
+    st = capture::replay(cap, bus);
+  } catch (const capture::ReplayMismatch& m) {
+    std::cerr << "rg1 replay: " << a.file << ": " << m.what() << "\n";
+    return 3;
+  }
+  Image img;
+  img.rgba = chip.capture_front(img.width, img.height);
+  if (a.out) write_png(*a.out, img);
+  std::cout << "rg1 replay " << a.file << " (" << a.fidelity << "): " << st.writes << " writes, " << st.reads
+            << " reads matched, " << st.swaps << " swaps";
+  if (a.out) std::cout << " -> " << *a.out;
+  std::cout << "\n";
+  if (a.report) {
+    nlohmann::json j = {{"capture", a.file}, {"fidelity", a.fidelity}, {"writes", st.writes}, {"reads", st.reads},
+                        {"swaps", st.swaps}, {"width", img.width}, {"height", img.height}, {"cycles", nullptr}};
+    std::ofstream f(*a.report);
+    f << j.dump(2) << "\n";
+    if (!f) throw std::runtime_error("cannot write " + *a.report);
+  }
+  return 0;
+}
+
+}  // namespace
+
+Subcommand add_replay(CLI::App& app) {
+  auto a = std::make_shared<ReplayArgs>();
+  CLI::App* c = app.add_subcommand("replay", "Run a captured register stream on the chip without the driver");
+  c->add_option("capture", a->file, "Capture file (.rg1cap, from rg1 render --capture)")->required();
+  c->add_option("--fidelity", a->fidelity, "functional | approx | rtl")->default_val("functional");
+  c->add_option("--out", a->out, "PNG of what scanout shows at the end");
+  c->add_option("--report", a->report, "JSON report file");
+  return {c, [a] { return run_replay(*a); }};
+}
+
+Subcommand add_dump(CLI::App& app) {
+  auto file = std::make_shared<std::string>();
+  CLI::App* c = app.add_subcommand("dump", "Print a capture as named register accesses, one a line");
+  c->add_option("capture", *file, "Capture file (.rg1cap)")->required();
+  return {c, [file] {
+            const capture::Capture cap = capture::read_capture(*file);
+            std::cout << "# " << *file << ": " << cap.records.size() << " accesses, " << (cap.memory_bytes >> 20)
+                      << " MiB board\n";
+            for (size_t i = 0; i < cap.records.size(); ++i) std::cout << capture::describe(i, cap.records[i]) << "\n";
+            return 0;
+          }};
+}
+
+}  // namespace rg1::cli

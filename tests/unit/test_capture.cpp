@@ -1,0 +1,130 @@
+// Capture: the .rg1cap format, replay reproducing every scene, and clear errors for bad files.
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "rg1/regs.h"
+#include "rtl_model/chip/functional_chip.h"
+#include "sim/capture/capture.h"
+#include "sim/render/render.h"
+#include "sim/scene/loader.h"
+
+using namespace rg1;
+namespace fs = std::filesystem;
+
+namespace {
+
+class ChipBus final : public driver::Mmio {
+ public:
+  explicit ChipBus(chip::FunctionalChip& c) : c_(c) {}
+  void write32(uint32_t a, uint32_t d) override { c_.write32(a, d); }
+  uint32_t read32(uint32_t a) override {
+    uint32_t v = 0;
+    c_.read32(a, v);
+    return v;
+  }
+
+ private:
+  chip::FunctionalChip& c_;
+};
+
+std::string tmp(const std::string& name) { return (fs::temp_directory_path() / ("rg1_test_" + name)).string(); }
+
+std::string slurp(const std::string& p) {
+  std::ifstream f(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+void spit(const std::string& p, const std::string& b) { std::ofstream(p, std::ios::binary).write(b.data(), static_cast<std::streamsize>(b.size())); }
+
+}  // namespace
+
+TEST(Capture, RoundTrip) {
+  capture::Capture c;
+  c.memory_bytes = 8u << 20;
+  c.records = {{capture::Op::Write, regs::FB_SIZE, 123, 5}, {capture::Op::Read, regs::STATUS, 512, 1ull << 40}};
+  const std::string p = tmp("roundtrip.rg1cap");
+  capture::write_capture(p, c);
+  const capture::Capture d = capture::read_capture(p);
+  EXPECT_EQ(d.memory_bytes, c.memory_bytes);
+  ASSERT_EQ(d.records.size(), 2u);
+  EXPECT_EQ(d.records[1].op, capture::Op::Read);
+  EXPECT_EQ(d.records[1].data, 512u);
+  EXPECT_EQ(d.records[1].time_ps, 1ull << 40);
+  fs::remove(p);
+}
+
+TEST(Capture, EveryTruncationAndCorruptionIsAClearError) {
+  capture::Capture c;
+  for (uint32_t i = 0; i < 20; ++i) c.records.push_back({capture::Op::Write, regs::MODELVIEW + 4 * (i % 16), i, i});
+  const std::string p = tmp("trunc.rg1cap");
+  capture::write_capture(p, c);
+  const std::string whole = slurp(p);
+  for (size_t n = 0; n < whole.size(); ++n) {
+    spit(p, whole.substr(0, n));
+    EXPECT_THROW(capture::read_capture(p), capture::CaptureError) << "length " << n;
+  }
+  for (size_t i = 0; i < whole.size(); i += 7) {
+    std::string bad = whole;
+    bad[i] = static_cast<char>(bad[i] ^ 0x5A);
+    spit(p, bad);
+    EXPECT_THROW(capture::read_capture(p), capture::CaptureError) << "byte " << i;
+  }
+  spit(p, "garbage that is not a capture at all, but long enough to hold a header");
+  try {
+    capture::read_capture(p);
+    FAIL();
+  } catch (const capture::CaptureError& e) {
+    EXPECT_NE(std::string(e.what()).find("bad magic"), std::string::npos);
+  }
+  EXPECT_THROW(capture::read_capture(tmp("does_not_exist.rg1cap")), capture::CaptureError);
+  fs::remove(p);
+}
+
+TEST(Capture, ReplayOfEverySceneReproducesTheImage) {
+  int scenes = 0;
+  for (const auto& e : fs::directory_iterator(std::string(RG1_SOURCE_DIR) + "/scenes")) {
+    if (e.path().extension() != ".json") continue;
+    const scene::Scene s = scene::load_scene(e.path().string());
+    render::RenderOptions o;
+    o.capture_path = tmp("scene.rg1cap");
+    const render::RenderResult r = render::render_scene(s, o);
+    const capture::Capture cap = capture::read_capture(o.capture_path);
+    chip::FunctionalChip chip({cap.memory_bytes});
+    ChipBus bus(chip);
+    const capture::ReplayStats st = capture::replay(cap, bus);
+    EXPECT_EQ(st.swaps, static_cast<size_t>(s.frames)) << e.path();
+    Image img;
+    img.rgba = chip.capture_front(img.width, img.height);
+    EXPECT_EQ(img, r.frames.back()) << e.path();
+    fs::remove(o.capture_path);
+    ++scenes;
+  }
+  EXPECT_GE(scenes, 1);
+}
+
+TEST(Capture, ReplayStopsAtTheFirstDifferentRead) {
+  capture::Capture c;
+  c.records = {{capture::Op::Read, regs::ID, regs::ID_RESET, 0},
+               {capture::Op::Write, regs::FB_SIZE, regs::fb_size::WIDTH.put(64) | regs::fb_size::HEIGHT.put(64), 0},
+               {capture::Op::Read, regs::STATUS, 0x1234, 0}};
+  chip::FunctionalChip chip;
+  ChipBus bus(chip);
+  try {
+    capture::replay(c, bus);
+    FAIL() << "a different read must stop the replay";
+  } catch (const capture::ReplayMismatch& m) {
+    EXPECT_EQ(m.index, 2u);
+    EXPECT_NE(std::string(m.what()).find("STATUS"), std::string::npos);
+  }
+}
+
+TEST(Capture, DescribeNamesRegistersAndFields) {
+  EXPECT_EQ(capture::describe(3, {capture::Op::Write, regs::FB_SIZE, regs::fb_size::WIDTH.put(640) | regs::fb_size::HEIGHT.put(480), 2000000}),
+            "#3 t=2.000000us W FB_SIZE = 0x01E00280 (WIDTH=640 HEIGHT=480)");
+  EXPECT_EQ(capture::describe(0, {capture::Op::Write, regs::MODELVIEW + 4, 0x3F800000u, 0}),
+            "#0 t=0.000000us W MODELVIEW[1] = 0x3F800000 (1)");
+  EXPECT_EQ(capture::describe(1, {capture::Op::Read, 0x0FF0, 0xFFFFFFFFu, 0}), "#1 t=0.000000us R UNMAPPED[0x00000FF0] -> 0xFFFFFFFF");
+}
