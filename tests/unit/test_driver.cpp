@@ -1,0 +1,168 @@
+// Driver: shadowed state, FIFO flow control, memory layout and its refusals, readback.
+#include <map>
+#include <vector>
+
+#include <gtest/gtest.h>
+#include <glm/gtc/matrix_inverse.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <glm/gtc/type_ptr.hpp>
+
+#include "driver/device.h"
+#include "rtl_model/chip/functional_chip.h"
+
+using namespace rg1;
+using namespace rg1::regs;
+
+namespace {
+
+// A bus that records writes and answers STATUS with a scripted FIFO free count.
+class FakeBus final : public driver::Mmio {
+ public:
+  std::vector<std::pair<uint32_t, uint32_t>> writes;
+  std::vector<uint32_t> free_answers;  // consumed by STATUS reads; 512 once exhausted
+  int status_reads = 0;
+  void write32(uint32_t a, uint32_t d) override { writes.emplace_back(a, d); }
+  uint32_t read32(uint32_t a) override {
+    if (a == ID) return ID_RESET;
+    if (a == STATUS) {
+      const uint32_t f = status_reads < static_cast<int>(free_answers.size()) ? free_answers[static_cast<size_t>(status_reads)] : 512;
+      ++status_reads;
+      return status::FIFO_FREE.put(f);
+    }
+    return 0;
+  }
+  int count(uint32_t addr) const {
+    int n = 0;
+    for (const auto& w : writes) n += w.first == addr;
+    return n;
+  }
+};
+
+class ChipBus final : public driver::Mmio {
+ public:
+  explicit ChipBus(chip::FunctionalChip& c) : c_(c) {}
+  void write32(uint32_t a, uint32_t d) override { c_.write32(a, d); }
+  uint32_t read32(uint32_t a) override {
+    uint32_t v = 0;
+    c_.read32(a, v);
+    return v;
+  }
+
+ private:
+  chip::FunctionalChip& c_;
+};
+
+}  // namespace
+
+TEST(Driver, RefusesAnEmptyBus) {
+  class Nothing final : public driver::Mmio {
+    void write32(uint32_t, uint32_t) override {}
+    uint32_t read32(uint32_t) override { return 0xFFFFFFFFu; }
+  } nothing;
+  EXPECT_THROW(driver::Device(nothing, 1u << 20), driver::DriverError);
+}
+
+TEST(Driver, UnchangedStateIsNotWrittenTwice) {
+  FakeBus bus;
+  driver::Device dev(bus, 4u << 20);
+  driver::Material m;
+  dev.set_material(m);
+  const size_t after_first = bus.writes.size();
+  dev.set_material(m);
+  EXPECT_EQ(bus.writes.size(), after_first);
+  EXPECT_EQ(dev.stats().writes_skipped, 13u);
+  m.diffuse[1] = 0.5f;
+  dev.set_material(m);
+  EXPECT_EQ(bus.writes.size(), after_first + 1);
+  EXPECT_EQ(bus.writes.back().first, MAT_DIFFUSE + 4);
+  // Commands are never shadowed.
+  dev.fence(1);
+  dev.fence(1);
+  EXPECT_EQ(bus.count(CMD_FENCE), 2);
+}
+
+TEST(Driver, DisabledUnitsParametersAreNotWritten) {
+  FakeBus bus;
+  driver::Device dev(bus, 4u << 20);
+  driver::FogState off;
+  off.start = 5;
+  dev.set_fog(off);
+  EXPECT_EQ(bus.count(FOG_START), 0);
+  EXPECT_EQ(bus.count(FOG_CTRL), 1);
+}
+
+TEST(Driver, FifoFlowControlPollsOnlyWhenCreditsRunOut) {
+  FakeBus bus;
+  bus.free_answers = {3, 0, 0, 500};  // the chip drains slowly at first
+  driver::Device dev(bus, 4u << 20);
+  for (uint32_t i = 0; i < 10; ++i) dev.fence(i);
+  // 3 credits, then two polls that find the FIFO full, then 500: four polls in all.
+  EXPECT_EQ(bus.status_reads, 4);
+  EXPECT_EQ(dev.stats().fifo_polls, 4u);
+  EXPECT_EQ(bus.count(CMD_FENCE), 10);
+}
+
+TEST(Driver, FramebufferThatDoesNotFitIsRefused) {
+  FakeBus bus;
+  driver::Device dev(bus, 4u << 20);
+  driver::FramebufferConfig fb;
+  fb.aa = driver::Aa::GRID2X2;  // 4 samples of colour and depth: about 7.4 MiB
+  try {
+    dev.configure(fb);
+    FAIL();
+  } catch (const driver::DriverError& e) {
+    EXPECT_NE(std::string(e.what()).find("out of video memory"), std::string::npos) << e.what();
+  }
+  driver::Device big(bus, 16u << 20);
+  EXPECT_NO_THROW(big.configure(fb));
+  fb.width = 0;
+  EXPECT_THROW(big.configure(fb), driver::DriverError);
+  fb.width = 640;
+  fb.aa = driver::Aa::RANDOM;  // needs a jitter table
+  EXPECT_THROW(big.configure(fb), driver::DriverError);
+}
+
+TEST(Driver, MeshUploadChecksIndicesAndUsesSmallIndices) {
+  FakeBus bus;
+  driver::Device dev(bus, 4u << 20);
+  dev.configure({});
+  EXPECT_THROW(dev.upload_mesh(std::vector<float>(12, 0.0f), {0, 1, 2}), driver::DriverError);
+  const driver::MeshBuffer m = dev.upload_mesh(std::vector<float>(18, 0.0f), {0, 1, 2});
+  EXPECT_FALSE(m.u32);
+  EXPECT_EQ(m.index_count, 3u);
+  EXPECT_EQ(m.vb % 64, 0u);
+}
+
+TEST(Driver, NormalMatrix) {
+  // The inverse transpose keeps normals perpendicular under a non-uniform scale.
+  const glm::dmat4 mv = glm::scale(glm::dmat4(1.0), glm::dvec3(4, 1, 1));
+  const glm::dmat3 nm = glm::inverseTranspose(glm::dmat3(mv));
+  float out[9];
+  driver::to_row_major(glm::value_ptr(nm), 3, out);
+  EXPECT_FLOAT_EQ(out[0], 0.25f);
+  EXPECT_FLOAT_EQ(out[4], 1.0f);
+  // to_row_major transposes GLM's column-major storage.
+  const glm::dmat4 t = glm::translate(glm::dmat4(1.0), glm::dvec3(7, 8, 9));
+  float m[16];
+  driver::to_row_major(glm::value_ptr(t), 4, m);
+  EXPECT_FLOAT_EQ(m[3], 7.0f);
+  EXPECT_FLOAT_EQ(m[7], 8.0f);
+}
+
+TEST(Driver, ReadFrontBufferThroughTheAperture) {
+  chip::FunctionalChip chip;
+  ChipBus bus(chip);
+  driver::Device dev(bus, 4u << 20);
+  driver::FramebufferConfig fb;
+  fb.width = 32;
+  fb.height = 8;
+  dev.configure(fb);
+  dev.clear(true, true, 0xFF203040u, 0xFFFF);
+  dev.swap(0);
+  const std::vector<uint8_t> px = dev.read_front_buffer();
+  int w = 0, h = 0;
+  EXPECT_EQ(px, chip.capture_front(w, h));
+  EXPECT_EQ(px[0], 0x40);
+  EXPECT_EQ(px[1], 0x30);
+  EXPECT_EQ(px[2], 0x20);
+}
