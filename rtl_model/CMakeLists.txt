@@ -7,3 +7,6 @@ add_library(rg1_core STATIC
   core/pixel_pipe.cpp core/samples.cpp
   chip/host_if.cpp chip/command_processor.cpp chip/functional_chip.cpp)
 target_link_libraries(rg1_core PUBLIC rg1_regs PRIVATE rg1_options)
+
+# The approx fidelity: SystemC modules around the cores (sc/, docs/timing.md).
+add_subdirectory(sc)

@@ -38,6 +38,21 @@ class VertexCache {
   int used_ = 0, next_ = 0;
 };
 
+// Reports an input triangle to the observer on every way out of the draw loop's body.
+class TriangleReport {
+ public:
+  TriangleReport(WorkObserver* o, const TriangleWork& t) : o_(o), t_(t) {}
+  TriangleReport(const TriangleReport&) = delete;
+  TriangleReport& operator=(const TriangleReport&) = delete;
+  ~TriangleReport() {
+    if (o_) o_->triangle(t_);
+  }
+
+ private:
+  WorkObserver* o_;
+  const TriangleWork& t_;
+};
+
 core::V3 v3(const CommandProcessor& cp, uint32_t addr) {
   return {cp.reg_f(addr), cp.reg_f(addr + 4), cp.reg_f(addr + 8)};
 }
@@ -171,7 +186,10 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
   const bool u32 = ib_format::WIDTH.get(reg(IB_FORMAT)) == static_cast<uint32_t>(ib_format::Width::U32);
   const uint32_t ib = reg(IB_BASE), isize = u32 ? 4 : 2;
   VertexCache cache;
+  if (observer_) observer_->draw_begin(ds);
   for (uint32_t first = 0; first + 3 <= count; first += 3) {
+    TriangleWork tw;
+    const TriangleReport report(observer_, tw);
     ClipVertex tri[3];
     bool ok = true;
     for (uint32_t k = 0; k < 3 && ok; ++k) {
@@ -185,6 +203,7 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
         index = i16;
       }
       cnt_.add(Counter::VERTICES_IN);
+      ++tw.indices;
       if (!ok) break;
       if (const ClipVertex* hit = cache.find(index)) {
         tri[k] = *hit;
@@ -198,6 +217,7 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
       tri[k] = cache.insert(index, core::transform_and_light(ds.tnl, vin));
       cnt_.add(Counter::VERTICES_SHADED);
       ++w.vertices_shaded;
+      ++tw.shaded;
     }
     if (!ok) {
       ++memory_faults_;
@@ -205,21 +225,28 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
     }
     cnt_.add(Counter::TRIANGLES_IN);
     ++w.triangles;
+    tw.assembled = true;
     core::ClipPolygon poly;
     switch (clipper.clip(tri[0], tri[1], tri[2], poly)) {
       case core::ClipOutcome::NonFinite: cnt_.add(Counter::TRI_NONFINITE); continue;
       case core::ClipOutcome::Rejected: cnt_.add(Counter::TRI_CLIP_REJECTED); continue;
-      case core::ClipOutcome::Clipped: cnt_.add(Counter::TRI_CLIPPED); break;
+      case core::ClipOutcome::Clipped: cnt_.add(Counter::TRI_CLIPPED); tw.clipped = true; break;
       case core::ClipOutcome::Accepted: break;
     }
     const float* flat = &tri[0].a[core::kR];
-    for (int i = 1; i + 1 < poly.count; ++i) raster_triangle(ds, poly.v[0], poly.v[i], poly.v[i + 1], flat, w);
+    for (int i = 1; i + 1 < poly.count; ++i) raster_triangle(ds, poly.v[0], poly.v[i], poly.v[i + 1], flat, w, tw);
   }
+  if (observer_) observer_->draw_end();
+}
+
+SpanWork CommandProcessor::span_counts() const {
+  return {cnt_.get(Counter::Z_FAILED), cnt_.get(Counter::Z_WRITES), cnt_.get(Counter::SAMPLES_WRITTEN)};
 }
 
 void CommandProcessor::raster_triangle(const DrawState& ds, const ClipVertex& a, const ClipVertex& b,
-                                       const ClipVertex& c, const float* flat, WorkItem& w) {
+                                       const ClipVertex& c, const float* flat, WorkItem& w, TriangleWork& tw) {
   cnt_.add(Counter::TRI_SETUP_IN);
+  ++tw.pieces;
   core::Triangle t;
   switch (core::setup_triangle(ds.setup, a, b, c, flat, t)) {
     case core::SetupOutcome::CulledBack: cnt_.add(Counter::TRI_CULLED_BACK); return;
@@ -228,6 +255,7 @@ void CommandProcessor::raster_triangle(const DrawState& ds, const ClipVertex& a,
     case core::SetupOutcome::Ok: break;
   }
   cnt_.add(Counter::TRI_RASTERIZED);
+  ++tw.rasterized;
   for (int si = 0; si < ds.pattern.count; ++si) {
     core::PixelState ps = ds.pixel;
     ps.depth_base += static_cast<uint32_t>(si) * ds.depth_plane_bytes;
@@ -235,12 +263,18 @@ void CommandProcessor::raster_triangle(const DrawState& ds, const ClipVertex& a,
     core::SpanWalker walker(t, ds.pattern.s[si].x, ds.pattern.s[si].y);
     core::Span span;
     while (walker.next(span)) {
+      const SpanWork before = observer_ ? span_counts() : SpanWork{};
       if (!core::shade_span(span, t, ps, mem_, cnt_)) {
         ++memory_faults_;
         continue;
       }
       ++w.spans;
       w.samples += static_cast<uint32_t>(span.x1 - span.x0);
+      if (observer_) {
+        const SpanWork after = span_counts();
+        observer_->span(span, ps, {after.z_failed - before.z_failed, after.z_writes - before.z_writes,
+                                   after.written - before.written});
+      }
     }
   }
 }

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "rtl_model/chip/host_if.h"
+#include "rtl_model/chip/work_observer.h"
 #include "rtl_model/core/counters.h"
 #include "rtl_model/core/memory.h"
 #include "rtl_model/core/pixel_pipe.h"
@@ -47,10 +48,13 @@ class CommandProcessor {
   core::VideoMemory& memory() { return mem_; }
   const core::VideoMemory& memory() const { return mem_; }
   core::Counters& counters() { return cnt_; }
+  const core::Counters& counters() const { return cnt_; }
   uint32_t front_buffer() const { return front_; }
   uint32_t fence_done() const { return fence_done_; }
   uint32_t memory_faults() const { return memory_faults_; }
   DrawState decode_draw_state() const;
+  // Receives the per-triangle and per-span work of every later draw; nullptr to stop.
+  void set_observer(WorkObserver* o) { observer_ = o; }
 
  private:
   void clear(uint32_t what, WorkItem& w);
@@ -58,7 +62,8 @@ class CommandProcessor {
   void swap(uint32_t interval, WorkItem& w);
   void resolve(WorkItem& w);
   void raster_triangle(const DrawState& ds, const core::ClipVertex& a, const core::ClipVertex& b,
-                       const core::ClipVertex& c, const float* flat, WorkItem& w);
+                       const core::ClipVertex& c, const float* flat, WorkItem& w, TriangleWork& tw);
+  SpanWork span_counts() const;
   bool fetch_vertex(uint32_t index, core::VertexIn& v);
 
   std::vector<uint32_t> state_;  // FIFO register words, indexed by address / 4
@@ -68,6 +73,7 @@ class CommandProcessor {
   uint32_t fence_done_ = 0;
   uint32_t memory_faults_ = 0;
   int color_bias_lsb_ = 0;  // fault injection (core::PixelState::color_bias_lsb)
+  WorkObserver* observer_ = nullptr;
 };
 
 }  // namespace rg1::chip

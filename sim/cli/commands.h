@@ -15,6 +15,12 @@ struct RenderArgs {
   bool no_golden = false;
   bool check = false;
   int memory_mib = 4;
+  // approx fidelity
+  std::optional<std::string> trace;    // Chrome/Perfetto JSON
+  uint64_t trace_interval = 1000;      // cycles between counter samples
+  std::optional<int> swap_interval;    // overrides the scene's
+  double clock_mhz = 100.0;
+  int pipes = 1;
 };
 
 struct GoldenArgs {

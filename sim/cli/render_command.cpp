@@ -15,6 +15,7 @@
 #include "sim/golden/golden.h"
 #include "sim/render/accuracy.h"
 #include "sim/render/render.h"
+#include "sim/render/timing_report.h"
 #include "sim/scene/loader.h"
 
 namespace rg1::cli {
@@ -50,6 +51,18 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   if (a.memory_mib < 1 || a.memory_mib > 16) throw std::invalid_argument("--memory-mib must be 1..16 (the aperture is 16 MiB)");
   opt.memory_bytes = static_cast<uint32_t>(a.memory_mib) << 20;
   if (a.capture) opt.capture_path = *a.capture;
+  opt.swap_interval = a.swap_interval;
+  if (!(a.clock_mhz >= 1.0 && a.clock_mhz <= 1000.0)) throw std::invalid_argument("--clock-mhz must be 1..1000");
+  if (a.pipes != 1 && a.pipes != 2 && a.pipes != 4) throw std::invalid_argument("--pipes must be 1, 2 or 4");
+  opt.timing.core_clock_hz = a.clock_mhz * 1e6;
+  opt.timing.pixel_pipes = static_cast<uint32_t>(a.pipes);
+  opt.timing.trace_interval_cycles = a.trace_interval;
+  if (a.trace) {
+    if (opt.fidelity == render::Fidelity::Functional)
+      throw std::invalid_argument("--trace needs a timed fidelity (--fidelity approx): functional has no time");
+    if (a.trace_interval == 0) throw std::invalid_argument("--trace-interval must be at least 1 cycle");
+    opt.trace_path = *a.trace;
+  }
   const render::RenderResult r = render::render_scene(s, opt);
 
   if (a.out) {
@@ -72,7 +85,12 @@ int render_command(const RenderArgs& a, std::ostream& out) {
                    {"reads", r.driver.reads}, {"fifo_polls", r.driver.fifo_polls}};
   rep["bus_errors"] = r.bus_errors;
   rep["memory_used_bytes"] = r.memory_used;
-  rep["cycles"] = nullptr;  // the functional fidelity has no time
+  if (r.timing) {
+    render::add_timing_json(rep, *r.timing);
+  } else {
+    rep["cycles"] = nullptr;  // the functional fidelity has no time
+    rep["total_cycles"] = nullptr;
+  }
 
   out << "rg1 render " << a.scene << " (" << render::fidelity_name(opt.fidelity) << ", " << s.viewport.width << "x"
       << s.viewport.height << ", " << r.frames.size() << " frame" << (r.frames.size() == 1 ? "" : "s") << ")\n";
@@ -135,7 +153,11 @@ int render_command(const RenderArgs& a, std::ostream& out) {
                 (unsigned long long)r.driver.writes, (unsigned long long)r.driver.writes_skipped,
                 (unsigned long long)r.driver.reads);
   out << line;
-  out << "  cycles     n/a (the functional fidelity has no time; use --fidelity approx)\n";
+  if (r.timing) {
+    render::print_timing(out, *r.timing);
+  } else {
+    out << "  cycles     n/a (the functional fidelity has no time; use --fidelity approx)\n";
+  }
   std::snprintf(line, sizeof line, "  wall       %.4f s (driver + chip, %s)\n", r.wall_seconds, render::fidelity_name(opt.fidelity));
   out << line;
 
@@ -157,6 +179,11 @@ Subcommand add_render(CLI::App& app) {
   r->add_flag("--check", a->check, "Exit with 2 when the image breaks the error bound of docs/arithmetic.md");
   r->add_option("--memory-mib", a->memory_mib, "Video memory of the board")->default_val(4);
   r->add_option("--capture", a->capture, "Record every host access into a .rg1cap file (rg1 replay, rg1 dump)");
+  r->add_option("--trace", a->trace, "approx: write a Chrome/Perfetto JSON trace of the counters (docs/timing.md)");
+  r->add_option("--trace-interval", a->trace_interval, "approx: cycles between trace counter samples")->default_val(1000);
+  r->add_option("--swap-interval", a->swap_interval, "Override the scene's swap interval (0: flip at once, for benchmarks)");
+  r->add_option("--clock-mhz", a->clock_mhz, "approx: core clock")->default_val(100.0);
+  r->add_option("--pipes", a->pipes, "approx: pixel pipes (1, 2, 4)")->default_val(1);
   return {r, [a] { return render_command(*a, std::cout); }};
 }
 

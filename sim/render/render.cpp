@@ -4,6 +4,7 @@
 
 #include "rtl_model/chip/functional_chip.h"
 #include "sim/capture/capture.h"
+#include "sim/render/render_approx.h"
 #include "sim/render/scene_player.h"
 
 namespace rg1::render {
@@ -31,14 +32,16 @@ Image capture(const chip::FunctionalChip& c) {
   return img;
 }
 
+RenderResult render_functional(const scene::Scene& s, const RenderOptions& opt);
+
+}  // namespace
+
 void read_counters(driver::Device& dev, RenderResult& r) {
   for (uint32_t i = 0; i < regs::COUNTER_COUNT; ++i) {
     const auto c = static_cast<regs::Counter>(i);
     r.counters[regs::counter_name(c)] = dev.read_counter(c);
   }
 }
-
-}  // namespace
 
 Fidelity parse_fidelity(const std::string& name) {
   if (name == "functional") return Fidelity::Functional;
@@ -56,11 +59,27 @@ const char* fidelity_name(Fidelity f) {
   return "?";
 }
 
-RenderResult render_scene(const scene::Scene& s, const RenderOptions& opt) {
-  if (opt.fidelity != Fidelity::Functional) {
-    throw std::runtime_error(std::string("the ") + fidelity_name(opt.fidelity) +
-                             " fidelity is not built yet; use --fidelity functional");
+RenderResult render_scene(const scene::Scene& scene_in, const RenderOptions& opt) {
+  scene::Scene overridden;
+  const scene::Scene* s = &scene_in;
+  if (opt.swap_interval) {
+    if (*opt.swap_interval < 0 || *opt.swap_interval > 4) throw std::invalid_argument("swap interval must be 0..4");
+    overridden = scene_in;
+    overridden.state.swap_interval = *opt.swap_interval;
+    s = &overridden;
   }
+  switch (opt.fidelity) {
+    case Fidelity::Functional: return render_functional(*s, opt);
+    case Fidelity::Approx: return render_approx(*s, opt);
+    case Fidelity::Rtl: break;
+  }
+  throw std::runtime_error(std::string("the ") + fidelity_name(opt.fidelity) +
+                           " fidelity is not built yet; use --fidelity functional or approx");
+}
+
+namespace {
+
+RenderResult render_functional(const scene::Scene& s, const RenderOptions& opt) {
   RenderResult r;
   const auto t0 = std::chrono::steady_clock::now();
   chip::FunctionalChip chip({opt.memory_bytes, opt.fault_color_bias_lsb});
@@ -85,5 +104,7 @@ RenderResult render_scene(const scene::Scene& s, const RenderOptions& opt) {
   r.memory_used = dev.memory_used();
   return r;
 }
+
+}  // namespace
 
 }  // namespace rg1::render

@@ -4,11 +4,14 @@
 
 #include <cstdint>
 #include <map>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "driver/device.h"
+#include "rtl_model/sc/timing_config.h"
+#include "rtl_model/sc/timing_snapshot.h"
 #include "sim/compare/image.h"
 #include "sim/scene/scene.h"
 
@@ -24,6 +27,21 @@ struct RenderOptions {
   uint32_t memory_bytes = 4u << 20;
   int fault_color_bias_lsb = 0;  // fault injection, for tests of the error bound
   std::string capture_path;      // non-empty: record every host access into this .rg1cap file
+  std::optional<int> swap_interval;  // overrides the scene's (0: benchmarks measure busy time alone)
+  sc::TimingConfig timing;       // approx: clock, FIFOs, cost models, memory, bus, display
+  std::string trace_path;        // approx: non-empty: write a Chrome/Perfetto JSON trace here
+};
+
+// What the approx fidelity measured. Times are simulated unless named wall.
+struct TimingResult {
+  double clock_hz = 0;
+  uint64_t total_cycles = 0;     // reset to the last command's completion (a final FENCE)
+  double chip_seconds = 0;
+  double real_time_factor = 0;   // chip_seconds / wall_seconds
+  sc::TimingSnapshot end;        // every timing counter at that moment, 64-bit
+  std::vector<sc::FlipRecord> flips;
+  uint64_t host_bus_ps = 0;      // time the host spent on bus transfers
+  uint64_t trace_events = 0;
 };
 
 struct RenderResult {
@@ -33,6 +51,7 @@ struct RenderResult {
   uint32_t bus_errors = 0;
   uint32_t memory_used = 0;
   double wall_seconds = 0;                     // the render alone, no loading or comparing
+  std::optional<TimingResult> timing;          // approx only
 };
 
 // Throws std::runtime_error (driver errors, fidelities not built) with a message for the user.

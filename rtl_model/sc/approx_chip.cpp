@@ -1,0 +1,102 @@
+#include "rtl_model/sc/approx_chip.h"
+
+#include "rtl_model/sc/timing_counters.h"
+
+namespace rg1::sc {
+
+using namespace rg1::regs;
+
+namespace {
+// The memory clients each pipeline unit issues, by stage.
+std::vector<Client> clients_of(int unit) {
+  switch (unit) {
+    case kTnl: return {kVertex};
+    case kZunit: return {kZRead, kZWrite};
+    case kColor: return {kColorRead, kColorWrite};
+    default: return {};
+  }
+}
+
+FifoLevels levels(const FifoOccupancy& o, uint32_t capacity) {
+  return {o.level(), o.max(), capacity, o.area(), o.average()};
+}
+}  // namespace
+
+ApproxChip::ApproxChip(sc_core::sc_module_name name, const TimingConfig& cfg, const chip::ChipConfig& chip_cfg)
+    : sc_core::sc_module(name), st_(cfg, chip_cfg, *this), target_("host_if", st_), cp_("cp", st_),
+      scanout_("scanout", st_), sampler_("sampler", st_, [this] { return snapshot(); }) {
+  BatchSink* const sink = this;
+  for (int s = 0; s < kStageCount; ++s) {
+    const Unit u = static_cast<Unit>(kFirstStage + s);
+    BatchFifo* out = s + 1 < kStageCount ? st_.into[static_cast<size_t>(s + 1)].get() : nullptr;
+    stages_[static_cast<size_t>(s)] = std::make_unique<PipelineStage>(
+        unit_name(u), u, st_.cycle_ps, *st_.into[static_cast<size_t>(s)], out, st_.mem, clients_of(u),
+        out ? nullptr : sink);
+  }
+}
+
+void ApproxChip::batch_done(const WorkBatch& b) {
+  if (b.last && b.draw > 0) {
+    const uint64_t begin = st_.draw_begin_ps[b.draw - 1];
+    for (TimingObserver* o : st_.observers) o->on_draw(b.draw, begin, now_ps());
+  }
+  if (--st_.in_flight == 0) st_.drained.notify();
+}
+
+uint32_t ApproxChip::status() {
+  bool raster = false;
+  for (int s = kSetup - kFirstStage; s < kStageCount; ++s) raster = raster || stages_[static_cast<size_t>(s)]->has_work();
+  const bool tnl = stages_[0]->has_work();
+  const bool busy = !st_.cmd.empty() || !st_.cp_idle || st_.in_flight > 0;
+  const uint32_t pending = st_.swaps_pending > 7 ? 7 : st_.swaps_pending;
+  return status::FIFO_FREE.put(st_.cmd.free()) | status::BUSY.put(busy) | status::TNL_BUSY.put(tnl) |
+         status::RASTER_BUSY.put(raster) | status::SWAPS_PENDING.put(pending) | status::FRONT.put(st_.displayed);
+}
+
+TimingSnapshot ApproxChip::snapshot() const {
+  TimingSnapshot s;
+  s.time_ps = now_ps();
+  s.cycles = st_.cycles(s.time_ps - st_.reset_ps);
+  auto times = [this](const UnitStats& u) {
+    return UnitTimes{st_.cycles(u.ps(kBusy)), st_.cycles(u.ps(kStarved)), st_.cycles(u.ps(kBlocked))};
+  };
+  s.unit[kCp] = times(cp_.stats());
+  for (int i = 0; i < kStageCount; ++i) s.unit[kFirstStage + i] = times(stages_[static_cast<size_t>(i)]->stats());
+  s.fifo[0] = levels(st_.cmd.occupancy(), st_.cmd.capacity());
+  for (int i = 0; i < kStageCount; ++i) {
+    const BatchFifo& f = *st_.into[static_cast<size_t>(i)];
+    s.fifo[1 + i] = levels(f.occupancy(), f.capacity());
+  }
+  s.mem_busy_cycles = st_.cycles(st_.mem.busy_ps());
+  s.row_misses = st_.mem.row_misses();
+  for (int c = 0; c < kClientCount; ++c) s.mem_bytes[c] = st_.mem.bytes(c);
+  s.vsyncs = st_.vsyncs - st_.vsyncs_at_reset;
+  s.frames = st_.cp.counters().get(Counter::FRAMES);
+  s.vsync_waits = st_.vsync_waits;
+  s.tearing_flips = st_.tearing_flips;
+  s.vsync_wait_cycles = st_.cycles(st_.vsync_wait_ps);
+  s.fifo_stalls = st_.host.fifo_stalls;
+  s.host_stall_cycles = st_.cycles(st_.host_stall_ps);
+  return s;
+}
+
+uint32_t ApproxChip::counter(uint32_t index) {
+  uint32_t v = 0;
+  if (timing_counter(snapshot(), index, v)) return v;
+  return st_.cp.counters().v[index];
+}
+
+void ApproxChip::reset_counters() {
+  st_.cp.counters().reset();
+  cp_.stats().reset();
+  for (auto& s : stages_) s->stats().reset();
+  st_.cmd.occupancy().reset();
+  for (auto& f : st_.into) f->occupancy().reset();
+  st_.mem.reset();
+  st_.reset_ps = now_ps();
+  st_.vsyncs_at_reset = st_.vsyncs;
+  st_.vsync_waits = st_.tearing_flips = 0;
+  st_.vsync_wait_ps = st_.host_stall_ps = 0;
+}
+
+}  // namespace rg1::sc

@@ -1,0 +1,61 @@
+// The approx fidelity's chip: the functional command processor wrapped in SystemC units with
+// cost models, bounded FIFOs between them, an SDRAM model and scanout (docs/timing.md). The
+// host reaches it through `socket` (TLM-2.0 b_transport with time annotation).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+#include <systemc>
+#include <tlm>
+
+#include "rtl_model/chip/functional_chip.h"
+#include "rtl_model/sc/chip_state.h"
+#include "rtl_model/sc/command_unit.h"
+#include "rtl_model/sc/host_target.h"
+#include "rtl_model/sc/pipeline_stage.h"
+#include "rtl_model/sc/sampler.h"
+#include "rtl_model/sc/scanout.h"
+#include "rtl_model/sc/timing_config.h"
+#include "rtl_model/sc/timing_snapshot.h"
+
+namespace rg1::sc {
+
+class ApproxChip : public sc_core::sc_module, private chip::ImmediateSource, private BatchSink {
+ public:
+  ApproxChip(sc_core::sc_module_name name, const TimingConfig& cfg, const chip::ChipConfig& chip_cfg = {});
+
+  tlm::tlm_target_socket<>& socket() { return target_.socket; }
+  // Observers attach before sc_start.
+  void add_observer(TimingObserver* o) { st_.observers.push_back(o); }
+
+  TimingSnapshot snapshot() const;
+  const std::vector<FlipRecord>& flips() const { return st_.flips; }
+  const chip::CommandProcessor& processor() const { return st_.cp; }
+  const chip::HostInterface& host() const { return st_.host; }
+  const TimingConfig& config() const { return st_.cfg; }
+  uint64_t cycle_ps() const { return st_.cycle_ps; }
+  // The interrupt line: irq() is its level, irq_event() fires when a cause is raised.
+  bool irq() const { return st_.host.irq(); }
+  const sc_core::sc_event& irq_event() const { return st_.irq_changed; }
+
+ private:
+  uint32_t status() override;
+  uint32_t vsync_count() override { return st_.vsyncs; }
+  uint32_t fence_done() override { return st_.cp.fence_done(); }
+  uint32_t counter(uint32_t index) override;
+  void reset_counters() override;
+  bool read_memory(uint32_t offset, uint32_t& value) override { return st_.cp.memory().read32(offset, value); }
+  void batch_done(const WorkBatch& b) override;
+
+  ChipState st_;
+  HostTarget target_;
+  CommandUnit cp_;
+  std::array<std::unique_ptr<PipelineStage>, kStageCount> stages_;
+  Scanout scanout_;
+  Sampler sampler_;
+};
+
+}  // namespace rg1::sc

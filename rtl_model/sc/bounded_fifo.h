@@ -1,0 +1,93 @@
+// A bounded FIFO between two threads: a full FIFO blocks the writer, an empty one the reader,
+// which is how back-pressure travels up the pipeline. It keeps its occupancy over time (max
+// and time-weighted average) for the counters.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <systemc>
+
+#include "rtl_model/sc/unit_stats.h"
+
+namespace rg1::sc {
+
+class FifoOccupancy {
+ public:
+  void change(uint32_t level) {
+    const uint64_t now = now_ps();
+    area_ += uint64_t{level_} * (now - last_);
+    last_ = now;
+    level_ = level;
+    if (level > max_) max_ = level;
+  }
+  uint32_t level() const { return level_; }
+  uint32_t max() const { return max_; }
+  // Entries times picoseconds since the reset, for averages over any interval.
+  uint64_t area() const { return area_ + uint64_t{level_} * (now_ps() - last_); }
+  double average() const {
+    const uint64_t span = now_ps() - reset_at_;
+    return span == 0 ? level_ : static_cast<double>(area()) / static_cast<double>(span);
+  }
+  void reset() {
+    area_ = 0;
+    last_ = reset_at_ = now_ps();
+    max_ = level_;
+  }
+
+ private:
+  uint32_t level_ = 0, max_ = 0;
+  uint64_t area_ = 0, last_ = 0, reset_at_ = 0;
+};
+
+template <typename T>
+class BoundedFifo {
+ public:
+  explicit BoundedFifo(uint32_t capacity) : buf_(capacity) {}
+
+  uint32_t capacity() const { return static_cast<uint32_t>(buf_.size()); }
+  uint32_t size() const { return count_; }
+  uint32_t free() const { return capacity() - count_; }
+  bool empty() const { return count_ == 0; }
+  bool full() const { return count_ == capacity(); }
+
+  // Blocking ends, for the threads on either side.
+  void put(const T& v) {
+    while (full()) sc_core::wait(read_);
+    push(v);
+  }
+  T get() {
+    while (empty()) sc_core::wait(written_);
+    return pop();
+  }
+
+  // Non-blocking ends, for callers that checked first.
+  void push(const T& v) {
+    buf_[(head_ + count_) % capacity()] = v;
+    ++count_;
+    occ_.change(count_);
+    written_.notify();
+  }
+  T pop() {
+    T v = buf_[head_];
+    head_ = (head_ + 1) % capacity();
+    --count_;
+    occ_.change(count_);
+    read_.notify();
+    return v;
+  }
+  const T& front() const { return buf_[head_]; }
+
+  const sc_core::sc_event& written_event() const { return written_; }
+  const sc_core::sc_event& read_event() const { return read_; }
+  FifoOccupancy& occupancy() { return occ_; }
+  const FifoOccupancy& occupancy() const { return occ_; }
+
+ private:
+  std::vector<T> buf_;
+  uint32_t head_ = 0, count_ = 0;
+  FifoOccupancy occ_;
+  sc_core::sc_event written_, read_;
+};
+
+}  // namespace rg1::sc

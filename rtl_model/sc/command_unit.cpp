@@ -1,0 +1,122 @@
+#include "rtl_model/sc/command_unit.h"
+
+namespace rg1::sc {
+
+using namespace rg1::regs;
+using sc_core::wait;
+
+CommandUnit::CommandUnit(sc_core::sc_module_name name, ChipState& st)
+    : sc_core::sc_module(name), st_(st), recorder_(st.cfg, st.cp) {
+  st_.cp.set_observer(&recorder_);
+  SC_THREAD(run);
+}
+
+void CommandUnit::flush() {
+  if (pending_cycles_ == 0) return;
+  wait(st_.time_of_cycles(pending_cycles_));
+  pending_cycles_ = 0;
+}
+
+void CommandUnit::run() {
+  for (;;) {
+    if (st_.cmd.empty()) {
+      flush();
+      if (st_.cmd.empty()) {
+        stats_.enter(kStarved);
+        st_.cp_idle = true;
+        st_.cp_idled.notify();
+        while (st_.cmd.empty()) wait(st_.cmd.written_event());
+      }
+    }
+    st_.cp_idle = false;
+    stats_.enter(kBusy);
+    // Entries leave the FIFO as they are decoded; decode time is waited in bursts, so the host
+    // sees space appear a burst at a time (docs/timing.md, Command processor).
+    execute(st_.cmd.pop());
+    if (pending_cycles_ >= st_.cfg.cp_burst) flush();
+  }
+}
+
+void CommandUnit::execute(const chip::Command& c) {
+  pending_cycles_ += st_.cfg.cost.cp_per_command;
+  const regs::RegInfo* r = st_.host.decode(c.addr);
+  if (c.addr >= MEMORY_BASE) {
+    st_.cp.execute(r, c);
+    st_.mem.request(kHost, recorder_.host_write(c.addr - MEMORY_BASE, 4));
+    return;
+  }
+  switch (c.addr) {
+    case CMD_DRAW: {
+      flush();
+      st_.draw_begin_ps.push_back(now_ps());
+      recorder_.start_draw(++draws_);
+      st_.cp.execute(r, c);
+      for (const WorkBatch& b : recorder_.batches()) issue(b);
+      return;
+    }
+    case CMD_CLEAR:
+      st_.cp.execute(r, c);
+      issue(recorder_.clear_batch(c.data));
+      return;
+    case CMD_SWAP: swap(c); return;
+    case CMD_FENCE: fence(c); return;
+    default: st_.cp.execute(r, c); return;
+  }
+}
+
+void CommandUnit::issue(const WorkBatch& b) {
+  flush();
+  ++st_.in_flight;
+  BatchFifo& f = *st_.into[0];
+  if (f.full()) stats_.enter(kBlocked);
+  f.put(b);
+  stats_.enter(kBusy);
+}
+
+void CommandUnit::drain() {
+  flush();
+  if (st_.in_flight == 0) return;
+  stats_.enter(kBlocked);
+  while (st_.in_flight != 0) wait(st_.drained);
+  stats_.enter(kBusy);
+}
+
+void CommandUnit::fence(const chip::Command& c) {
+  drain();
+  st_.cp.execute(st_.host.decode(c.addr), c);
+  st_.raise(int_status::FENCE.mask());
+}
+
+void CommandUnit::swap(const chip::Command& c) {
+  drain();
+  const chip::WorkItem w = st_.cp.execute(st_.host.decode(c.addr), c);
+  WorkBatch resolve;
+  if (recorder_.resolve_batch(w, resolve)) {
+    issue(resolve);
+    drain();
+  }
+  FlipRecord f;
+  f.frame = static_cast<uint32_t>(st_.flips.size());
+  f.interval = w.swap_interval;
+  f.ready_ps = now_ps();
+  if (w.swap_interval > 0) {
+    // The n-th vertical blank from now; later commands wait with the flip.
+    const uint32_t target = st_.vsyncs + w.swap_interval;
+    stats_.enter(kBlocked);
+    while (st_.vsyncs < target) wait(st_.vblank);
+    stats_.enter(kBusy);
+    ++st_.vsync_waits;
+    st_.vsync_wait_ps += now_ps() - f.ready_ps;
+  } else if (st_.scan_line < st_.cfg.scanout.v_active) {
+    f.tear_line = static_cast<int>(st_.scan_line);
+    ++st_.tearing_flips;
+  }
+  st_.displayed = st_.cp.front_buffer();
+  if (st_.swaps_pending > 0) --st_.swaps_pending;
+  f.flip_ps = now_ps();
+  f.vsync = st_.vsyncs;
+  st_.flips.push_back(f);
+  for (TimingObserver* o : st_.observers) o->on_flip(f);
+}
+
+}  // namespace rg1::sc

@@ -1,0 +1,41 @@
+// The command processor's thread: pops the command FIFO, executes each entry on the functional
+// command processor (so memory holds the exact result at once) and turns the work into batches
+// for the pipeline, charging its own decode time. SWAP and FENCE wait for the pipeline to drain;
+// SWAP then waits for its vblank and flips, holding later commands until it has.
+#pragma once
+
+#include <cstdint>
+
+#include <systemc>
+
+#include "rtl_model/sc/chip_state.h"
+#include "rtl_model/sc/unit_stats.h"
+#include "rtl_model/sc/work_recorder.h"
+
+namespace rg1::sc {
+
+class CommandUnit : public sc_core::sc_module {
+ public:
+  SC_HAS_PROCESS(CommandUnit);
+  CommandUnit(sc_core::sc_module_name name, ChipState& st);
+
+  const UnitStats& stats() const { return stats_; }
+  UnitStats& stats() { return stats_; }
+
+ private:
+  void run();
+  void execute(const chip::Command& c);
+  void swap(const chip::Command& c);
+  void fence(const chip::Command& c);
+  void issue(const WorkBatch& b);
+  void drain();
+  void flush();  // waits out the decode cycles charged so far
+
+  ChipState& st_;
+  WorkRecorder recorder_;
+  UnitStats stats_;
+  uint64_t pending_cycles_ = 0;
+  uint32_t draws_ = 0;
+};
+
+}  // namespace rg1::sc

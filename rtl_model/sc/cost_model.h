@@ -1,0 +1,35 @@
+// The cost models: how many core cycles each unit spends on the work the command processor
+// reported, and how long the SDRAM takes to move a client's traffic. Plain C++, no kernel, so
+// the arithmetic is tested on its own (docs/timing.md explains every term).
+#pragma once
+
+#include <cstdint>
+
+#include "rtl_model/chip/work_observer.h"
+#include "rtl_model/core/tnl.h"
+#include "rtl_model/sc/timing_config.h"
+#include "rtl_model/sc/work_batch.h"
+
+namespace rg1::sc {
+
+// T&L cycles for one vertex under the draw's state: fixed transform work plus each enabled
+// light by kind, the specular term only when the material has one, and per-vertex fog.
+uint32_t vertex_cycles(const CostParams& p, const core::TnlState& s);
+
+uint64_t tnl_cycles(const CostParams& p, const chip::TriangleWork& t, uint32_t per_vertex);
+uint64_t setup_cycles(const CostParams& p, const chip::TriangleWork& t, int planes);
+
+// Samples spread over the pixel pipes: the busiest pipe sets the time.
+inline uint64_t pipe_cycles(uint64_t per_sample, uint64_t samples, uint32_t pipes) {
+  return (per_sample * samples + pipes - 1) / pipes;
+}
+inline uint64_t raster_span_cycles(const CostParams& p, uint32_t samples, uint32_t pipes) {
+  return p.raster_per_span + pipe_cycles(1, samples, pipes);
+}
+
+// Cycles the SDRAM is occupied by some traffic: bytes at the bus width plus row openings.
+inline uint64_t memory_cycles(const MemoryParams& m, const MemTraffic& t) {
+  return (t.bytes + m.bus_bytes - 1) / m.bus_bytes + t.row_misses * m.row_miss_cycles;
+}
+
+}  // namespace rg1::sc

@@ -1,0 +1,60 @@
+#include "rtl_model/sc/host_target.h"
+
+#include <cstring>
+
+namespace rg1::sc {
+
+using namespace rg1::regs;
+using sc_core::sc_time;
+using sc_core::wait;
+
+HostTarget::HostTarget(sc_core::sc_module_name name, ChipState& st) : sc_core::sc_module(name), socket("socket"), st_(st) {
+  socket.register_b_transport(this, &HostTarget::b_transport);
+}
+
+void HostTarget::push(const chip::Command& c, sc_time& delay) {
+  if (st_.cmd.full()) {
+    // PCI would retry the write until the target takes it: the host is held, and the time it
+    // loses starts where its own clock had got to.
+    ++st_.host.fifo_stalls;
+    wait(delay);
+    delay = sc_core::SC_ZERO_TIME;
+    const uint64_t t0 = now_ps();
+    while (st_.cmd.full()) wait(st_.cmd.read_event());
+    st_.host_stall_ps += now_ps() - t0;
+  }
+  st_.cmd.push(c);
+  if (c.addr == CMD_SWAP) ++st_.swaps_pending;
+}
+
+void HostTarget::wait_quiet() {
+  while (!st_.quiet()) wait(st_.drained | st_.cp_idled);
+}
+
+void HostTarget::b_transport(tlm::tlm_generic_payload& t, sc_time& delay) {
+  if (t.get_data_length() != 4 || t.get_byte_enable_ptr() != nullptr) {
+    t.set_response_status(tlm::TLM_BURST_ERROR_RESPONSE);
+    return;
+  }
+  const uint32_t addr = static_cast<uint32_t>(t.get_address());
+  uint32_t data = 0;
+  chip::BusStatus s;
+  if (t.is_write()) {
+    std::memcpy(&data, t.get_data_ptr(), 4);
+    s = st_.host.write(addr, data, [&](const chip::Command& c) { push(c, delay); });
+  } else {
+    wait(delay);
+    delay = sc_core::SC_ZERO_TIME;
+    if (addr >= MEMORY_BASE && addr - MEMORY_BASE < MEMORY_SIZE) {
+      // Reads of video memory see every earlier write drawn, then take their turn at memory.
+      wait_quiet();
+      const uint64_t done = st_.mem.request(kHost, {4, 1});
+      delay += sc_time::from_value(done - now_ps());
+    }
+    s = st_.host.read(addr, data);
+    std::memcpy(t.get_data_ptr(), &data, 4);
+  }
+  t.set_response_status(s == chip::BusStatus::Ok ? tlm::TLM_OK_RESPONSE : tlm::TLM_ADDRESS_ERROR_RESPONSE);
+}
+
+}  // namespace rg1::sc

@@ -1,0 +1,42 @@
+#include "rtl_model/sc/pipeline_stage.h"
+
+#include <utility>
+
+namespace rg1::sc {
+
+using sc_core::sc_time;
+
+PipelineStage::PipelineStage(sc_core::sc_module_name name, Unit unit, uint64_t cycle_ps, BatchFifo& in, BatchFifo* out,
+                             MemoryController& mem, std::vector<Client> clients, BatchSink* sink)
+    : sc_core::sc_module(name), unit_(unit), cycle_ps_(cycle_ps), in_(in), out_(out), mem_(mem),
+      clients_(std::move(clients)), sink_(sink) {
+  SC_THREAD(run);
+}
+
+void PipelineStage::run() {
+  for (;;) {
+    stats_.enter(kStarved);
+    const WorkBatch b = in_.get();
+    stats_.enter(kBusy);
+    const uint64_t start = now_ps();
+    const uint64_t compute_end = start + b.cycles[unit_] * cycle_ps_;
+    uint64_t mem_end = start;
+    for (Client c : clients_) {
+      const uint64_t done = mem_.request(c, b.mem[c]);
+      if (done > mem_end) mem_end = done;
+    }
+    if (compute_end > start) wait(sc_time::from_value(compute_end - start));
+    if (mem_end > compute_end) {
+      stats_.enter(kBlocked);  // the unit's own work is done; memory is not
+      wait(sc_time::from_value(mem_end - compute_end));
+    }
+    if (out_) {
+      if (out_->full()) stats_.enter(kBlocked);
+      out_->put(b);
+    } else if (sink_) {
+      sink_->batch_done(b);
+    }
+  }
+}
+
+}  // namespace rg1::sc

@@ -1,0 +1,72 @@
+// Every parameter of the approx fidelity's timing, with the default board's values. The
+// reasoning behind each number is in docs/timing.md; architects change them here (or through
+// the tool's options) and compare frame times.
+#pragma once
+
+#include <cstdint>
+
+namespace rg1::sc {
+
+// Cycles each unit spends per item of work, at the core clock.
+struct CostParams {
+  // Command processor: decodes one FIFO entry per cycle.
+  uint32_t cp_per_command = 1;
+  // T&L.
+  uint32_t tnl_per_index = 1;        // index fetch and vertex-cache tag compare, pipelined
+  uint32_t tnl_per_vertex = 12;      // modelview + projection + normal matrix, 1/w
+  uint32_t tnl_per_directional = 6;  // N.L, diffuse and ambient products
+  uint32_t tnl_per_point = 14;       // adds L = P - V, its rsqrt and the attenuation reciprocal
+  uint32_t tnl_per_spot = 20;        // adds the spot cosine and its pow
+  uint32_t tnl_per_specular = 8;     // H = normalize(L + V), pow(N.H, S), per lit light
+  uint32_t tnl_per_fog = 4;          // per-vertex fog factor
+  // Setup (the clipper is its first stage).
+  uint32_t setup_per_triangle = 2;   // clip codes, trivial accept or reject
+  uint32_t setup_per_clipped = 24;   // Sutherland-Hodgman against the planes it crosses
+  uint32_t setup_per_piece = 8;      // window transform, snap, edge functions, area, cull
+  uint32_t setup_per_plane = 4;      // one attribute plane equation of a surviving piece
+  // Interpolator.
+  uint32_t raster_per_triangle = 4;  // bounding box and first-row edge values
+  uint32_t raster_per_span = 2;      // edge walk to the row and plane values at its start
+  // Z unit and colour write: one sample per cycle per pixel pipe.
+  uint32_t z_per_sample = 1;
+  uint32_t color_per_sample = 1;
+};
+
+// 64-bit SDRAM at the core clock.
+struct MemoryParams {
+  uint32_t bus_bytes = 8;          // bytes per cycle at peak: 800 MB/s at 100 MHz
+  uint32_t row_bytes = 2048;
+  uint32_t banks = 4;
+  uint32_t row_miss_cycles = 6;    // precharge (tRP 2) + activate (tRCD 2) + CAS bubble (2)
+};
+
+// The host bus: 32-bit, 33 MHz, PCI-like.
+struct BusParams {
+  double clock_hz = 33.0e6;
+  uint32_t write_clocks = 2;       // address + data phase; the write is posted
+  uint32_t read_clocks = 7;        // address, turnaround, target latency, data, CPU stall
+  double quantum_ns = 1000;        // how far the host CPU may run ahead of the chip
+};
+
+// Display timing: 640x480 in an 800x525 frame at 25.175-ish MHz; 25.2 MHz gives exactly 60 Hz.
+struct ScanoutParams {
+  double pixel_clock_hz = 25.2e6;
+  uint32_t h_total = 800, v_total = 525;
+  uint32_t v_active = 480;         // vertical blank starts after this many lines
+};
+
+struct TimingConfig {
+  double core_clock_hz = 100.0e6;
+  uint32_t pixel_pipes = 1;          // pixels owned by screen position, so the image is unchanged
+  uint32_t cmd_fifo_entries = 512;
+  uint32_t batch_triangles = 8;      // input triangles per unit of work between pipeline units
+  uint32_t unit_fifo_batches = 2;    // depth of each FIFO between pipeline units, in batches
+  uint32_t cp_burst = 32;            // FIFO entries the command processor decodes per time step
+  uint64_t trace_interval_cycles = 1000;  // counter sampling period when a trace is attached
+  CostParams cost;
+  MemoryParams memory;
+  BusParams bus;
+  ScanoutParams scanout;
+};
+
+}  // namespace rg1::sc

@@ -1,0 +1,61 @@
+// Every timing counter of the chip at one moment, since the last counter reset: what the
+// counter registers, the report and the trace writers read.
+#pragma once
+
+#include <cstdint>
+
+#include "rtl_model/sc/work_batch.h"
+
+namespace rg1::sc {
+
+struct UnitTimes {
+  uint64_t busy = 0, starved = 0, blocked = 0;  // cycles
+};
+
+struct FifoLevels {
+  uint32_t level = 0, max = 0, capacity = 0;
+  uint64_t area_ps = 0;  // entries x picoseconds, for averages over any interval
+  double average = 0;    // entries, since the reset
+};
+
+// FIFO index 0 is the command FIFO; 1 + s feeds pipeline stage s (kFirstStage + s).
+constexpr int kFifoCount = 1 + kStageCount;
+inline const char* fifo_name(int f) {
+  static const char* const n[kFifoCount] = {"cmd", "tnl", "setup", "raster", "zunit", "color"};
+  return n[f];
+}
+
+struct TimingSnapshot {
+  uint64_t time_ps = 0;  // simulated time now
+  uint64_t cycles = 0;   // core cycles since the reset
+  UnitTimes unit[kUnitCount];
+  FifoLevels fifo[kFifoCount];
+  uint64_t mem_busy_cycles = 0, row_misses = 0;
+  uint64_t mem_bytes[kClientCount] = {};
+  uint32_t vsyncs = 0, frames = 0, vsync_waits = 0, tearing_flips = 0;
+  uint64_t vsync_wait_cycles = 0;
+  uint32_t fifo_stalls = 0;
+  uint64_t host_stall_cycles = 0;
+};
+
+// One SWAP: when its work was done, when it flipped, and where scanout was.
+struct FlipRecord {
+  uint32_t frame = 0;       // 0-based
+  uint32_t interval = 0;
+  uint64_t ready_ps = 0;    // everything before the SWAP had drawn
+  uint64_t flip_ps = 0;     // the displayed buffer changed
+  uint32_t vsync = 0;       // VSYNC_COUNT at the flip
+  int tear_line = -1;       // interval 0 inside the visible lines: the line scanout was on
+};
+
+// Watchers of the timing model (trace writers, frame grabbers). Units never format output;
+// they report here.
+class TimingObserver {
+ public:
+  virtual ~TimingObserver() = default;
+  virtual void on_sample(const TimingSnapshot&) {}
+  virtual void on_draw(uint32_t /*draw*/, uint64_t /*begin_ps*/, uint64_t /*end_ps*/) {}
+  virtual void on_flip(const FlipRecord&) {}
+};
+
+}  // namespace rg1::sc

@@ -1,0 +1,37 @@
+// Where a unit's time goes: working, waiting for input (starved) or waiting for its output
+// FIFO or memory (blocked). Time is accumulated at state changes, so a reading at any moment
+// includes the state the unit is in now.
+#pragma once
+
+#include <cstdint>
+
+#include <systemc>
+
+namespace rg1::sc {
+
+enum UnitState : uint8_t { kStarved, kBusy, kBlocked, kStateCount };
+
+inline uint64_t now_ps() { return sc_core::sc_time_stamp().value(); }
+
+class UnitStats {
+ public:
+  void enter(UnitState s) {
+    const uint64_t now = now_ps();
+    acc_[cur_] += now - since_;
+    cur_ = s;
+    since_ = now;
+  }
+  uint64_t ps(UnitState s) const { return acc_[s] + (cur_ == s ? now_ps() - since_ : 0); }
+  UnitState state() const { return cur_; }
+  void reset() {
+    for (uint64_t& a : acc_) a = 0;
+    since_ = now_ps();
+  }
+
+ private:
+  uint64_t acc_[kStateCount] = {};
+  UnitState cur_ = kStarved;
+  uint64_t since_ = 0;
+};
+
+}  // namespace rg1::sc

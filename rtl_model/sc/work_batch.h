@@ -1,0 +1,46 @@
+// The unit of work that flows between the timing model's pipeline units: a few triangles of one
+// draw (or one clear, one resolve), already costed per unit and per memory client, so a unit's
+// thread only charges its own share and passes the batch on.
+#pragma once
+
+#include <cstdint>
+
+namespace rg1::sc {
+
+// Units with a thread of their own, in pipeline order.
+enum Unit : uint8_t { kCp, kTnl, kSetup, kRaster, kZunit, kColor, kUnitCount };
+// Pipeline units after the command processor, and so the FIFOs that feed them.
+constexpr int kFirstStage = kTnl;
+constexpr int kStageCount = kUnitCount - kFirstStage;
+
+enum Client : uint8_t { kZRead, kZWrite, kColorWrite, kColorRead, kVertex, kScanout, kHost, kClientCount };
+
+inline const char* unit_name(int u) {
+  static const char* const n[kUnitCount] = {"cp", "tnl", "setup", "raster", "zunit", "color"};
+  return n[u];
+}
+inline const char* client_name(int c) {
+  static const char* const n[kClientCount] = {"z_read", "z_write", "color_write", "color_read",
+                                              "vertex", "scanout", "host"};
+  return n[c];
+}
+
+struct MemTraffic {
+  uint64_t bytes = 0;
+  uint64_t row_misses = 0;
+  MemTraffic& operator+=(const MemTraffic& o) {
+    bytes += o.bytes;
+    row_misses += o.row_misses;
+    return *this;
+  }
+};
+
+struct WorkBatch {
+  uint32_t draw = 0;       // 1-based draw number, 0 for clears and resolves
+  bool last = false;       // the last batch of its command
+  uint32_t triangles = 0;  // input triangles
+  uint64_t cycles[kUnitCount] = {};
+  MemTraffic mem[kClientCount];
+};
+
+}  // namespace rg1::sc

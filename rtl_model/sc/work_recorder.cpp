@@ -1,0 +1,116 @@
+#include "rtl_model/sc/work_recorder.h"
+
+#include "rtl_model/sc/cost_model.h"
+
+namespace rg1::sc {
+
+using namespace rg1::regs;
+
+namespace {
+constexpr uint32_t kVertexBytes = 24;  // position and normal, float32 each
+uint64_t ceil_div(uint64_t a, uint64_t b) { return (a + b - 1) / b; }
+}  // namespace
+
+WorkRecorder::WorkRecorder(const TimingConfig& cfg, const chip::CommandProcessor& cp)
+    : cfg_(cfg), cp_(cp), pages_(cfg.memory) {}
+
+void WorkRecorder::start_draw(uint32_t draw_number) {
+  draw_ = draw_number;
+  out_.clear();
+  cur_ = WorkBatch{};
+  cur_.draw = draw_;
+}
+
+void WorkRecorder::draw_begin(const chip::DrawState& ds) {
+  per_vertex_ = vertex_cycles(cfg_.cost, ds.tnl);
+  planes_ = ds.fog ? core::kPlaneCount : core::kPlaneZ + 1;
+  index_bytes_ = ib_format::WIDTH.get(cp_.reg(IB_FORMAT)) == static_cast<uint32_t>(ib_format::Width::U32) ? 4 : 2;
+  depth_test_ = ds.pixel.depth_test;
+  zb_ = core::depth_bytes(ds.pixel.z24);
+  cb_ = core::color_bytes(ds.pixel.rgb565);
+}
+
+void WorkRecorder::span(const core::Span& s, const core::PixelState& ps, const chip::SpanWork& w) {
+  const uint32_t n = static_cast<uint32_t>(s.x1 - s.x0);
+  const uint32_t pipes = cfg_.pixel_pipes;
+  cur_.cycles[kRaster] += raster_span_cycles(cfg_.cost, n, pipes);
+  cur_.cycles[kZunit] += pipe_cycles(cfg_.cost.z_per_sample, n, pipes);
+  cur_.cycles[kColor] += pipe_cycles(cfg_.cost.color_per_sample, w.written, pipes);
+  // The span's bursts in the order the back end issues them: read the Z run, write it back,
+  // write the colour run. Writes of a partly failing span still open the span's rows.
+  const uint32_t y = static_cast<uint32_t>(s.y), x0 = static_cast<uint32_t>(s.x0);
+  const uint32_t zaddr = ps.depth_base + y * ps.depth_pitch + x0 * zb_;
+  const uint32_t caddr = ps.color_base + y * ps.color_pitch + x0 * cb_;
+  if (depth_test_) {
+    cur_.mem[kZRead].bytes += uint64_t{n} * zb_;
+    cur_.mem[kZRead].row_misses += pages_.touch(zaddr, n * zb_);
+  }
+  if (w.z_writes) {
+    cur_.mem[kZWrite].bytes += uint64_t{w.z_writes} * zb_;
+    cur_.mem[kZWrite].row_misses += pages_.touch(zaddr, n * zb_);
+  }
+  if (w.written) {
+    cur_.mem[kColorWrite].bytes += uint64_t{w.written} * cb_;
+    cur_.mem[kColorWrite].row_misses += pages_.touch(caddr, n * cb_);
+  }
+}
+
+void WorkRecorder::triangle(const chip::TriangleWork& t) {
+  cur_.cycles[kTnl] += tnl_cycles(cfg_.cost, t, per_vertex_);
+  cur_.cycles[kSetup] += setup_cycles(cfg_.cost, t, planes_);
+  cur_.cycles[kRaster] += uint64_t{cfg_.cost.raster_per_triangle} * t.rasterized;
+  cur_.mem[kVertex].bytes += uint64_t{t.indices} * index_bytes_ + uint64_t{t.shaded} * kVertexBytes;
+  if (++cur_.triangles >= cfg_.batch_triangles) close_batch(false);
+}
+
+void WorkRecorder::draw_end() { close_batch(true); }
+
+void WorkRecorder::close_batch(bool last) {
+  // Index and vertex fetches stream through the buffers: one row opening per row's worth.
+  MemTraffic& v = cur_.mem[kVertex];
+  v.row_misses = ceil_div(v.bytes, cfg_.memory.row_bytes);
+  cur_.last = last;
+  out_.push_back(cur_);
+  cur_ = WorkBatch{};
+  cur_.draw = draw_;
+}
+
+WorkBatch WorkRecorder::clear_batch(uint32_t what) {
+  const chip::DrawState ds = cp_.decode_draw_state();
+  WorkBatch b;
+  b.last = true;
+  const uint32_t w = static_cast<uint32_t>(ds.setup.width), h = static_cast<uint32_t>(ds.setup.height);
+  const uint32_t planes = static_cast<uint32_t>(ds.pattern.count);
+  // A clear fills whole memory words, one per cycle: the fill rate is the memory's.
+  if (cmd_clear::COLOR.get(what)) {
+    const uint32_t bytes = w * core::color_bytes(ds.pixel.rgb565) * (ds.aa ? h * planes : h);
+    b.mem[kColorWrite] = {bytes, pages_.touch(ds.pixel.color_base, bytes)};
+    b.cycles[kColor] = ceil_div(bytes, cfg_.memory.bus_bytes);
+  }
+  if (cmd_clear::DEPTH.get(what)) {
+    const uint32_t bytes = w * core::depth_bytes(ds.pixel.z24) * h * planes;
+    b.mem[kZWrite] = {bytes, pages_.touch(ds.pixel.depth_base, bytes)};
+    b.cycles[kZunit] = ceil_div(bytes, cfg_.memory.bus_bytes);
+  }
+  return b;
+}
+
+bool WorkRecorder::resolve_batch(const chip::WorkItem& w, WorkBatch& b) {
+  if (w.resolved_pixels == 0) return false;
+  const chip::DrawState ds = cp_.decode_draw_state();
+  const uint32_t cb = core::color_bytes(ds.pixel.rgb565);
+  const uint64_t samples = uint64_t{w.resolved_pixels} * static_cast<uint64_t>(ds.pattern.count);
+  b = WorkBatch{};
+  b.last = true;
+  // Colour write reads every sample of a pixel, one per cycle per pipe, and writes the pixel;
+  // sample planes and the output stream through memory a row at a time.
+  b.cycles[kColor] = pipe_cycles(1, samples, cfg_.pixel_pipes);
+  b.mem[kColorRead] = {samples * cb, ceil_div(samples * cb, cfg_.memory.row_bytes)};
+  const uint64_t out = uint64_t{w.resolved_pixels} * cb;
+  b.mem[kColorWrite] = {out, ceil_div(out, cfg_.memory.row_bytes)};
+  return true;
+}
+
+MemTraffic WorkRecorder::host_write(uint32_t offset, uint32_t bytes) { return {bytes, pages_.touch(offset, bytes)}; }
+
+}  // namespace rg1::sc

@@ -1,0 +1,99 @@
+#include "sim/render/render_approx.h"
+
+#include <chrono>
+#include <memory>
+
+#include "rtl_model/sc/approx_chip.h"
+#include "rtl_model/sc/host_cpu.h"
+#include "rtl_model/sc/kernel.h"
+#include "sim/capture/capture.h"
+#include "sim/render/scene_player.h"
+#include "traces/chrome_trace.h"
+
+namespace rg1::render {
+
+using namespace rg1::regs;
+
+namespace {
+
+// What scanout showed: the new front buffer at each flip (a debug port, no bus time).
+class FrameGrabber final : public sc::TimingObserver {
+ public:
+  FrameGrabber(const sc::ApproxChip& chip, std::vector<Image>& frames) : chip_(chip), frames_(frames) {}
+  void on_flip(const sc::FlipRecord&) override {
+    Image img;
+    const chip::CommandProcessor& cp = chip_.processor();
+    img.rgba = chip::read_display_buffer(cp, cp.front_buffer(), img.width, img.height);
+    frames_.push_back(std::move(img));
+  }
+
+ private:
+  const sc::ApproxChip& chip_;
+  std::vector<Image>& frames_;
+};
+
+}  // namespace
+
+RenderResult render_approx(const scene::Scene& s, const RenderOptions& opt) {
+  RenderResult r;
+  TimingResult t;
+  const auto t0 = std::chrono::steady_clock::now();
+  sc::fresh_kernel();
+  sc::ApproxChip chip("rg1", opt.timing, {opt.memory_bytes, opt.fault_color_bias_lsb});
+  FrameGrabber grabber(chip, r.frames);
+  chip.add_observer(&grabber);
+  std::unique_ptr<traces::ChromeTrace> trace;
+  if (!opt.trace_path.empty()) {
+    trace = std::make_unique<traces::ChromeTrace>(opt.trace_path, "RG-1 approx: " + s.path);
+    chip.add_observer(trace.get());
+  }
+  capture::Capture cap;
+  cap.memory_bytes = opt.memory_bytes;
+
+  sc::HostCpu host("host", opt.timing.bus, [&](sc::HostBus& hb) {
+    capture::Recorder recorder(hb, cap, [&hb] { return hb.now_ps(); });
+    driver::Mmio& bus = opt.capture_path.empty() ? static_cast<driver::Mmio&>(hb) : recorder;
+    driver::Device dev(bus, opt.memory_bytes);
+    ScenePlayer player(s, dev);
+    player.upload();
+    for (int f = 0; f < s.frames; ++f) player.frame(f);
+    // The run ends when the chip has done everything: a fence, slept on rather than polled
+    // (the bus reads of a polling loop would be charged to the run).
+    hb.write32(INT_ENABLE, int_status::FENCE.mask());
+    constexpr uint32_t kDone = 0x52474F4Bu;
+    dev.fence(kDone);
+    hb.wait_until(chip.irq_event(), [&chip] { return chip.processor().fence_done() == kDone; });
+    t.end = chip.snapshot();
+    t.host_bus_ps = hb.bus_ps();
+    read_counters(dev, r);
+    r.driver = dev.stats();
+    r.memory_used = dev.memory_used();
+  });
+  host.socket.bind(chip.socket());
+  sc_core::sc_start();
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (host.error()) std::rethrow_exception(host.error());
+
+  // The capture ends with the last frame, as in the functional fidelity: what follows is the
+  // tool's bookkeeping, not the scene.
+  if (!opt.capture_path.empty()) {
+    size_t n = cap.records.size();
+    while (n > 0 && cap.records[n - 1].addr != CMD_SWAP) --n;
+    cap.records.resize(n);
+    capture::write_capture(opt.capture_path, cap);
+  }
+  if (trace) {
+    trace->finish(t.end);
+    t.trace_events = trace->events();
+  }
+  r.bus_errors = chip.host().bus_errors();
+  t.clock_hz = opt.timing.core_clock_hz;
+  t.total_cycles = t.end.cycles;
+  t.chip_seconds = static_cast<double>(t.end.time_ps) * 1e-12;
+  t.real_time_factor = r.wall_seconds > 0 ? t.chip_seconds / r.wall_seconds : 0;
+  t.flips = chip.flips();
+  r.timing = t;
+  return r;
+}
+
+}  // namespace rg1::render

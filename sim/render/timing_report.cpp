@@ -1,0 +1,103 @@
+#include "sim/render/timing_report.h"
+
+#include <algorithm>
+#include <cstdio>
+
+namespace rg1::render {
+
+namespace {
+double pct(uint64_t part, uint64_t whole) { return whole ? 100.0 * static_cast<double>(part) / static_cast<double>(whole) : 0.0; }
+double ms(uint64_t ps) { return static_cast<double>(ps) * 1e-9; }
+
+std::vector<double> frame_times_ms(const TimingResult& t) {
+  std::vector<double> v;
+  uint64_t prev = 0;
+  for (const sc::FlipRecord& f : t.flips) {
+    v.push_back(ms(f.flip_ps - prev));
+    prev = f.flip_ps;
+  }
+  return v;
+}
+}  // namespace
+
+std::string bottleneck(const TimingResult& t) {
+  const sc::TimingSnapshot& e = t.end;
+  std::string best = "memory";
+  uint64_t best_v = e.mem_busy_cycles;
+  for (int u = 0; u < sc::kUnitCount; ++u) {
+    // A unit waiting on memory is not the bottleneck; memory is. Busy time alone ranks them.
+    if (e.unit[u].busy > best_v) {
+      best_v = e.unit[u].busy;
+      best = sc::unit_name(u);
+    }
+  }
+  return best;
+}
+
+void add_timing_json(nlohmann::json& rep, const TimingResult& t) {
+  const sc::TimingSnapshot& e = t.end;
+  rep["cycles"] = t.total_cycles;
+  rep["total_cycles"] = t.total_cycles;
+  rep["clock_hz"] = t.clock_hz;
+  rep["chip_seconds"] = t.chip_seconds;
+  rep["real_time_factor"] = t.real_time_factor;
+  nlohmann::json units = nlohmann::json::object();
+  for (int u = 0; u < sc::kUnitCount; ++u) {
+    const sc::UnitTimes& x = e.unit[u];
+    units[sc::unit_name(u)] = {{"busy", x.busy}, {"starved", x.starved}, {"blocked", x.blocked},
+                               {"busy_pct", pct(x.busy, e.cycles)}};
+  }
+  units["memory"] = {{"busy", e.mem_busy_cycles}, {"starved", e.cycles - std::min(e.cycles, e.mem_busy_cycles)},
+                     {"blocked", 0}, {"busy_pct", pct(e.mem_busy_cycles, e.cycles)}, {"row_misses", e.row_misses}};
+  rep["units"] = units;
+  rep["bottleneck"] = bottleneck(t);
+  nlohmann::json fifos = nlohmann::json::object();
+  for (int f = 0; f < sc::kFifoCount; ++f)
+    fifos[sc::fifo_name(f)] = {{"capacity", e.fifo[f].capacity}, {"max", e.fifo[f].max}, {"avg", e.fifo[f].average}};
+  rep["fifos"] = fifos;
+  nlohmann::json mem = nlohmann::json::object();
+  for (int c = 0; c < sc::kClientCount; ++c) mem[sc::client_name(c)] = e.mem_bytes[c];
+  rep["memory_bytes"] = mem;
+  nlohmann::json flips = nlohmann::json::array();
+  for (const sc::FlipRecord& f : t.flips)
+    flips.push_back({{"frame", f.frame}, {"interval", f.interval}, {"ready_ms", ms(f.ready_ps)}, {"flip_ms", ms(f.flip_ps)},
+                     {"vsync", f.vsync}, {"tear_line", f.tear_line}});
+  rep["flips"] = flips;
+  rep["frame_times_ms"] = frame_times_ms(t);
+  rep["vsyncs"] = e.vsyncs;
+  rep["vsync_waits"] = e.vsync_waits;
+  rep["vsync_wait_cycles"] = e.vsync_wait_cycles;
+  rep["tearing_flips"] = e.tearing_flips;
+  rep["host"] = {{"fifo_stalls", e.fifo_stalls}, {"stall_cycles", e.host_stall_cycles},
+                 {"bus_seconds", static_cast<double>(t.host_bus_ps) * 1e-12}};
+  if (t.trace_events) rep["trace_events"] = t.trace_events;
+}
+
+void print_timing(std::ostream& out, const TimingResult& t) {
+  const sc::TimingSnapshot& e = t.end;
+  char line[512];
+  std::snprintf(line, sizeof line, "  cycles     %llu (%.4f ms at %.0f MHz); real-time factor %.3f (chip time / wall time)\n",
+                static_cast<unsigned long long>(t.total_cycles), t.chip_seconds * 1e3, t.clock_hz * 1e-6,
+                t.real_time_factor);
+  out << line;
+  std::string busy = "  busy       ";
+  for (int u = 0; u < sc::kUnitCount; ++u) {
+    std::snprintf(line, sizeof line, "%s %.1f%%, ", sc::unit_name(u), pct(e.unit[u].busy, e.cycles));
+    busy += line;
+  }
+  std::snprintf(line, sizeof line, "memory %.1f%% (bottleneck: %s)\n", pct(e.mem_busy_cycles, e.cycles), bottleneck(t).c_str());
+  out << busy << line;
+  const std::vector<double> ft = frame_times_ms(t);
+  if (!ft.empty()) {
+    const auto [lo, hi] = std::minmax_element(ft.begin(), ft.end());
+    std::snprintf(line, sizeof line, "  frames     %zu flips, frame time %.3f..%.3f ms; %u vsync waits, %u tearing flips\n",
+                  ft.size(), *lo, *hi, e.vsync_waits, e.tearing_flips);
+    out << line;
+  }
+  std::snprintf(line, sizeof line, "  host bus   %.4f ms busy, %u FIFO-full stalls (%llu cycles)\n",
+                static_cast<double>(t.host_bus_ps) * 1e-9, e.fifo_stalls,
+                static_cast<unsigned long long>(e.host_stall_cycles));
+  out << line;
+}
+
+}  // namespace rg1::render
