@@ -1,0 +1,98 @@
+// Timing: the cost models respond to the work they model, and the SDRAM page model counts
+// what it should.
+#include <gtest/gtest.h>
+
+#include "rtl_model/sc/cost_model.h"
+#include "rtl_model/sc/dram_pages.h"
+#include "tests/sc/approx_test_util.h"
+
+using namespace rg1;
+using render::Fidelity;
+
+namespace {
+const sc::TimingSnapshot& end_of(const render::RenderResult& r) { return r.timing.value().end; }
+double ratio(uint64_t a, uint64_t b) { return static_cast<double>(a) / static_cast<double>(b); }
+}  // namespace
+
+TEST(Timing, TwiceTheAreaCostsTwiceTheInterpolatorCycles) {
+  const render::RenderResult one = test::render_as(test::quad_scene(1, 1), Fidelity::Approx);
+  const render::RenderResult two = test::render_as(test::quad_scene(2, 1), Fidelity::Approx);
+  ASSERT_EQ(two.counters.at("samples_rasterized"), 2 * one.counters.at("samples_rasterized"));
+  const double raster = ratio(end_of(two).unit[sc::kRaster].busy, end_of(one).unit[sc::kRaster].busy);
+  EXPECT_GT(raster, 1.8);
+  EXPECT_LT(raster, 2.2);
+  // The Z unit's time also holds the frame's clear, which does not grow: its reads show the work.
+  EXPECT_EQ(end_of(two).mem_bytes[sc::kZRead], 2 * end_of(one).mem_bytes[sc::kZRead]);
+  // Setup sees the same triangles either way.
+  EXPECT_EQ(end_of(two).unit[sc::kSetup].busy, end_of(one).unit[sc::kSetup].busy);
+}
+
+TEST(Timing, MorePipesTakeFewerInterpolatorCycles) {
+  const scene::Scene s = test::quad_scene(3, 3);
+  render::RenderOptions four;
+  four.timing.pixel_pipes = 4;
+  const render::RenderResult a = test::render_as(s, Fidelity::Approx);
+  const render::RenderResult b = test::render_as(s, Fidelity::Approx, four);
+  EXPECT_LT(end_of(b).unit[sc::kRaster].busy * 2, end_of(a).unit[sc::kRaster].busy);
+  EXPECT_TRUE(a.frames.back().rgba == b.frames.back().rgba);
+}
+
+TEST(Timing, VertexCostGrowsWithLightsAndTheirKind) {
+  const sc::CostParams p;
+  core::TnlState s;
+  s.lighting = false;
+  const uint32_t unlit = sc::vertex_cycles(p, s);
+  EXPECT_EQ(unlit, p.tnl_per_vertex);
+  s.lighting = true;
+  s.light_mask = 1;
+  const uint32_t one = sc::vertex_cycles(p, s);
+  EXPECT_EQ(one, unlit + p.tnl_per_directional);
+  s.lights[1].kind = core::LightKind::Spot;
+  s.light_mask = 3;
+  EXPECT_EQ(sc::vertex_cycles(p, s), one + p.tnl_per_spot);
+  // Specular costs per light whose specular colour, and the material's, is not black.
+  s.specular = {1, 1, 1};
+  s.lights[0].specular = {1, 1, 1};
+  s.lights[1].specular = {0, 0, 0};
+  EXPECT_EQ(sc::vertex_cycles(p, s), one + p.tnl_per_spot + p.tnl_per_specular);
+  s.fog = core::FogKind::Exp;
+  EXPECT_EQ(sc::vertex_cycles(p, s), one + p.tnl_per_spot + p.tnl_per_specular + p.tnl_per_fog);
+}
+
+TEST(Timing, SetupChargesPiecesPlanesAndClipping) {
+  const sc::CostParams p;
+  chip::TriangleWork t;
+  EXPECT_EQ(sc::setup_cycles(p, t, 4), 0u);  // never assembled: setup never saw it
+  t.assembled = true;
+  t.pieces = 1;
+  const uint64_t culled = sc::setup_cycles(p, t, 4);
+  t.rasterized = 1;
+  EXPECT_EQ(sc::setup_cycles(p, t, 4), culled + 4 * p.setup_per_plane);
+  t.clipped = true;
+  t.pieces = t.rasterized = 3;
+  EXPECT_EQ(sc::setup_cycles(p, t, 5),
+            p.setup_per_triangle + p.setup_per_clipped + 3 * p.setup_per_piece + 15 * p.setup_per_plane);
+}
+
+TEST(Timing, PagesMissOnceAndBanksKeepTheirRows) {
+  sc::MemoryParams m;
+  sc::DramPages pages(m);
+  EXPECT_EQ(pages.touch(0, 4096), 2u);      // rows 0 and 1, banks 0 and 1
+  EXPECT_EQ(pages.touch(100, 64), 0u);      // row 0 still open
+  EXPECT_EQ(pages.touch(4 * 2048, 16), 1u);  // row 4 evicts row 0 from bank 0
+  EXPECT_EQ(pages.touch(0, 16), 1u);
+  EXPECT_EQ(pages.touch(2048, 16), 0u);     // bank 1 kept row 1
+  EXPECT_EQ(pages.touch(0, 0), 0u);
+  EXPECT_EQ(sc::memory_cycles(m, {800, 2}), 100u + 2 * m.row_miss_cycles);
+}
+
+TEST(Timing, DepthFormatSetsZTraffic) {
+  scene::Scene z16 = test::quad_scene(2, 2);
+  scene::Scene z24 = z16;
+  z24.state.depth_format = scene::DepthFormat::Z24;
+  const render::RenderResult a = test::render_as(z16, Fidelity::Approx);
+  const render::RenderResult b = test::render_as(z24, Fidelity::Approx);
+  EXPECT_EQ(end_of(b).mem_bytes[sc::kZRead], 2 * end_of(a).mem_bytes[sc::kZRead]);
+  // Twice the depth bytes to clear and test: a longer frame on a memory-bound chip.
+  EXPECT_GT(b.timing->total_cycles, a.timing->total_cycles);
+}
