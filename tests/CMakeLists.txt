@@ -20,3 +20,6 @@ target_include_directories(rg1_sc_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rg1_sc_tests PRIVATE RG1_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(rg1_sc_tests DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS sc ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+
+# RTL units against their C++ cores (tests/rtl, Rtl.*).
+add_subdirectory(rtl)

@@ -1,0 +1,262 @@
+#include "rtl_model/rtl/zunit_rtl.h"
+
+#include <deque>
+#include <stdexcept>
+#include <vector>
+
+#include "Vrg1_zunit.h"
+#include "verilated.h"
+#if RG1_RTL_TRACE
+#include "verilated_fst_c.h"
+#endif
+
+namespace rg1::rtl {
+
+namespace {
+
+// Cycles without any handshake after which run() gives up: far above any latency the
+// environment can configure, so only a hung pipeline reaches it.
+constexpr uint64_t kWatchdogCycles = 100000;
+
+constexpr uint32_t kTagMask = 0xFFFF;  // the RTL's TagW = 16
+
+// xorshift64*: cheap, and the same seed gives the same stall pattern on every platform.
+class Rng {
+ public:
+  explicit Rng(uint64_t seed) : s_(seed ? seed : 0x9E3779B97F4A7C15ull) {}
+  uint64_t next() {
+    s_ ^= s_ >> 12;
+    s_ ^= s_ << 25;
+    s_ ^= s_ >> 27;
+    return s_ * 0x2545F4914F6CDD1Dull;
+  }
+  // True with probability p / 256; p = 0 costs no draw, so an unstalled run stays cheap.
+  bool chance(uint32_t p) { return p != 0 && (next() >> 56) < p; }
+
+ private:
+  uint64_t s_;
+};
+
+struct PendingRead {
+  uint32_t data;      // captured at the request handshake, before that cycle's write
+  uint64_t ready_at;  // first cycle the response may be presented
+};
+
+}  // namespace
+
+struct ZUnitRtl::Impl {
+  explicit Impl(const ZRtlEnv& e) : env(e), rng(e.seed) {
+    ctx.debug(0);
+    ctx.randReset(0);
+#if RG1_RTL_TRACE
+    ctx.traceEverOn(true);  // before the model exists, so it allocates its trace hooks
+#endif
+    current();
+    top = std::make_unique<Vrg1_zunit>(&ctx, "zunit");
+    top->rst_ni = 0;
+    top->clk_i = 0;
+    top->in_valid_i = 0;
+    top->mem_rd_rsp_valid_i = 0;
+    top->cnt_clear_i = 0;
+    for (int i = 0; i < 2; ++i) tick(false);
+    top->rst_ni = 1;
+    top->eval();
+  }
+  ~Impl() {
+#if RG1_RTL_TRACE
+    if (fst) fst->close();
+#endif
+    current();
+    top->final();
+    top.reset();
+  }
+
+  // Verilator reaches some context state through a thread-local "current context" (the model's
+  // scopes unregister through it on destruction, assertions report through it). With several
+  // units alive, or one destroyed, it may point at another instance's context, or a dead one.
+  void current() { Verilated::threadContextp(&ctx); }
+
+  // One clock: the low phase lets the combinational outputs settle on this cycle's inputs, the
+  // rising edge commits. `count` is false only during reset.
+  void tick(bool count) {
+    top->clk_i = 0;
+    top->eval();
+    dump();
+    top->clk_i = 1;
+    top->eval();
+    dump();
+    if (count) ++cycle;
+  }
+
+  void dump() {
+#if RG1_RTL_TRACE
+    if (fst) fst->dump(trace_time);
+    ++trace_time;
+#endif
+  }
+
+  static uint32_t read_word(const core::VideoMemory& mem, uint32_t waddr) {
+    const uint64_t base = uint64_t{waddr} * 4;
+    uint32_t w = 0;
+    for (uint32_t b = 0; b < 4; ++b) {
+      const uint64_t a = base + b;
+      if (a < mem.size()) w |= uint32_t{*mem.raw(static_cast<uint32_t>(a))} << (8 * b);
+    }
+    return w;
+  }
+
+  static void write_word(core::VideoMemory& mem, uint32_t waddr, uint32_t data, uint32_t strb) {
+    const uint64_t base = uint64_t{waddr} * 4;
+    for (uint32_t b = 0; b < 4; ++b) {
+      const uint64_t a = base + b;
+      if ((strb >> b & 1u) && a < mem.size())
+        *mem.raw(static_cast<uint32_t>(a)) = static_cast<uint8_t>(data >> (8 * b));
+    }
+  }
+
+  ZRtlStats run(const ZSample* s, size_t n, core::VideoMemory& mem, uint8_t* pass) {
+    current();
+    ZRtlStats st;
+    const uint64_t start = cycle;
+    const uint32_t failed0 = top->cnt_z_failed_o, writes0 = top->cnt_z_writes_o;
+    size_t next_in = 0, next_out = 0;
+    bool in_offered = false, rsp_offered = false;
+    uint64_t last_progress = cycle;
+    const uint32_t latency = env.read_latency ? env.read_latency : 1;
+
+    while (next_out < n || !top->idle_o) {
+      // Drive this cycle's inputs. A valid, once raised, stays up until its handshake.
+      if (!in_offered && next_in < n && !rng.chance(env.in_stall)) in_offered = true;
+      top->in_valid_i = in_offered;
+      if (in_offered) {
+        const ZSample& x = s[next_in];
+        top->in_addr_i = x.addr;
+        top->in_plane_i = static_cast<uint64_t>(x.plane);
+        top->in_func_i = static_cast<uint8_t>(x.func);
+        top->in_test_i = x.test;
+        top->in_write_i = x.write;
+        top->in_z24_i = x.z24;
+        top->in_tag_i = static_cast<uint16_t>(next_in & kTagMask);
+      }
+      if (!rsp_offered && !reads.empty() && reads.front().ready_at <= cycle &&
+          !rng.chance(env.rd_rsp_stall))
+        rsp_offered = true;
+      top->mem_rd_rsp_valid_i = rsp_offered;
+      if (rsp_offered) top->mem_rd_rsp_data_i = reads.front().data;
+      const bool rd_req_ready = !rng.chance(env.rd_req_stall);
+      const bool wr_ready = !rng.chance(env.wr_stall);
+      const bool out_ready = !rng.chance(env.out_stall);
+      top->mem_rd_req_ready_i = rd_req_ready;
+      top->mem_wr_ready_i = wr_ready;
+      top->out_ready_i = out_ready;
+
+      top->clk_i = 0;
+      top->eval();
+      dump();
+
+      // Handshakes of this cycle, seen before the edge.
+      bool progress = false;
+      if (in_offered && top->in_ready_o) {
+        ++next_in;
+        in_offered = false;
+        progress = true;
+      }
+      if (top->out_valid_o && out_ready) {
+        if (next_out >= n || top->out_tag_o != (next_out & kTagMask))
+          throw std::runtime_error("ZUnitRtl: result out of order or unrequested");
+        pass[next_out++] = top->out_pass_o ? 1 : 0;
+        progress = true;
+      }
+      if (rsp_offered && top->mem_rd_rsp_ready_o) {
+        reads.pop_front();
+        rsp_offered = false;
+        progress = true;
+      }
+      // The read samples memory before this cycle's write lands: the stalest data the contract
+      // allows, so forwarding in the RTL is what keeps results right.
+      if (top->mem_rd_req_valid_o && rd_req_ready) {
+        reads.push_back({read_word(mem, top->mem_rd_req_addr_o), cycle + latency});
+        ++st.mem_reads;
+        progress = true;
+      }
+      if (top->mem_wr_valid_o && wr_ready) {
+        write_word(mem, top->mem_wr_addr_o, top->mem_wr_data_o, top->mem_wr_strb_o);
+        ++st.mem_writes;
+        progress = true;
+      }
+
+      top->clk_i = 1;
+      top->eval();
+      dump();
+      ++cycle;
+      if (progress) {
+        last_progress = cycle;
+      } else if (cycle - last_progress > kWatchdogCycles) {
+        throw std::runtime_error("ZUnitRtl: no handshake for too long (environment never ready?)");
+      }
+    }
+    st.cycles = cycle - start;
+    st.z_failed = top->cnt_z_failed_o - failed0;
+    st.z_writes = top->cnt_z_writes_o - writes0;
+    return st;
+  }
+
+  VerilatedContext ctx;
+  std::unique_ptr<Vrg1_zunit> top;
+  ZRtlEnv env;
+  Rng rng;
+  std::deque<PendingRead> reads;
+  std::vector<ZSample> scratch;  // process_span's samples, kept to avoid an allocation per span
+  uint64_t cycle = 0;
+#if RG1_RTL_TRACE
+  std::unique_ptr<VerilatedFstC> fst;
+  uint64_t trace_time = 0;
+#endif
+};
+
+ZUnitRtl::ZUnitRtl(const ZRtlEnv& env) : impl_(std::make_unique<Impl>(env)) {}
+ZUnitRtl::~ZUnitRtl() = default;
+
+void ZUnitRtl::set_env(const ZRtlEnv& env) {
+  impl_->env = env;
+  impl_->rng = Rng(env.seed);
+}
+const ZRtlEnv& ZUnitRtl::env() const { return impl_->env; }
+uint64_t ZUnitRtl::cycles() const { return impl_->cycle; }
+
+ZRtlStats ZUnitRtl::run(const ZSample* s, size_t n, core::VideoMemory& mem, uint8_t* pass) {
+  return impl_->run(s, n, mem, pass);
+}
+
+bool ZUnitRtl::process_span(const core::ZSpan& s, core::VideoMemory& mem, uint8_t* pass,
+                            core::ZSpanResult& r) {
+  const uint32_t zb = s.z24 ? 4u : 2u;
+  r = core::ZSpanResult{};
+  if (s.addr % zb != 0 || !mem.contains(s.addr, s.count * zb)) return false;
+  std::vector<ZSample>& v = impl_->scratch;
+  v.resize(s.count);
+  int64_t z = s.z;
+  for (uint32_t i = 0; i < s.count; ++i, z += s.dz)
+    v[i] = ZSample{s.addr + i * zb, z, s.func, s.test, s.write, s.z24};
+  const ZRtlStats st = impl_->run(v.data(), v.size(), mem, pass);
+  r.z_failed = st.z_failed;
+  r.z_writes = st.z_writes;
+  r.cycles = st.cycles;
+  r.mem_reads = st.mem_reads;
+  r.mem_writes = st.mem_writes;
+  return true;
+}
+
+bool ZUnitRtl::trace_to(const std::string& path) {
+#if RG1_RTL_TRACE
+  impl_->fst = std::make_unique<VerilatedFstC>();
+  impl_->top->trace(impl_->fst.get(), 99);
+  impl_->fst->open(path.c_str());
+  return impl_->fst->isOpen();
+#else
+  (void)path;
+  return false;
+#endif
+}
+
+}  // namespace rg1::rtl
