@@ -10,6 +10,14 @@ target_compile_definitions(rg1_unit_tests PRIVATE
   RG1_SHARED_DATA_DIR="${PROJECT_SOURCE_DIR}/../shared/data")
 gtest_discover_tests(rg1_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
+# The contract documents name the tests that hold each row; those tests must exist.
+add_test(NAME Contract.NamedTestsExist
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_contract.py
+          ${PROJECT_SOURCE_DIR}/docs/arithmetic.md -- $<TARGET_FILE:rg1_unit_tests>)
+
+# RTL units against their C++ cores (tests/rtl, Rtl.*).
+add_subdirectory(rtl)
+
 # The approx fidelity's tests (SystemC): their own binary, because libsystemc.so defines main()
 # and calls sc_main (sc/sc_main.cpp runs the tests from there). Each test is its own process.
 file(GLOB RG1_SC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sc/*.cpp)
@@ -20,6 +28,3 @@ target_include_directories(rg1_sc_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rg1_sc_tests PRIVATE RG1_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(rg1_sc_tests DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS sc ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
-
-# RTL units against their C++ cores (tests/rtl, Rtl.*).
-add_subdirectory(rtl)

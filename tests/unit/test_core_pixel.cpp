@@ -71,3 +71,12 @@ TEST(ColorWrite, Expand) {
     EXPECT_LE(std::abs(int(rgb[1]) - int(c)), 3) << c;
   }
 }
+
+TEST(Interp, Rounding) {
+  // 8.8 colour with 16 more fraction bits: half up at .5 of an 8-bit LSB, clamped to 0..255.
+  EXPECT_EQ(color_from_plane(int64_t{100} << 24), 100u);
+  EXPECT_EQ(color_from_plane((int64_t{100} << 24) + (int64_t{1} << 23)), 101u);
+  EXPECT_EQ(color_from_plane((int64_t{100} << 24) + (int64_t{1} << 23) - 1), 100u);
+  EXPECT_EQ(color_from_plane(-(int64_t{1} << 30)), 0u);
+  EXPECT_EQ(color_from_plane(int64_t{300} << 24), 255u);
+}
