@@ -284,14 +284,16 @@ void CommandProcessor::clear(uint32_t what, WorkItem& w) {
   const uint32_t h = static_cast<uint32_t>(ds.setup.height), wpx = static_cast<uint32_t>(ds.setup.width);
   const uint32_t planes = static_cast<uint32_t>(ds.pattern.count);
   auto fill = [&](uint32_t base, uint32_t pitch, uint32_t bpp, uint32_t value, uint32_t rows) {
+    // One row of the value, copied row by row: a clear is a fifth of a simple frame's work.
+    std::vector<uint8_t> pattern(size_t{wpx} * bpp);
+    for (uint32_t x = 0; x < wpx; ++x) std::memcpy(&pattern[size_t{x} * bpp], &value, bpp);
     for (uint32_t y = 0; y < rows; ++y) {
       const uint32_t row = base + y * pitch;
       if (!mem_.contains(row, wpx * bpp)) {
         ++memory_faults_;
         return;
       }
-      uint8_t* p = mem_.raw(row);
-      for (uint32_t x = 0; x < wpx; ++x) std::memcpy(p + x * bpp, &value, bpp);
+      std::memcpy(mem_.raw(row), pattern.data(), pattern.size());
       w.bytes_cleared += wpx * bpp;
     }
   };
