@@ -1,2 +1,16 @@
-# Placeholder until the library has sources.
-add_library(rg1_golden INTERFACE)
+# rg1_golden: the independent double-precision reference renderer (sim/golden/golden.h).
+# It reads the scene, never the register stream, and shares no code with rtl_model/.
+add_library(rg1_golden STATIC
+  golden.cpp
+  render_scene.cpp
+  lighting.cpp
+  fog.cpp
+  clip.cpp
+  samples.cpp
+  setup.cpp
+  raster.cpp
+  depth.cpp
+  color.cpp
+  resolve.cpp)
+target_include_directories(rg1_golden PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(rg1_golden PUBLIC rg1_scene PkgConfig::GLM PRIVATE rg1_options)

@@ -1,0 +1,193 @@
+// The golden model's pipeline: vertex processing, clipping, setup, then one pass of the sample
+// loops per sample layer, accumulated into the resolve.
+#include "sim/golden/golden.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+
+#include "sim/golden/clip.h"
+#include "sim/golden/fog.h"
+#include "sim/golden/lighting.h"
+#include "sim/golden/numeric.h"
+#include "sim/golden/raster.h"
+#include "sim/golden/resolve.h"
+#include "sim/golden/samples.h"
+#include "sim/golden/setup.h"
+
+namespace rg1::golden {
+
+namespace {
+
+DepthStore store_of(scene::DepthFormat f) {
+  switch (f) {
+    case scene::DepthFormat::Z16: return DepthStore::Z16;
+    case scene::DepthFormat::Z24: return DepthStore::Z24;
+    case scene::DepthFormat::Z32F: return DepthStore::Z32F;
+  }
+  return DepthStore::Z16;
+}
+
+// The state both the vertex stage and the sample loops read, after the Options' overrides.
+struct Effective {
+  bool spec = true;
+  scene::Shading shading = scene::Shading::Gouraud;
+  bool fog = false;
+  bool fog_per_pixel = false;
+  DepthStore depth = DepthStore::Z16;
+  bool color565 = false;
+  bool dither = false;
+  bool aa_resolves = false;  // Spec: a supersampling mode, so a resolve pass writes the pixels
+  SamplePattern pattern;
+};
+
+Effective effective_state(const scene::Scene& s, const Options& opt, int w, int h) {
+  Effective e;
+  e.spec = opt.mode == Mode::Spec;
+  e.shading = opt.shading.value_or(s.state.shading);
+  e.fog = s.fog.mode != scene::FogMode::Off;
+  e.fog_per_pixel = opt.fog_per_pixel.value_or(s.fog.per_pixel);
+  e.dither = opt.dither.value_or(s.state.dither);
+  if (e.spec) {
+    e.depth = store_of(opt.depth.value_or(s.state.depth_format));
+    e.color565 = opt.color.value_or(s.state.color_format) == scene::ColorFormat::RGB565;
+    const scene::AAMode aa = opt.aa.value_or(s.state.aa);
+    e.aa_resolves = aa != scene::AAMode::None;
+    e.pattern = make_pattern(aa, s.state.jitter, w, h);
+  } else {
+    e.depth = opt.depth ? store_of(*opt.depth) : DepthStore::Exact;
+    e.color565 = opt.color && *opt.color == scene::ColorFormat::RGB565;
+    e.pattern = opt.aa ? make_pattern(*opt.aa, s.state.jitter, w, h)
+                       : make_stratified(opt.ideal_samples_per_axis, w, h);
+  }
+  return e;
+}
+
+// Transforms, lights and fogs the vertices of every object, clips and sets up its triangles.
+std::vector<SetupTriangle> geometry(const scene::Scene& s, const FrameMatrices& m, const Effective& e,
+                                    const LightingSetup& lighting, const FogSetup& fog, int w, int h,
+                                    Counts& counts) {
+  SetupParams sp;
+  sp.spec = e.spec;
+  sp.width = w;
+  sp.height = h;
+  sp.cull = s.state.cull;
+  sp.depth = e.depth;
+
+  std::vector<SetupTriangle> tris;
+  std::vector<ClipVertex> verts;
+  for (size_t k = 0; k < s.objects.size(); ++k) {
+    const scene::Object& obj = s.objects[k];
+    if (obj.mesh >= s.meshes.size()) continue;
+    const scene::Mesh& mesh = s.meshes[obj.mesh];
+    const glm::dmat4 model = k < m.model.size() ? m.model[k] : glm::dmat4(1.0);
+    const glm::dmat4 pvm = m.projection * m.view * model;
+    const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(model)));
+
+    verts.assign(mesh.positions.size(), ClipVertex{});
+    for (size_t i = 0; i < mesh.positions.size(); ++i) {
+      ClipVertex& v = verts[i];
+      const glm::dvec4 p(mesh.positions[i], 1.0);
+      v.world = glm::dvec3(model * p);
+      v.clip = pvm * p;
+      const glm::dvec3 n = i < mesh.normals.size() ? mesh.normals[i] : glm::dvec3(0.0);
+      v.normal = normalize_or_zero(normal_matrix * n);
+      if (e.shading != scene::Shading::Phong) v.color = shade(lighting, obj.material, v.world, v.normal);
+      if (e.fog && !e.fog_per_pixel) v.fog = fog_amount(fog, fog_distance(fog, v.world));
+    }
+
+    for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
+      ++counts.triangles_in;
+      const uint32_t i0 = mesh.indices[t], i1 = mesh.indices[t + 1], i2 = mesh.indices[t + 2];
+      if (i0 >= verts.size() || i1 >= verts.size() || i2 >= verts.size()) {
+        ++counts.nonfinite;  // the loader rejects these; a hand-built scene gets nothing drawn
+        continue;
+      }
+      ClipPolygon poly;
+      const ClipOutcome outcome = clip_triangle(verts[i0], verts[i1], verts[i2], w, h, poly);
+      if (outcome == ClipOutcome::NonFinite) {
+        ++counts.nonfinite;
+        continue;
+      }
+      if (outcome == ClipOutcome::Rejected) {
+        ++counts.clip_rejected;
+        continue;
+      }
+      if (outcome == ClipOutcome::Clipped) ++counts.clipped;
+      const glm::dvec3 provoking = verts[i0].color;
+      for (int q = 1; q + 1 < poly.n; ++q) {
+        ++counts.setup_triangles;
+        SetupTriangle st;
+        switch (setup_triangle(poly.v[0], poly.v[q], poly.v[q + 1], sp, st)) {
+          case SetupStatus::Culled: ++counts.back; continue;
+          case SetupStatus::ZeroArea: ++counts.zero_area; continue;
+          case SetupStatus::Offscreen: ++counts.offscreen; continue;
+          case SetupStatus::Ok: break;
+        }
+        st.flat_color = provoking;
+        for (int ch = 0; ch < 3; ++ch)
+          st.flat_rgb8[ch] = static_cast<int>(round_plane(quantise_88(provoking[ch]), 1));
+        st.material = &obj.material;
+        tris.push_back(st);
+      }
+    }
+  }
+  counts.rasterized = static_cast<int64_t>(tris.size());
+  return tris;
+}
+
+}  // namespace
+
+Result render(const scene::Scene& s, const Options& opt, const FrameMatrices& m) {
+  const auto t0 = std::chrono::steady_clock::now();
+  Result r;
+  const int w = s.viewport.width, h = s.viewport.height;
+  if (w <= 0 || h <= 0) return r;
+
+  const Effective e = effective_state(s, opt, w, h);
+  const LightingSetup lighting = prepare_lighting(s);
+  const FogSetup fog = prepare_fog(s);
+  const std::vector<SetupTriangle> tris = geometry(s, m, e, lighting, fog, w, h, r.counts);
+
+  FragmentState fs;
+  fs.spec = e.spec;
+  fs.width = w;
+  fs.height = h;
+  fs.shading = e.shading;
+  fs.depth_test = s.state.depth_test;
+  fs.depth_write = s.state.depth_write;
+  fs.depth_func = s.state.depth_func;
+  fs.depth = e.depth;
+  fs.fog = e.fog;
+  fs.fog_per_pixel = e.fog_per_pixel;
+  fs.fog_setup = fog;
+  for (int ch = 0; ch < 3; ++ch)
+    fs.fog_rgb8[ch] = static_cast<int>(round_half_up(clamp01(s.fog.color[ch]) * 255.0));
+  fs.color565 = e.spec && e.color565;
+  fs.dither = e.dither;
+  fs.lighting = &lighting;
+
+  Accumulator acc;
+  accumulator_init(acc, w, h);
+  LayerBuffers buf;
+  for (const SampleLayer& layer : e.pattern.layers) {
+    clear_layer(layer, fs, s.state.clear_color, s.state.clear_depth, buf);
+    for (const SetupTriangle& t : tris) rasterize(t, layer, fs, buf, r.counts);
+    accumulate(layer, buf, acc);
+    if (e.pattern.layers.size() == 1) r.depth = buf.surface_z;
+  }
+
+  OutputFormat fmt;
+  fmt.spec = e.spec;
+  // Spec mode: one sample per pixel is already in the buffer format; a supersampled buffer is
+  // resolved into the display buffer, written in its format again (docs/arithmetic.md,
+  // "Supersampling"). Ideal mode applies a format override once, here.
+  const bool resolves = e.spec ? e.aa_resolves : true;
+  fmt.color565 = e.color565 && resolves;
+  fmt.dither = e.dither;
+  resolve_output(acc, e.pattern.weight_den, fmt, r.image, opt.want_linear_rgb ? &r.linear_rgb : nullptr);
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  return r;
+}
+
+}  // namespace rg1::golden

@@ -1,0 +1,51 @@
+// The sample loops: coverage by the top-left rule, the depth test, the fragment's colour
+// (flat, Gouraud or per-sample Phong), fog, and the colour write, for one sample layer.
+#pragma once
+
+#include <vector>
+
+#include "sim/golden/depth.h"
+#include "sim/golden/fog.h"
+#include "sim/golden/golden.h"
+#include "sim/golden/lighting.h"
+#include "sim/golden/samples.h"
+#include "sim/golden/setup.h"
+
+namespace rg1::golden {
+
+// One sample per cell of a layer. Spec mode keeps colours as 8-bit integers (0..255, as read
+// back from the buffer format), Ideal mode as doubles in [0, 1].
+struct LayerBuffers {
+  int nx = 0, ny = 0;
+  std::vector<double> color;      // 3 per sample
+  std::vector<double> depth;      // the stored representation (depth.h)
+  std::vector<double> surface_z;  // window z of the last fragment written, NaN where none
+};
+
+struct FragmentState {
+  bool spec = true;
+  int width = 0, height = 0;
+  scene::Shading shading = scene::Shading::Gouraud;
+  bool depth_test = true;
+  bool depth_write = true;
+  scene::DepthFunc depth_func = scene::DepthFunc::LessEqual;
+  DepthStore depth = DepthStore::Z16;
+  bool fog = false;
+  bool fog_per_pixel = false;
+  FogSetup fog_setup;
+  int fog_rgb8[3] = {};
+  // Spec mode: samples are written in RGB565 (and read back as 8 bits) when set.
+  bool color565 = false;
+  bool dither = false;
+  const LightingSetup* lighting = nullptr;
+};
+
+// Fills the layer with the clear colour (Spec: rounded to 8 bits and converted to the buffer
+// format once, without dither) and the clear depth.
+void clear_layer(const SampleLayer& layer, const FragmentState& fs, const glm::dvec3& clear_color,
+                 double clear_depth, LayerBuffers& buf);
+
+void rasterize(const SetupTriangle& t, const SampleLayer& layer, const FragmentState& fs,
+               LayerBuffers& buf, Counts& counts);
+
+}  // namespace rg1::golden
