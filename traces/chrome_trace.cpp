@@ -1,5 +1,7 @@
 #include "traces/chrome_trace.h"
 
+#include <charconv>
+#include <cmath>
 #include <cstdio>
 #include <stdexcept>
 
@@ -15,11 +17,19 @@ std::string us(uint64_t ps) {
   std::snprintf(b, sizeof b, "%.6f", static_cast<double>(ps) * 1e-6);
   return b;
 }
-std::string num(double v) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.3f", v);
-  return b;
+// `scaled` / 10^decimals, printed exactly.
+void append_fixed(std::string& out, uint64_t scaled, int decimals) {
+  uint64_t div = 1;
+  for (int i = 0; i < decimals; ++i) div *= 10;
+  char b[24];
+  auto r = std::to_chars(b, b + sizeof b, scaled / div);
+  out.append(b, r.ptr);
+  out.push_back('.');
+  r = std::to_chars(b, b + sizeof b, scaled % div);
+  out.append(static_cast<size_t>(decimals) - static_cast<size_t>(r.ptr - b), '0');
+  out.append(b, r.ptr);
 }
+
 double pct(uint64_t part, uint64_t whole) { return whole == 0 ? 0.0 : 100.0 * static_cast<double>(part) / static_cast<double>(whole); }
 }  // namespace
 
@@ -46,10 +56,21 @@ void ChromeTrace::thread_name(int tid, const char* name) {
 }
 
 void ChromeTrace::counter(const char* name, uint64_t ts_ps, const char* const* keys, const double* values, int n) {
+  // Integer formatting into one buffer: printf of doubles dominated the run time of traces,
+  // which hold hundreds of thousands of these events.
+  std::string& b = line_;
+  b.assign("{\"name\":\"").append(name).append("\",\"ph\":\"C\",\"pid\":1,\"ts\":");
+  append_fixed(b, ts_ps, 6);
+  b.append(",\"args\":{");
+  for (int i = 0; i < n; ++i) {
+    if (i) b.push_back(',');
+    b.append("\"").append(keys[i]).append("\":");
+    const double v = values[i] < 0 ? 0 : values[i];  // every track counts something non-negative
+    append_fixed(b, static_cast<uint64_t>(std::llround(v * 1000.0)), 3);
+  }
+  b.append("}}");
   begin_event();
-  f_ << "{\"name\":\"" << name << "\",\"ph\":\"C\",\"pid\":" << kPid << ",\"ts\":" << us(ts_ps) << ",\"args\":{";
-  for (int i = 0; i < n; ++i) f_ << (i ? "," : "") << "\"" << keys[i] << "\":" << num(values[i]);
-  f_ << "}}";
+  f_.write(b.data(), static_cast<std::streamsize>(b.size()));
 }
 
 void ChromeTrace::span(const std::string& name, const char* cat, int tid, uint64_t begin_ps, uint64_t end_ps) {

@@ -40,6 +40,7 @@ class ChromeTrace final : public sc::TimingObserver {
   bool have_prev_ = false, finished_ = false;
   sc::TimingSnapshot prev_;
   uint64_t last_flip_ps_ = 0;
+  std::string line_;  // reused for every counter event
 };
 
 }  // namespace rg1::traces

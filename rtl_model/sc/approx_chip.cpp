@@ -40,7 +40,10 @@ void ApproxChip::batch_done(const WorkBatch& b) {
     const uint64_t begin = st_.draw_begin_ps[b.draw - 1];
     for (TimingObserver* o : st_.observers) o->on_draw(b.draw, begin, now_ps());
   }
-  if (--st_.in_flight == 0) st_.drained.notify();
+  if (--st_.in_flight == 0) {
+    st_.drained.notify();
+    if (st_.quiet()) st_.quieted.notify();
+  }
 }
 
 uint32_t ApproxChip::status() {

@@ -40,6 +40,9 @@ class ApproxChip : public sc_core::sc_module, private chip::ImmediateSource, pri
   // The interrupt line: irq() is its level, irq_event() fires when a cause is raised.
   bool irq() const { return st_.host.irq(); }
   const sc_core::sc_event& irq_event() const { return st_.irq_changed; }
+  // Nothing queued, decoding or drawing, and no swap waiting: the end of a run's work.
+  bool quiet() const { return st_.quiet(); }
+  const sc_core::sc_event& quiet_event() const { return st_.quieted; }
 
  private:
   uint32_t status() override;

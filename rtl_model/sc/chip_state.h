@@ -47,6 +47,7 @@ struct ChipState {
   uint32_t in_flight = 0;       // batches handed to T&L and not yet out of colour write
   sc_core::sc_event drained;    // in_flight reached 0
   sc_core::sc_event cp_idled;   // the command processor found the FIFO empty
+  sc_core::sc_event quieted;    // quiet() became true
   sc_core::sc_event irq_changed;
   sc_core::sc_event vblank;
 

@@ -25,6 +25,7 @@ void CommandUnit::run() {
         stats_.enter(kStarved);
         st_.cp_idle = true;
         st_.cp_idled.notify();
+        if (st_.quiet()) st_.quieted.notify();
         while (st_.cmd.empty()) wait(st_.cmd.written_event());
       }
     }

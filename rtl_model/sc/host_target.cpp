@@ -28,7 +28,7 @@ void HostTarget::push(const chip::Command& c, sc_time& delay) {
 }
 
 void HostTarget::wait_quiet() {
-  while (!st_.quiet()) wait(st_.drained | st_.cp_idled);
+  while (!st_.quiet()) wait(st_.quieted);
 }
 
 void HostTarget::b_transport(tlm::tlm_generic_payload& t, sc_time& delay) {

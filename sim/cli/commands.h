@@ -21,6 +21,7 @@ struct RenderArgs {
   std::optional<int> swap_interval;    // overrides the scene's
   double clock_mhz = 100.0;
   int pipes = 1;
+  int batch_triangles = 8;
 };
 
 struct GoldenArgs {

@@ -56,6 +56,8 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   if (a.pipes != 1 && a.pipes != 2 && a.pipes != 4) throw std::invalid_argument("--pipes must be 1, 2 or 4");
   opt.timing.core_clock_hz = a.clock_mhz * 1e6;
   opt.timing.pixel_pipes = static_cast<uint32_t>(a.pipes);
+  if (a.batch_triangles < 1 || a.batch_triangles > 4096) throw std::invalid_argument("--batch-triangles must be 1..4096");
+  opt.timing.batch_triangles = static_cast<uint32_t>(a.batch_triangles);
   opt.timing.trace_interval_cycles = a.trace_interval;
   if (a.trace) {
     if (opt.fidelity == render::Fidelity::Functional)
@@ -184,6 +186,9 @@ Subcommand add_render(CLI::App& app) {
   r->add_option("--swap-interval", a->swap_interval, "Override the scene's swap interval (0: flip at once, for benchmarks)");
   r->add_option("--clock-mhz", a->clock_mhz, "approx: core clock")->default_val(100.0);
   r->add_option("--pipes", a->pipes, "approx: pixel pipes (1, 2, 4)")->default_val(1);
+  r->add_option("--batch-triangles", a->batch_triangles,
+                "approx: triangles per unit of work between pipeline units (1: finest timing, slowest)")
+      ->default_val(8);
   return {r, [a] { return render_command(*a, std::cout); }};
 }
 

@@ -35,7 +35,7 @@ struct RenderOptions {
 // What the approx fidelity measured. Times are simulated unless named wall.
 struct TimingResult {
   double clock_hz = 0;
-  uint64_t total_cycles = 0;     // reset to the last command's completion (a final FENCE)
+  uint64_t total_cycles = 0;     // reset until the chip went quiet after the last command
   double chip_seconds = 0;
   double real_time_factor = 0;   // chip_seconds / wall_seconds
   sc::TimingSnapshot end;        // every timing counter at that moment, 64-bit

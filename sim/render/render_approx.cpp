@@ -12,8 +12,6 @@
 
 namespace rg1::render {
 
-using namespace rg1::regs;
-
 namespace {
 
 // What scanout showed: the new front buffer at each flip (a debug port, no bus time).
@@ -49,6 +47,7 @@ RenderResult render_approx(const scene::Scene& s, const RenderOptions& opt) {
   }
   capture::Capture cap;
   cap.memory_bytes = opt.memory_bytes;
+  size_t run_records = 0;
 
   sc::HostCpu host("host", opt.timing.bus, [&](sc::HostBus& hb) {
     capture::Recorder recorder(hb, cap, [&hb] { return hb.now_ps(); });
@@ -57,13 +56,12 @@ RenderResult render_approx(const scene::Scene& s, const RenderOptions& opt) {
     ScenePlayer player(s, dev);
     player.upload();
     for (int f = 0; f < s.frames; ++f) player.frame(f);
-    // The run ends when the chip has done everything: a fence, slept on rather than polled
-    // (the bus reads of a polling loop would be charged to the run).
-    hb.write32(INT_ENABLE, int_status::FENCE.mask());
-    constexpr uint32_t kDone = 0x52474F4Bu;
-    dev.fence(kDone);
-    hb.wait_until(chip.irq_event(), [&chip] { return chip.processor().fence_done() == kDone; });
+    // The run ends when the chip has nothing left to do. The tool watches for that without a
+    // bus access, so any host program issuing the same accesses (a replay) ends at the same
+    // cycle.
+    hb.wait_until(chip.quiet_event(), [&chip] { return chip.quiet(); });
     t.end = chip.snapshot();
+    run_records = cap.records.size();
     t.host_bus_ps = hb.bus_ps();
     read_counters(dev, r);
     r.driver = dev.stats();
@@ -77,9 +75,7 @@ RenderResult render_approx(const scene::Scene& s, const RenderOptions& opt) {
   // The capture ends with the last frame, as in the functional fidelity: what follows is the
   // tool's bookkeeping, not the scene.
   if (!opt.capture_path.empty()) {
-    size_t n = cap.records.size();
-    while (n > 0 && cap.records[n - 1].addr != CMD_SWAP) --n;
-    cap.records.resize(n);
+    cap.records.resize(run_records);
     capture::write_capture(opt.capture_path, cap);
   }
   if (trace) {
