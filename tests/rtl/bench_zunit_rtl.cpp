@@ -1,10 +1,11 @@
 // Speed of the verilated Z unit stepped in its C++ loop: model cycles per wall second, and the
 // unit's cycles per sample against memory latency and span length.
-//   rg1_rtl_bench [samples]      (default 4,000,000)
+//   rg1_rtl_bench [samples] [--stream]   (default 4,000,000; --stream: the first figure only)
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <vector>
 
 #include "rtl_model/core/zunit_if.h"
@@ -26,6 +27,7 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
 
 int main(int argc, char** argv) {
   const uint32_t n = argc > 1 ? static_cast<uint32_t>(std::strtoul(argv[1], nullptr, 10)) : 4000000u;
+  const bool stream_only = argc > 2 && std::strcmp(argv[2], "--stream") == 0;
   constexpr uint32_t kRow = 1 << 16;  // samples per depth row the stream walks over
   VideoMemory mem(kRow * 4);
   // A falling depth against a rising one: half the samples pass and write, half fail.
@@ -46,6 +48,8 @@ int main(int argc, char** argv) {
                 static_cast<double>(st.cycles) / n, s, static_cast<double>(st.cycles) / s / 1e6,
                 n / s / 1e6);
   }
+
+  if (stream_only) return 0;
 
   // process_span, as shade_span would call it: the unit drains after every span.
   for (uint32_t len : {8u, 32u, 128u}) {

@@ -416,6 +416,25 @@ TEST(Rtl, ZUnitThroughputIsOneSamplePerClock) {
   EXPECT_NEAR(slow_cps, 16.0 / 8.0, 0.01);
 }
 
+TEST(Rtl, ZUnitTraceWritesAnFstWhenBuiltWithIt) {
+  const std::string path = ::testing::TempDir() + "rg1_zunit_trace.fst";
+  std::remove(path.c_str());
+  {
+    ZUnitRtl rtl;
+    if (!rtl.trace_to(path)) GTEST_SKIP() << "built without RG1_RTL_TRACE";
+    VideoMemory mem(64);
+    std::vector<ZSample> v(16);
+    for (uint32_t i = 0; i < 16; ++i) v[i] = {4 * i, plane_of(i), DepthFunc::Less, true, true, true};
+    std::vector<uint8_t> pass(v.size());
+    rtl.run(v.data(), v.size(), mem, pass.data());
+  }
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  ASSERT_NE(f, nullptr);
+  std::fseek(f, 0, SEEK_END);
+  EXPECT_GT(std::ftell(f), 0L);
+  std::fclose(f);
+}
+
 // Printed last so the figure covers every test that ran in this process.
 class VectorCount : public ::testing::Environment {
  public:
