@@ -133,7 +133,9 @@ DrawState CommandProcessor::decode_draw_state() const {
   s.cull = static_cast<core::CullFace>(render_ctrl::CULL.get(rc));
   s.flat = render_ctrl::FLAT.get(rc);
   s.z24 = fb_format::DEPTH.get(fmt) != static_cast<uint32_t>(fb_format::Depth::Z16);
-  s.fog_per_vertex = d.fog;
+  const bool per_pixel = d.fog && fog_ctrl::PER_PIXEL.get(fc);
+  s.fog_per_vertex = d.fog && !per_pixel;
+  s.fog_per_pixel = per_pixel;
 
   core::PixelState& p = d.pixel;
   p.depth_test = render_ctrl::DEPTH_TEST.get(rc);
@@ -143,6 +145,11 @@ DrawState CommandProcessor::decode_draw_state() const {
   p.rgb565 = fb_format::COLOR.get(fmt) == static_cast<uint32_t>(fb_format::Color::RGB565);
   p.dither = fb_format::DITHER.get(fmt);
   p.fog = d.fog;
+  p.fog_per_pixel = per_pixel;
+  p.fog_kind = t.fog;
+  p.fog_start = t.fog_start;
+  p.fog_end = t.fog_end;
+  p.fog_density = t.fog_density;
   p.color_bias_lsb = color_bias_lsb_;
   const uint32_t fog_rgb = reg(FOG_COLOR);
   for (int k = 0; k < 3; ++k) p.fog_rgb[k] = static_cast<uint8_t>(fog_rgb >> (8 * k));

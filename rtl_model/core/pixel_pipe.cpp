@@ -22,10 +22,12 @@ bool shade_span(const Span& s, const Triangle& t, const PixelState& ps, VideoMem
 
   int64_t r = s.start[kPlaneR], g = s.start[kPlaneG], b = s.start[kPlaneB], z = s.start[kPlaneZ];
   int64_t f = t.plane_count > kPlaneFog ? s.start[kPlaneFog] : 0;
+  int64_t q = t.plane_count > kPlaneQ ? s.start[kPlaneQ] : 0, dq = t.plane_count > kPlaneDQ ? s.start[kPlaneDQ] : 0;
+  const int64_t dqx = t.plane_count > kPlaneQ ? t.plane[kPlaneQ].dx : 0, ddqx = t.plane_count > kPlaneDQ ? t.plane[kPlaneDQ].dx : 0;
   const int64_t dr = t.plane[kPlaneR].dx, dg = t.plane[kPlaneG].dx, db = t.plane[kPlaneB].dx;
   const int64_t dz = t.plane[kPlaneZ].dx, df = t.plane_count > kPlaneFog ? t.plane[kPlaneFog].dx : 0;
   uint32_t zfail = 0, zwrites = 0, written = 0;
-  for (uint32_t i = 0; i < n; ++i, r += dr, g += dg, b += db, z += dz, f += df) {
+  for (uint32_t i = 0; i < n; ++i, r += dr, g += dg, b += db, z += dz, f += df, q += dqx, dq += ddqx) {
     if (need_z) {
       const uint32_t zin = depth_from_plane(z, ps.z24);
       uint32_t zold;
@@ -53,7 +55,14 @@ bool shade_span(const Span& s, const Triangle& t, const PixelState& ps, VideoMem
     uint32_t c[3] = {color_from_plane(r), color_from_plane(g), color_from_plane(b)};
     if (ps.fog) {
       // Fog amount in 1/256 steps, 0..256; the blend is exact in integers.
-      int64_t fa = (f + (int64_t{1} << 23)) >> 24;
+      int64_t fa;
+      if (ps.fog_per_pixel) {
+        const float d = q > 0 ? t.fog_dmax * (static_cast<float>(dq) / static_cast<float>(q)) : 0.0f;
+        const float amount = fog_amount(ps.fog_kind, ps.fog_start, ps.fog_end, ps.fog_density, d);
+        fa = static_cast<int64_t>(__builtin_floorf(amount * 256.0f + 0.5f));
+      } else {
+        fa = (f + (int64_t{1} << 23)) >> 24;
+      }
       fa = fa < 0 ? 0 : (fa > 256 ? 256 : fa);
       const uint32_t a = static_cast<uint32_t>(fa);
       for (int k = 0; k < 3; ++k) c[k] = (c[k] * (256 - a) + ps.fog_rgb[k] * a + 128) >> 8;

@@ -6,6 +6,7 @@
 #include "rtl_model/core/counters.h"
 #include "rtl_model/core/memory.h"
 #include "rtl_model/core/raster.h"
+#include "rtl_model/core/tnl.h"
 #include "rtl_model/core/zunit.h"
 
 namespace rg1::core {
@@ -19,6 +20,11 @@ struct PixelState {
   bool rgb565 = false, dither = false;
   bool fog = false;            // blend with fog_rgb by the fog plane
   uint8_t fog_rgb[3] = {0, 0, 0};
+  // Per-pixel fog: the fog amount is computed at every sample from the perspective-correct eye
+  // distance, with the T&L unit's fog function and these parameters.
+  bool fog_per_pixel = false;
+  FogKind fog_kind = FogKind::Off;
+  float fog_start = 0, fog_end = 1, fog_density = 1;
   // Fault injection for validation: added to every colour channel before the write, so a
   // test can show that a 1 LSB error in one core breaks the chip-vs-golden bound.
   int color_bias_lsb = 0;

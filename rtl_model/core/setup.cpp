@@ -88,7 +88,23 @@ SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const Cli
     val[kPlaneZ][i] = z_fixed(w[order[i]].zw, s.z24);
     val[kPlaneFog][i] = fog_fixed(v.a[kFog]);
   }
-  t.plane_count = s.fog_per_vertex ? kPlaneCount : kPlaneZ + 1;
+  t.plane_count = s.fog_per_pixel ? kPlaneCount : (s.fog_per_vertex ? kPlaneFog + 1 : kPlaneZ + 1);
+  if (s.fog_per_pixel) {
+    // Normalised so both planes use the 24 bits; w >= 2^-20 after clipping, d >= 0.
+    float wmin = cv[0]->a[kW], dmax = 0.0f;
+    for (int i = 0; i < 3; ++i) {
+      wmin = std::min(wmin, cv[i]->a[kW]);
+      dmax = std::max(dmax, max_nan_lo(cv[i]->a[kDist], 0.0f));
+    }
+    t.fog_dmax = dmax;
+    for (int i = 0; i < 3; ++i) {
+      const ClipVertex& v = *cv[order[i]];
+      const float q = wmin / v.a[kW];
+      const float dn = dmax > 0.0f ? max_nan_lo(v.a[kDist], 0.0f) / dmax : 0.0f;
+      val[kPlaneQ][i] = std::max<int64_t>(1, static_cast<int64_t>(__builtin_floorf(q * 16777216.0f + 0.5f)));
+      val[kPlaneDQ][i] = static_cast<int64_t>(__builtin_floorf(dn * q * 16777216.0f + 0.5f));
+    }
+  }
   // Vertex i's barycentric weight is the edge function of the opposite edge.
   const int opp[3] = {1, 2, 0};
   const i128 scale = static_cast<i128>(1) << kPlaneExtraBits;

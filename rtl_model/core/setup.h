@@ -17,8 +17,9 @@ enum class CullFace : uint8_t { None = 0, Back = 1, Front = 2 };
 enum class SetupOutcome : uint8_t { Ok, CulledBack, ZeroArea, Offscreen };
 
 // Attribute slots of a plane set. Colour in 8.8 (0..255*256), Z in 16.8 (Z16) or 24.8 (Z24),
-// fog amount in 0.16 (0..65536 is 0..1).
-enum PlaneAttr : int { kPlaneR, kPlaneG, kPlaneB, kPlaneZ, kPlaneFog, kPlaneCount };
+// fog amount in 0.16 (0..65536 is 0..1). Per-pixel fog instead carries Q = w_min / w and
+// DQ = (d / d_max) * Q, both in 0.24, which are affine in screen space; d = d_max * DQ / Q.
+enum PlaneAttr : int { kPlaneR, kPlaneG, kPlaneB, kPlaneZ, kPlaneFog, kPlaneQ, kPlaneDQ, kPlaneCount };
 
 struct Rect {
   int x0 = 0, y0 = 0, x1 = 0, y1 = 0;  // [x0, x1) x [y0, y1)
@@ -32,6 +33,7 @@ struct SetupState {
   bool flat = false;
   bool z24 = false;  // Z attribute scale: 2^24 - 1 instead of 2^16 - 1
   bool fog_per_vertex = false;
+  bool fog_per_pixel = false;
 };
 
 struct Plane {
@@ -46,7 +48,8 @@ struct Triangle {
   int64_t bias[3];           // 0 on top and left edges (E == 0 is inside), else 1
   Rect bbox;                 // pixels, clipped to viewport and scissor
   Plane plane[kPlaneCount];
-  int plane_count = 0;       // kPlaneZ + 1 without per-vertex fog, kPlaneCount with
+  int plane_count = 0;       // kPlaneZ + 1 without fog, kPlaneFog + 1 per vertex, kPlaneCount per pixel
+  float fog_dmax = 0;        // per-pixel fog: the largest vertex eye distance
   bool front = true;         // signed area < 0 in window coordinates, before orientation
 };
 

@@ -41,23 +41,25 @@ V3 light_term(const TnlState& s, const LightState& l, V3 p, V3 n, V3 v) {
 
 }  // namespace
 
-float fog_amount(const TnlState& s, float d) {
+float fog_amount(FogKind kind, float start, float end, float density, float d) {
+  // A negative density would make exp2 fog grow with distance after squaring: taken as 0.
+  density = max_nan_lo(density, 0.0f);
   float f = 0.0f;
-  switch (s.fog) {
+  switch (kind) {
     case FogKind::Off:
       return 0.0f;
     case FogKind::Linear:
-      if (s.fog_end == s.fog_start) {
-        f = d >= s.fog_start ? 1.0f : 0.0f;  // a step at d = start
+      if (end == start) {
+        f = d >= start ? 1.0f : 0.0f;  // a step at d = start
       } else {
-        f = (d - s.fog_start) * rcp(s.fog_end - s.fog_start);
+        f = (d - start) * rcp(end - start);
       }
       break;
     case FogKind::Exp:
-      f = 1.0f - exp_core(0.0f - s.fog_density * d);
+      f = 1.0f - exp_core(0.0f - density * d);
       break;
     case FogKind::Exp2: {
-      const float rd = s.fog_density * d;
+      const float rd = density * d;
       f = 1.0f - exp_core(0.0f - rd * rd);
       break;
     }

@@ -49,8 +49,12 @@ struct VertexIn {
   V3 normal;
 };
 
-// Fog amount f (0 = clear, 1 = all fog) at eye distance d; NaN gives 0.
-float fog_amount(const TnlState& s, float d);
+// Fog amount f (0 = clear, 1 = all fog) at eye distance d; NaN gives 0. The per-pixel fog
+// unit evaluates the same function, so it takes the parameters on their own too.
+float fog_amount(FogKind kind, float start, float end, float density, float d);
+inline float fog_amount(const TnlState& s, float d) {
+  return fog_amount(s.fog, s.fog_start, s.fog_end, s.fog_density, d);
+}
 
 // Lit colour, each channel in [0, 1].
 V3 light_vertex(const TnlState& s, V3 p_eye, V3 n_eye);

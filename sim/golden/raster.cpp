@@ -32,8 +32,18 @@ glm::dvec3 phong(const SetupTriangle& t, const FragmentState& fs, const double q
   return shade(*fs.lighting, *t.material, p, n);
 }
 
+// Ideal: the exact distance of the interpolated surface point.
 double pixel_fog(const SetupTriangle& t, const FragmentState& fs, const double q[3]) {
   return fog_amount(fs.fog_setup, fog_distance(fs.fog_setup, mix3(t.world, q)));
+}
+
+// Spec: the vertices' distances interpolated perspective-correctly, as a fog unit that is fed
+// one distance per vertex computes it (docs/arithmetic.md, Fog). For eye |z| that is exact;
+// a radial distance is not linear across the triangle, so this is where spec and ideal differ.
+double pixel_fog_spec(const SetupTriangle& t, const FragmentState& fs, const double q[3]) {
+  double d = 0.0;
+  for (int k = 0; k < 3; ++k) d += q[k] * fog_distance(fs.fog_setup, t.world[k]);
+  return fog_amount(fs.fog_setup, d);
 }
 
 int clamp255(int64_t v) { return static_cast<int>(std::clamp<int64_t>(v, 0, 255)); }
@@ -76,7 +86,7 @@ void spec_color(const SetupTriangle& t, const int64_t w[3], const FragmentState&
     int64_t f9 = 0;
     if (fs.fog_per_pixel) {
       need_q();
-      f9 = round_half_up(pixel_fog(t, fs, q) * 256.0);
+      f9 = round_half_up(pixel_fog_spec(t, fs, q) * 256.0);
     } else {
       const i128 num = static_cast<i128>(t.fog88[0]) * w[0] + static_cast<i128>(t.fog88[1]) * w[1] +
                        static_cast<i128>(t.fog88[2]) * w[2];

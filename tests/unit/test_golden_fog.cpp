@@ -1,3 +1,4 @@
+#include <algorithm>
 // Fog in the golden model: the amount at known distances for linear, exp and exp2, the step and
 // the falling ramp, per vertex and per pixel, eye |z| and radial, and the blend's arithmetic.
 #include <gtest/gtest.h>
@@ -131,8 +132,11 @@ TEST(Golden, FogRadialAndEyeZPerPixel) {
         const double f = d / 20.0;
         EXPECT_EQ(px(r, x, y).x, round8(1.0 - f)) << radial << " " << x << "," << y;
         // Spec: f9 = round(f * 256), then the blend; snapping moves the surface point by well
-        // under a pixel, which can move f9 by one step at most.
-        EXPECT_NEAR(px(spec, x, y).x, blend9(255, 0, f9_pixel(f)), 1) << radial << " " << x << "," << y;
+        // under a pixel, which can move f9 by one step at most. The spec mode interpolates the
+        // vertices' distances: for |z| that is exact, for radial it is the corners' common
+        // distance sqrt(40^2 + 40^2 + 5^2), fully fogged.
+        const double f_spec = radial ? std::min(1.0, std::sqrt(40.0 * 40.0 * 2 + 25.0) / 20.0) : f;
+        EXPECT_NEAR(px(spec, x, y).x, blend9(255, 0, f9_pixel(f_spec)), 1) << radial << " " << x << "," << y;
       }
     }
     if (radial) {
