@@ -23,9 +23,13 @@ void WorkRecorder::start_draw(uint32_t draw_number) {
 
 void WorkRecorder::draw_begin(const chip::DrawState& ds) {
   per_vertex_ = vertex_cycles(cfg_.cost, ds.tnl);
-  planes_ = ds.fog ? core::kPlaneCount : core::kPlaneZ + 1;
+  // The planes setup computes, as the core's plane_count: colour and Z; the fog amount with
+  // per-vertex fog; the eye-distance planes (Q, DQ) with per-pixel fog.
+  planes_ = ds.setup.fog_per_pixel ? core::kPlaneCount : ds.setup.fog_per_vertex ? core::kPlaneFog + 1 : core::kPlaneZ + 1;
   index_bytes_ = ib_format::WIDTH.get(cp_.reg(IB_FORMAT)) == static_cast<uint32_t>(ib_format::Width::U32) ? 4 : 2;
-  depth_test_ = ds.pixel.depth_test;
+  // NEVER and ALWAYS decide without the stored depth, so the Z unit does not read it.
+  depth_read_ = ds.pixel.depth_test && ds.pixel.depth_func != core::DepthFunc::Never &&
+                ds.pixel.depth_func != core::DepthFunc::Always;
   zb_ = core::depth_bytes(ds.pixel.z24);
   cb_ = core::color_bytes(ds.pixel.rgb565);
 }
@@ -41,7 +45,7 @@ void WorkRecorder::span(const core::Span& s, const core::PixelState& ps, const c
   const uint32_t y = static_cast<uint32_t>(s.y), x0 = static_cast<uint32_t>(s.x0);
   const uint32_t zaddr = ps.depth_base + y * ps.depth_pitch + x0 * zb_;
   const uint32_t caddr = ps.color_base + y * ps.color_pitch + x0 * cb_;
-  if (depth_test_) {
+  if (depth_read_) {
     cur_.mem[kZRead].bytes += uint64_t{n} * zb_;
     cur_.mem[kZRead].row_misses += pages_.touch(zaddr, n * zb_);
   }

@@ -45,7 +45,7 @@ class WorkRecorder final : public chip::WorkObserver {
   uint32_t per_vertex_ = 0;
   int planes_ = 0;
   uint32_t index_bytes_ = 2;
-  bool depth_test_ = true;
+  bool depth_read_ = true;
   uint32_t zb_ = 2, cb_ = 4;
 };
 

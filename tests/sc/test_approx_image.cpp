@@ -57,7 +57,10 @@ TEST(Approx, BuiltInVariantsAreBitIdenticalToFunctional) {
   expect_same_frames(s, big);
 
   scene::Scene q = test::scene_file("scenes/demo.json");
-  q.path = "demo, quincunx, Z24, flat, no culling, two pipes";
+  q.path = "demo, quincunx, Z24, flat, no culling, per-pixel exp fog, two pipes";
+  q.fog.mode = scene::FogMode::Exp;
+  q.fog.per_pixel = true;
+  q.fog.density = 0.15;
   q.state.aa = scene::AAMode::Quincunx;
   q.state.depth_format = scene::DepthFormat::Z24;
   q.state.shading = scene::Shading::Flat;
