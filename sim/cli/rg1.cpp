@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
       rg1::cli::add_golden(app),
       rg1::cli::add_replay(app),
       rg1::cli::add_dump(app),
+      rg1::cli::add_quality(app),
   };
   CLI11_PARSE(app, argc, argv);
   try {

@@ -18,5 +18,6 @@ Subcommand add_compare(CLI::App& app);  // compare_command.cpp
 Subcommand add_golden(CLI::App& app);   // golden_command.cpp
 Subcommand add_replay(CLI::App& app);   // capture_command.cpp
 Subcommand add_dump(CLI::App& app);     // capture_command.cpp
+Subcommand add_quality(CLI::App& app);  // quality_command.cpp
 
 }  // namespace rg1::cli
