@@ -10,11 +10,11 @@
 using namespace rg1;
 
 TEST(Quality, TableRanksTheConfigurations) {
-  // A white triangle with long, high-contrast edges on black: AA must lower the error.
+  // A grey triangle with long, high-contrast edges on black: AA must lower the error.
   const scene::Scene s = scene::parse_scene(R"({"viewport": {"width": 64, "height": 48},
       "camera": {"eye": [0, 0, 5], "target": [0, 0, 0]}, "global_ambient": [1, 1, 1],
       "objects": [{"mesh": {"positions": [[-1.7, -1.2, 0], [1.9, -0.4, 0], [-0.3, 1.5, 0]], "indices": [0, 1, 2]},
-                   "material": {"ambient": [1, 1, 1], "diffuse": [0, 0, 0]}}], "lights": [],
+                   "material": {"ambient": [0.5, 0.5, 0.5], "diffuse": [0, 0, 0]}}], "lights": [],
       "state": {"cull": "none", "clear_color": [0, 0, 0]}})",
                                             "q.json", "");
   render::QualityOptions o;
