@@ -53,6 +53,9 @@ class CommandProcessor {
   uint32_t fence_done() const { return fence_done_; }
   uint32_t memory_faults() const { return memory_faults_; }
   DrawState decode_draw_state() const;
+  // Replaces the C++ Z core with another implementation (the verilated RTL); nullptr restores
+  // the core. Not owned.
+  void set_zunit(core::ZUnit* z) { zunit_ = z; }
   // Receives the per-triangle and per-span work of every later draw; nullptr to stop.
   void set_observer(WorkObserver* o) { observer_ = o; }
 
@@ -73,6 +76,7 @@ class CommandProcessor {
   uint32_t fence_done_ = 0;
   uint32_t memory_faults_ = 0;
   int color_bias_lsb_ = 0;  // fault injection (core::PixelState::color_bias_lsb)
+  core::ZUnit* zunit_ = nullptr;
   WorkObserver* observer_ = nullptr;
 };
 

@@ -16,42 +16,30 @@ bool shade_span(const Span& s, const Triangle& t, const PixelState& ps, VideoMem
   const uint32_t zaddr = ps.depth_base + static_cast<uint32_t>(s.y) * ps.depth_pitch + static_cast<uint32_t>(s.x0) * zb;
   const uint32_t caddr = ps.color_base + static_cast<uint32_t>(s.y) * ps.color_pitch + static_cast<uint32_t>(s.x0) * cb;
   const bool need_z = ps.depth_test || ps.depth_write;
-  if ((need_z && !mem.contains(zaddr, n * zb)) || !mem.contains(caddr, n * cb)) return false;
-  uint8_t* zrow = mem.raw(zaddr);
+  if (n > kMaxSpan || (need_z && !mem.contains(zaddr, n * zb)) || !mem.contains(caddr, n * cb)) return false;
+
+  // The Z unit decides which samples go on; the C++ core or its RTL twin (ps.zunit).
+  uint8_t pass[kMaxSpan];
+  ZSpanResult zr;
+  if (need_z) {
+    static ZUnitCore core_zunit;
+    ZUnit& zu = ps.zunit ? *ps.zunit : core_zunit;
+    const ZSpan zs{zaddr, n, s.start[kPlaneZ], t.plane[kPlaneZ].dx, ps.depth_func, ps.depth_test, ps.depth_write, ps.z24};
+    if (!zu.process_span(zs, mem, pass, zr)) return false;
+  } else {
+    std::memset(pass, 1, n);
+  }
   uint8_t* crow = mem.raw(caddr);
 
-  int64_t r = s.start[kPlaneR], g = s.start[kPlaneG], b = s.start[kPlaneB], z = s.start[kPlaneZ];
+  int64_t r = s.start[kPlaneR], g = s.start[kPlaneG], b = s.start[kPlaneB];
   int64_t f = t.plane_count > kPlaneFog ? s.start[kPlaneFog] : 0;
   int64_t q = t.plane_count > kPlaneQ ? s.start[kPlaneQ] : 0, dq = t.plane_count > kPlaneDQ ? s.start[kPlaneDQ] : 0;
   const int64_t dqx = t.plane_count > kPlaneQ ? t.plane[kPlaneQ].dx : 0, ddqx = t.plane_count > kPlaneDQ ? t.plane[kPlaneDQ].dx : 0;
   const int64_t dr = t.plane[kPlaneR].dx, dg = t.plane[kPlaneG].dx, db = t.plane[kPlaneB].dx;
-  const int64_t dz = t.plane[kPlaneZ].dx, df = t.plane_count > kPlaneFog ? t.plane[kPlaneFog].dx : 0;
-  uint32_t zfail = 0, zwrites = 0, written = 0;
-  for (uint32_t i = 0; i < n; ++i, r += dr, g += dg, b += db, z += dz, f += df, q += dqx, dq += ddqx) {
-    if (need_z) {
-      const uint32_t zin = depth_from_plane(z, ps.z24);
-      uint32_t zold;
-      if (ps.z24) {
-        std::memcpy(&zold, zrow + i * 4, 4);
-      } else {
-        uint16_t z16;
-        std::memcpy(&z16, zrow + i * 2, 2);
-        zold = z16;
-      }
-      if (ps.depth_test && !depth_pass(ps.depth_func, zin, zold)) {
-        ++zfail;
-        continue;
-      }
-      if (ps.depth_write) {
-        if (ps.z24) {
-          std::memcpy(zrow + i * 4, &zin, 4);
-        } else {
-          const uint16_t z16 = static_cast<uint16_t>(zin);
-          std::memcpy(zrow + i * 2, &z16, 2);
-        }
-        ++zwrites;
-      }
-    }
+  const int64_t df = t.plane_count > kPlaneFog ? t.plane[kPlaneFog].dx : 0;
+  uint32_t written = 0;
+  for (uint32_t i = 0; i < n; ++i, r += dr, g += dg, b += db, f += df, q += dqx, dq += ddqx) {
+    if (!pass[i]) continue;
     uint32_t c[3] = {color_from_plane(r), color_from_plane(g), color_from_plane(b)};
     if (ps.fog) {
       // Fog amount in 1/256 steps, 0..256; the blend is exact in integers.
@@ -81,8 +69,8 @@ bool shade_span(const Span& s, const Triangle& t, const PixelState& ps, VideoMem
     ++written;
   }
   cnt.add(Counter::SAMPLES_RASTERIZED, n);
-  cnt.add(Counter::Z_FAILED, zfail);
-  cnt.add(Counter::Z_WRITES, zwrites);
+  cnt.add(Counter::Z_FAILED, zr.z_failed);
+  cnt.add(Counter::Z_WRITES, zr.z_writes);
   cnt.add(Counter::SAMPLES_WRITTEN, written);
   cnt.add(Counter::SPANS);
   return true;

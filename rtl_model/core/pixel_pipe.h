@@ -8,6 +8,7 @@
 #include "rtl_model/core/raster.h"
 #include "rtl_model/core/tnl.h"
 #include "rtl_model/core/zunit.h"
+#include "rtl_model/core/zunit_if.h"
 
 namespace rg1::core {
 
@@ -28,7 +29,12 @@ struct PixelState {
   // Fault injection for validation: added to every colour channel before the write, so a
   // test can show that a 1 LSB error in one core breaks the chip-vs-golden bound.
   int color_bias_lsb = 0;
+  // The Z unit to run: nullptr is the C++ core; the rtl fidelity installs the verilated twin.
+  ZUnit* zunit = nullptr;
 };
+
+// Longest span: a row of the largest render target (FB_SIZE allows 2048 pixels).
+constexpr uint32_t kMaxSpan = 2048;
 
 // Bytes per depth and colour sample.
 inline uint32_t depth_bytes(bool z24) { return z24 ? 4u : 2u; }
