@@ -1,0 +1,69 @@
+// Rtl.Chip*: whole scenes through the functional chip with the verilated Z unit in place of the
+// C++ core give the same image, depth buffer and counters.
+#include <cstring>
+#include <string>
+
+#include <gtest/gtest.h>
+
+#include "driver/device.h"
+#include "rtl_model/chip/functional_chip.h"
+#include "rtl_model/rtl/zunit_rtl.h"
+#include "sim/render/scene_player.h"
+#include "sim/scene/loader.h"
+
+using namespace rg1;
+
+namespace {
+
+class ChipBus final : public driver::Mmio {
+ public:
+  explicit ChipBus(chip::FunctionalChip& c) : c_(c) {}
+  void write32(uint32_t a, uint32_t d) override { c_.write32(a, d); }
+  uint32_t read32(uint32_t a) override {
+    uint32_t v = 0;
+    c_.read32(a, v);
+    return v;
+  }
+
+ private:
+  chip::FunctionalChip& c_;
+};
+
+struct Frame {
+  std::vector<uint8_t> image;
+  std::vector<uint8_t> memory;
+  core::Counters counters;
+};
+
+Frame render_frame(const scene::Scene& s, core::ZUnit* z) {
+  chip::FunctionalChip chip({8u << 20});
+  chip.processor().set_zunit(z);
+  ChipBus bus(chip);
+  driver::Device dev(bus, 8u << 20);
+  render::ScenePlayer player(s, dev);
+  player.upload();
+  for (int f = 0; f < s.frames; ++f) player.frame(f);
+  Frame out;
+  int w = 0, h = 0;
+  out.image = chip.capture_front(w, h);
+  const auto& mem = chip.processor().memory();
+  out.memory.assign(mem.raw(0), mem.raw(0) + mem.size());
+  out.counters = chip.processor().counters();
+  return out;
+}
+
+}  // namespace
+
+TEST(Rtl, ChipDemoIdenticalWithTheRtlZUnit) {
+  scene::Scene s = scene::load_scene(std::string(RG1_SOURCE_DIR) + "/scenes/demo.json");
+  s.viewport = {160, 120};  // a quarter of the pixels keeps the verilated run short
+  for (const bool z24 : {false, true}) {
+    s.state.depth_format = z24 ? scene::DepthFormat::Z24 : scene::DepthFormat::Z16;
+    rtl::ZUnitRtl rtl;
+    const Frame a = render_frame(s, nullptr), b = render_frame(s, &rtl);
+    EXPECT_EQ(a.image, b.image) << "z24 " << z24;
+    EXPECT_TRUE(a.memory == b.memory) << "z24 " << z24;  // depth buffers included
+    EXPECT_EQ(a.counters.v, b.counters.v) << "z24 " << z24;
+    EXPECT_GT(rtl.cycles(), 10000u);
+  }
+}
