@@ -1,5 +1,6 @@
 #include "traces/chrome_trace.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
@@ -88,13 +89,15 @@ void ChromeTrace::on_sample(const sc::TimingSnapshot& s) {
     const double span_ps = static_cast<double>(s.time_ps - prev_.time_ps);
     static const char* const kUnitKeys[] = {"busy", "starved", "blocked"};
     for (int u = 0; u < sc::kUnitCount; ++u) {
-      const double v[] = {pct(s.unit[u].busy - prev_.unit[u].busy, cycles),
-                          pct(s.unit[u].starved - prev_.unit[u].starved, cycles),
-                          pct(s.unit[u].blocked - prev_.unit[u].blocked, cycles)};
+      // Shares of the unit's own accounted time, which is the interval up to each state's
+      // rounding to whole cycles: so the three add up to 100 exactly.
+      const uint64_t busy = s.unit[u].busy - prev_.unit[u].busy, starved = s.unit[u].starved - prev_.unit[u].starved,
+                     blocked = s.unit[u].blocked - prev_.unit[u].blocked, all = busy + starved + blocked;
+      const double v[] = {pct(busy, all), pct(starved, all), pct(blocked, all)};
       counter(sc::unit_name(u), ts, kUnitKeys, v, 3);
     }
     static const char* const kMemKeys[] = {"busy"};
-    const double busy[] = {pct(s.mem_busy_cycles - prev_.mem_busy_cycles, cycles)};
+    const double busy[] = {std::min(100.0, pct(s.mem_busy_cycles - prev_.mem_busy_cycles, cycles))};
     counter("memory", ts, kMemKeys, busy, 1);
     const char* keys[sc::kClientCount];
     double mbps[sc::kClientCount];

@@ -11,11 +11,15 @@ Sampler::Sampler(sc_core::sc_module_name name, ChipState& st, std::function<Timi
 
 void Sampler::run() {
   if (st_.observers.empty() || st_.cfg.trace_interval_cycles == 0) return;
-  const sc_core::sc_time period = st_.time_of_cycles(st_.cfg.trace_interval_cycles);
+  const uint64_t period = st_.cfg.trace_interval_cycles * st_.cycle_ps;
+  uint64_t next = 0;
   for (;;) {
+    const uint64_t now = now_ps();
+    if (now >= next) next += period;  // a vsync sample in between keeps the grid where it was
     const TimingSnapshot s = snap_();
     for (TimingObserver* o : st_.observers) o->on_sample(s);
-    wait(period);
+    // Every N cycles, and at every vertical blank, where frame figures change.
+    wait(sc_core::sc_time::from_value(next - now_ps()), st_.vblank);
   }
 }
 

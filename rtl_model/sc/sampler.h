@@ -1,5 +1,5 @@
-// Samples every counter every N core cycles for the observers (trace writers). Without an
-// observer it ends at once, so an untraced run pays nothing for it.
+// Samples every counter every N core cycles and at every vertical blank for the observers
+// (trace writers). Without an observer it ends at once, so an untraced run pays nothing for it.
 #pragma once
 
 #include <functional>
