@@ -5,7 +5,9 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include <systemc>
@@ -30,6 +32,12 @@ class ApproxChip : public sc_core::sc_module, private chip::ImmediateSource, pri
   tlm::tlm_target_socket<>& socket() { return target_.socket; }
   // Observers attach before sc_start.
   void add_observer(TimingObserver* o) { st_.observers.push_back(o); }
+  // Another Z unit implementation (the verilated RTL) in place of the C++ core. With `clocks`,
+  // its own clock count times the Z unit instead of the cost model (docs/timing.md).
+  void use_zunit(core::ZUnit* z, std::function<uint64_t()> clocks = {}) {
+    st_.cp.set_zunit(z);
+    cp_.recorder().use_z_clocks(std::move(clocks));
+  }
 
   TimingSnapshot snapshot() const;
   const std::vector<FlipRecord>& flips() const { return st_.flips; }

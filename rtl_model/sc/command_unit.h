@@ -21,6 +21,7 @@ class CommandUnit : public sc_core::sc_module {
 
   const UnitStats& stats() const { return stats_; }
   UnitStats& stats() { return stats_; }
+  WorkRecorder& recorder() { return recorder_; }
 
  private:
   void run();

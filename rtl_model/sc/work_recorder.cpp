@@ -32,13 +32,20 @@ void WorkRecorder::draw_begin(const chip::DrawState& ds) {
                 ds.pixel.depth_func != core::DepthFunc::Always;
   zb_ = core::depth_bytes(ds.pixel.z24);
   cb_ = core::color_bytes(ds.pixel.rgb565);
+  if (z_clocks_) z_clocks_seen_ = z_clocks_();
 }
 
 void WorkRecorder::span(const core::Span& s, const core::PixelState& ps, const chip::SpanWork& w) {
   const uint32_t n = static_cast<uint32_t>(s.x1 - s.x0);
   const uint32_t pipes = cfg_.pixel_pipes;
   cur_.cycles[kRaster] += raster_span_cycles(cfg_.cost, n, pipes);
-  cur_.cycles[kZunit] += pipe_cycles(cfg_.cost.z_per_sample, n, pipes);
+  if (z_clocks_) {
+    const uint64_t now = z_clocks_();
+    cur_.cycles[kZunit] += now - z_clocks_seen_;
+    z_clocks_seen_ = now;
+  } else {
+    cur_.cycles[kZunit] += pipe_cycles(cfg_.cost.z_per_sample, n, pipes);
+  }
   cur_.cycles[kColor] += pipe_cycles(cfg_.cost.color_per_sample, w.written, pipes);
   // The span's bursts in the order the back end issues them: read the Z run, write it back,
   // write the colour run. Writes of a partly failing span still open the span's rows.

@@ -4,6 +4,8 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
+#include <utility>
 #include <vector>
 
 #include "rtl_model/chip/command_processor.h"
@@ -27,6 +29,9 @@ class WorkRecorder final : public chip::WorkObserver {
   bool resolve_batch(const chip::WorkItem& w, WorkBatch& b);
   // Traffic of one host write through the memory aperture.
   MemTraffic host_write(uint32_t offset, uint32_t bytes);
+  // A Z unit that keeps its own time (the verilated RTL): its clock count, read around each
+  // span, replaces the Z cost model.
+  void use_z_clocks(std::function<uint64_t()> clocks) { z_clocks_ = std::move(clocks); }
 
   void draw_begin(const chip::DrawState& ds) override;
   void span(const core::Span& s, const core::PixelState& ps, const chip::SpanWork& w) override;
@@ -47,6 +52,8 @@ class WorkRecorder final : public chip::WorkObserver {
   uint32_t index_bytes_ = 2;
   bool depth_read_ = true;
   uint32_t zb_ = 2, cb_ = 4;
+  std::function<uint64_t()> z_clocks_;
+  uint64_t z_clocks_seen_ = 0;
 };
 
 }  // namespace rg1::sc

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -10,6 +11,7 @@
 #include <vector>
 
 #include "driver/device.h"
+#include "rtl_model/core/zunit_if.h"
 #include "rtl_model/sc/timing_config.h"
 #include "rtl_model/sc/timing_snapshot.h"
 #include "sim/compare/image.h"
@@ -30,6 +32,9 @@ struct RenderOptions {
   std::optional<int> swap_interval;  // overrides the scene's (0: benchmarks measure busy time alone)
   sc::TimingConfig timing;       // approx: clock, FIFOs, cost models, memory, bus, display
   std::string trace_path;        // approx: non-empty: write a Chrome/Perfetto JSON trace here
+  // approx: a Z unit in place of the C++ core (not owned), and its clock count for timing.
+  core::ZUnit* zunit = nullptr;
+  std::function<uint64_t()> zunit_clocks;
 };
 
 // What the approx fidelity measured. Times are simulated unless named wall.

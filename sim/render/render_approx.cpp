@@ -38,6 +38,7 @@ RenderResult render_approx(const scene::Scene& s, const RenderOptions& opt) {
   const auto t0 = std::chrono::steady_clock::now();
   sc::fresh_kernel();
   sc::ApproxChip chip("rg1", opt.timing, {opt.memory_bytes, opt.fault_color_bias_lsb});
+  if (opt.zunit) chip.use_zunit(opt.zunit, opt.zunit_clocks);
   FrameGrabber grabber(chip, r.frames);
   chip.add_observer(&grabber);
   std::unique_ptr<traces::ChromeTrace> trace;

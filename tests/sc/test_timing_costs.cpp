@@ -96,3 +96,33 @@ TEST(Timing, DepthFormatSetsZTraffic) {
   // Twice the depth bytes to clear and test: a longer frame on a memory-bound chip.
   EXPECT_GT(b.timing->total_cycles, a.timing->total_cycles);
 }
+
+namespace {
+// The C++ Z core, claiming three clocks per sample: a stand-in for a Z unit with its own time.
+class SlowZ final : public core::ZUnit {
+ public:
+  bool process_span(const core::ZSpan& s, core::VideoMemory& mem, uint8_t* pass, core::ZSpanResult& r) override {
+    clocks += 3 * uint64_t{s.count};
+    return core_.process_span(s, mem, pass, r);
+  }
+  uint64_t clocks = 0;
+
+ private:
+  core::ZUnitCore core_;
+};
+}  // namespace
+
+TEST(Timing, AZUnitWithItsOwnClockTimesTheZUnit) {
+  const scene::Scene s = test::quad_scene(2, 2);
+  SlowZ z;
+  render::RenderOptions opt;
+  opt.zunit = &z;
+  opt.zunit_clocks = [&z] { return z.clocks; };
+  const render::RenderResult own = test::render_as(s, Fidelity::Approx);
+  const render::RenderResult slow = test::render_as(s, Fidelity::Approx, opt);
+  EXPECT_TRUE(own.frames.back().rgba == slow.frames.back().rgba);
+  const uint64_t samples = own.counters.at("samples_rasterized");
+  ASSERT_EQ(z.clocks, 3 * samples);
+  // The model charged one cycle a sample; the stand-in three.
+  EXPECT_EQ(end_of(slow).unit[sc::kZunit].busy - end_of(own).unit[sc::kZunit].busy, 2 * samples);
+}
