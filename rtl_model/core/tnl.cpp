@@ -95,7 +95,9 @@ ClipVertex transform_and_light(const TnlState& s, const VertexIn& in) {
   out.a[kG] = c.y;
   out.a[kB] = c.z;
   if (s.fog != FogKind::Off) {
-    const float d = s.fog_radial ? __builtin_sqrtf(dot(p, p)) : __builtin_fabsf(p.z);
+    // Eye depth is signed (positive in front) so that the clipper's interpolation across the
+    // eye plane stays exact; for every visible point it equals |z|.
+    const float d = s.fog_radial ? __builtin_sqrtf(dot(p, p)) : 0.0f - p.z;
     out.a[kDist] = d;
     out.a[kFog] = fog_amount(s, d);
   }

@@ -21,6 +21,7 @@ ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, double t) {
   r.normal = a.normal + t * (b.normal - a.normal);
   r.color = a.color + t * (b.color - a.color);
   r.fog = a.fog + t * (b.fog - a.fog);
+  r.dist = a.dist + t * (b.dist - a.dist);
   return r;
 }
 
@@ -83,13 +84,14 @@ ClipOutcome clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVe
       // Always interpolate from the inside vertex, so an edge shared by two triangles is cut
       // at the same point whichever way round they traverse it.
       if (in_cur != in_nxt) {
-        ClipVertex cut = in_cur ? lerp(cur, nxt, dcur / (dcur - dnxt)) : lerp(nxt, cur, dnxt / (dnxt - dcur));
-        clamp_into_planes(cut.clip, width, height);
-        tmp.v[tmp.n++] = cut;
+        tmp.v[tmp.n++] = in_cur ? lerp(cur, nxt, dcur / (dcur - dnxt)) : lerp(nxt, cur, dnxt / (dnxt - dcur));
       }
     }
     out = tmp;
   }
+  // Only once every plane has cut: clamping a new vertex into planes still to come would move it
+  // off its edge and bend the triangle's outline.
+  for (int i = 0; i < out.n; ++i) clamp_into_planes(out.v[i].clip, width, height);
   return out.n >= 3 ? ClipOutcome::Clipped : ClipOutcome::Rejected;
 }
 

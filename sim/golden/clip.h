@@ -15,6 +15,7 @@ struct ClipVertex {
   glm::dvec3 normal{0.0};
   glm::dvec3 color{0.0};
   double fog = 0.0;
+  double dist = 0.0;  // fog distance at the vertex, interpolated by the clipper like the chip's
 };
 
 // Each of the seven planes adds at most one vertex to a convex polygon (3 + 7); the spare room

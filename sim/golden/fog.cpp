@@ -22,7 +22,9 @@ FogSetup prepare_fog(const scene::Scene& scene) {
 double fog_distance(const FogSetup& fog, const glm::dvec3& world_p) {
   const glm::dvec3 rel = world_p - fog.eye;
   if (fog.radial) return std::sqrt(glm::dot(rel, rel));
-  return std::fabs(glm::dot(rel, fog.back));
+  // Signed eye depth, positive in front of the eye: |z| for everything visible, and linear, so
+  // interpolating it across a vertex behind the eye stays exact (docs/arithmetic.md, Fog).
+  return -glm::dot(rel, fog.back);
 }
 
 double fog_amount(const FogSetup& fog, double d) {

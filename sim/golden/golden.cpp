@@ -93,7 +93,8 @@ std::vector<SetupTriangle> geometry(const scene::Scene& s, const FrameMatrices& 
       const glm::dvec3 n = i < mesh.normals.size() ? mesh.normals[i] : glm::dvec3(0.0);
       v.normal = normalize_or_zero(normal_matrix * n);
       if (e.shading != scene::Shading::Phong) v.color = shade(lighting, obj.material, v.world, v.normal);
-      if (e.fog && !e.fog_per_pixel) v.fog = fog_amount(fog, fog_distance(fog, v.world));
+      if (e.fog) v.dist = fog_distance(fog, v.world);
+      if (e.fog && !e.fog_per_pixel) v.fog = fog_amount(fog, v.dist);
     }
 
     for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {

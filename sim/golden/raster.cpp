@@ -42,7 +42,7 @@ double pixel_fog(const SetupTriangle& t, const FragmentState& fs, const double q
 // a radial distance is not linear across the triangle, so this is where spec and ideal differ.
 double pixel_fog_spec(const SetupTriangle& t, const FragmentState& fs, const double q[3]) {
   double d = 0.0;
-  for (int k = 0; k < 3; ++k) d += q[k] * fog_distance(fs.fog_setup, t.world[k]);
+  for (int k = 0; k < 3; ++k) d += q[k] * t.dist[k];
   return fog_amount(fs.fog_setup, d);
 }
 

@@ -84,6 +84,7 @@ SetupStatus setup_triangle(const ClipVertex& a, const ClipVertex& b, const ClipV
     t.normal[k] = s.normal;
     t.color[k] = s.color;
     t.fog[k] = s.fog;
+    t.dist[k] = s.dist;
     for (int ch = 0; ch < 3; ++ch) t.color88[k][ch] = quantise_88(s.color[ch]);
     t.fog88[k] = quantise_fog(s.fog);
     t.z_fixed[k] = quantise_z(p.depth, t.zw[k]);

@@ -23,6 +23,7 @@ struct SetupTriangle {
   double zw[3] = {};
   double inv_w[3] = {};
   glm::dvec3 world[3]{};
+  double dist[3]{};  // fog distance per vertex (spec mode's per-pixel fog interpolates it)
   glm::dvec3 normal[3]{};
   glm::dvec3 color[3]{};
   double fog[3] = {};

@@ -13,10 +13,13 @@ using namespace rg1;
 
 namespace {
 
-render::Accuracy fogged_floor(const std::string& fog) {
+// A floor 20 wide from z = -40 to z = `near_z`; the eye is at z = 5, so near_z = 10 puts two
+// vertices behind the eye and makes the clipper cut edges that cross the eye plane.
+render::Accuracy fogged_floor(const std::string& fog, int near_z = 0) {
+  const std::string z = std::to_string(near_z);
   const std::string text = R"({"viewport": {"width": 160, "height": 120},
     "camera": {"eye": [0, 2, 5], "target": [0, 0, -5], "near": 0.5, "far": 100},
-    "objects": [{"mesh": {"positions": [[-10,0,-40],[10,0,-40],[10,0,0],[-10,0,0]], "indices": [0,2,1, 0,3,2]}}],
+    "objects": [{"mesh": {"positions": [[-10,0,-40],[10,0,-40],[10,0,)" + z + R"(],[-10,0,)" + z + R"(]], "indices": [0,2,1, 0,3,2]}}],
     "lights": [{"type": "directional", "direction": [0, -1, 0]}],
     "state": {"cull": "none"}, "fog": )" + fog + "}";
   const scene::Scene s = scene::parse_scene(text, "fog.json", "");
@@ -33,8 +36,10 @@ TEST(Fog, PerPixelMatchesGolden) {
     for (const char* where : {R"("per_pixel": true)", R"("per_pixel": false)"}) {
       for (const char* dist : {R"("radial": false)", R"("radial": true)"}) {
         const std::string fog = std::string("{") + mode + ", " + where + ", " + dist + R"(, "color": [1, 1, 1]})";
-        const render::Accuracy a = fogged_floor(fog);
-        EXPECT_TRUE(a.within_bound) << fog << ": " << a.verdict;
+        for (int near_z : {0, 10}) {
+          const render::Accuracy a = fogged_floor(fog, near_z);
+          EXPECT_TRUE(a.within_bound) << fog << " floor to z = " << near_z << ": " << a.verdict;
+        }
       }
     }
   }
