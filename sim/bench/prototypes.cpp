@@ -103,28 +103,4 @@ bool shade_span(const core::Span& s, const core::Triangle& t, const core::PixelS
   return true;
 }
 
-namespace {
-
-template <typename T>
-bool fill_as(core::VideoMemory& mem, uint32_t base, uint32_t pitch, uint32_t value, uint32_t width, uint32_t rows) {
-  const T v = static_cast<T>(value);
-  T row[2048];  // the widest framebuffer, built once and copied to every row
-  std::fill_n(row, width, v);
-  for (uint32_t y = 0; y < rows; ++y) {
-    const uint32_t at = base + y * pitch;
-    if (!mem.contains(at, width * sizeof(T))) return false;
-    std::memcpy(mem.raw(at), row, width * sizeof(T));
-  }
-  return true;
-}
-
-}  // namespace
-
-bool fill(core::VideoMemory& mem, uint32_t base, uint32_t pitch, uint32_t bpp, uint32_t value, uint32_t width,
-          uint32_t rows) {
-  if (width > 2048) return false;
-  return bpp == 2 ? fill_as<uint16_t>(mem, base, pitch, value, width, rows)
-                  : fill_as<uint32_t>(mem, base, pitch, value, width, rows);
-}
-
 }  // namespace rg1::bench::proto

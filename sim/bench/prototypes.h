@@ -1,7 +1,7 @@
-// Proposed faster versions of the chip's two largest hot spots (docs/benchmarks.md, "Hot
-// spots"), kept beside the benchmark as evidence for the owners of rtl_model/ rather than as a
-// second implementation: each must leave exactly the bytes and counters of the code it shadows,
-// which rg1_bench checks on a whole frame before it times anything.
+// A proposed faster version of the chip's largest hot spot (docs/benchmarks.md, "Hot spots"),
+// kept beside the benchmark as evidence for the owners of rtl_model/ rather than as a second
+// implementation: it must leave exactly the bytes and counters of the code it shadows, which
+// rg1_bench checks on a whole frame before it times anything.
 #pragma once
 
 #include <cstdint>
@@ -19,10 +19,5 @@ namespace rg1::bench::proto {
 // other than Z16 + RGBA8888 with test and write on, no fog and no bias go to the core.
 bool shade_span(const core::Span& s, const core::Triangle& t, const core::PixelState& ps, core::VideoMemory& mem,
                 core::Counters& cnt);
-
-// CommandProcessor::clear's fill with the sample width fixed at compile time, so the compiler
-// emits wide stores instead of a byte loop per sample. `bpp` is 2 or 4.
-bool fill(core::VideoMemory& mem, uint32_t base, uint32_t pitch, uint32_t bpp, uint32_t value, uint32_t width,
-          uint32_t rows);
 
 }  // namespace rg1::bench::proto

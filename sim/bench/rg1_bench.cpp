@@ -114,6 +114,11 @@ struct ChipRig {
   driver::Device dev{bus, 4u << 20};
   render::ScenePlayer player;
   explicit ChipRig(const scene::Scene& s) : chip({4u << 20, 0}), player(s, dev) { player.upload(); }
+  // Frames until every colour buffer (up to triple buffering) has been drawn once, so that the
+  // timed frames do not pay for first touches of fresh video memory.
+  void warm_up() {
+    for (int i = 0; i < 3; ++i) player.frame(0);
+  }
   // The chip's counters are 32 bits wide: differences are taken modulo 2^32, which stays right
   // across a wrap as long as one measurement adds less than 2^32.
   uint32_t samples_written() { return counter(regs::Counter::SAMPLES_WRITTEN); }
@@ -131,7 +136,7 @@ int frame_of(int64_t i) { return static_cast<int>(i % g_scene->frames); }
 // plus every core of the chip.
 void chip_frame(benchmark::State& st) {
   ChipRig rig(*g_scene);
-  rig.player.frame(0);  // first touch of the buffers outside the timed loop
+  rig.warm_up();
   using regs::Counter;
   const Counter shown[] = {Counter::SAMPLES_WRITTEN, Counter::VERTICES_SHADED, Counter::TRI_RASTERIZED, Counter::SPANS};
   uint32_t before[4];
@@ -190,7 +195,7 @@ void llvmpipe_frame(benchmark::State& st) {
 // machine load and their ratio is robust to other builds running alongside.
 void chip_vs_llvmpipe(benchmark::State& st) {
   ChipRig rig(*g_scene);
-  rig.player.frame(0);
+  rig.warm_up();
   g_gl->frame(0);
   double chip_s = 0, gl_s = 0, chip_cpu = 0, gl_cpu = 0;
   int64_t f = 0;
@@ -246,7 +251,7 @@ struct FrameWork {
 };
 
 FrameWork* g_work = nullptr;
-std::string g_span_error, g_clear_error;  // why a prototype cannot be timed, or empty
+std::string g_span_error;  // why the prototype cannot be timed, or empty
 
 FrameWork build_frame_work(const scene::Scene& s) {
   FrameWork w;
@@ -379,7 +384,7 @@ void core_shade_span(benchmark::State& st) {
   per_item(st, w.pixels, "pixel", "pixels");
 }
 
-// ---- The proposed replacements (prototypes.h), on the same work ---------------------------
+// ---- The proposed replacement (prototypes.h), on the same work -----------------------------
 
 void proto_shade_span(benchmark::State& st) {
   const FrameWork& w = *g_work;
@@ -402,38 +407,8 @@ void proto_shade_span(benchmark::State& st) {
   per_item(st, w.pixels, "pixel", "pixels");
 }
 
-struct ClearJob {
-  uint32_t color_base, color_pitch, color_rows, color_value;
-  uint32_t depth_base, depth_pitch, depth_rows, depth_value;
-  uint32_t width;
-};
-
-ClearJob clear_job(const chip::CommandProcessor& cp) {
-  const chip::DrawState ds = cp.decode_draw_state();
-  const uint32_t h = static_cast<uint32_t>(ds.setup.height);
-  return {ds.pixel.color_base, ds.pixel.color_pitch, ds.aa ? h * static_cast<uint32_t>(ds.pattern.count) : h,
-          cp.reg(regs::CLEAR_COLOR) | 0xFF000000u, ds.pixel.depth_base, ds.pixel.depth_pitch,
-          h * static_cast<uint32_t>(ds.pattern.count), cp.reg(regs::CLEAR_DEPTH), static_cast<uint32_t>(ds.setup.width)};
-}
-
-void proto_clear(benchmark::State& st) {
-  if (!g_clear_error.empty()) {
-    st.SkipWithError(g_clear_error.c_str());
-    return;
-  }
-  ChipRig rig(*g_scene);
-  rig.player.frame(0);
-  const ClearJob j = clear_job(rig.chip.processor());
-  core::VideoMemory mem(4u << 20);
-  for (auto _ : st) {
-    proto::fill(mem, j.color_base, j.color_pitch, 4, j.color_value, j.width, j.color_rows);
-    proto::fill(mem, j.depth_base, j.depth_pitch, 2, j.depth_value, j.width, j.depth_rows);
-  }
-  st.SetBytesProcessed(static_cast<int64_t>(st.iterations()) * (j.width * 4 * j.color_rows + j.width * 2 * j.depth_rows));
-}
-
-// The prototypes must leave exactly what the chip leaves; a benchmark of a wrong answer would
-// be worthless. Each check returns an empty string or what differs.
+// The prototype must leave exactly what the chip leaves; a benchmark of a wrong answer would be
+// worthless. Returns an empty string or what differs.
 std::string check_shade_span(const FrameWork& w) {
   if (w.draws.empty()) return "the scene draws nothing";
   core::VideoMemory a(4u << 20), b(4u << 20);
@@ -452,22 +427,6 @@ std::string check_shade_span(const FrameWork& w) {
   return "";
 }
 
-std::string check_clear(const scene::Scene& s) {
-  ChipRig rig(s);
-  rig.player.frame(0);
-  const ClearJob j = clear_job(rig.chip.processor());
-  const chip::DrawState ds = rig.chip.processor().decode_draw_state();
-  if (ds.pixel.rgb565 || ds.pixel.z24 || ds.aa) return "proto::fill is checked for RGBA8888 + Z16 without AA only";
-  core::VideoMemory& chip_mem = rig.chip.processor().memory();
-  core::VideoMemory c(chip_mem.size());
-  std::memcpy(c.raw(0), chip_mem.raw(0), c.size());
-  rig.dev.clear(true, true, rig.chip.processor().reg(regs::CLEAR_COLOR), j.depth_value);
-  proto::fill(c, j.color_base, j.color_pitch, 4, j.color_value, j.width, j.color_rows);
-  proto::fill(c, j.depth_base, j.depth_pitch, 2, j.depth_value, j.width, j.depth_rows);
-  if (std::memcmp(c.raw(0), chip_mem.raw(0), c.size()) != 0) return "proto::fill clears other bytes than CMD_CLEAR";
-  return "";
-}
-
 // ---- Setup ------------------------------------------------------------------------------------
 
 bool take(const char* arg, const char* name, std::string& out) {
@@ -478,6 +437,20 @@ bool take(const char* arg, const char* name, std::string& out) {
 }
 
 int run(int argc, char** argv) {
+  // Google Benchmark answers --help itself and exits, so ours has to come first.
+  for (int i = 1; i < argc; ++i) {
+    if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+      std::printf("rg1_bench [--scene=FILE] [--gl-png=PNG] [--chip-png=PNG] [--lp-threads=N] [--no-gl] [benchmark flags]\n"
+                  "  --scene       scene to render (default scenes/demo.json)\n"
+                  "  --gl-png      write llvmpipe's frame 0 as PNG\n"
+                  "  --chip-png    write the chip's frame 0 (render_scene, functional) as PNG\n"
+                  "  --lp-threads  LP_NUM_THREADS for llvmpipe (default 1)\n"
+                  "  --no-gl       chip benchmarks only, no OSMesa context (for profiling)\n"
+                  "Google Benchmark's flags (docs/benchmarks.md):\n");
+      std::fflush(stdout);
+      break;
+    }
+  }
   benchmark::Initialize(&argc, argv);
   Options opt;
   for (int i = 1; i < argc; ++i) {
@@ -492,14 +465,6 @@ int run(int argc, char** argv) {
       opt.lp_threads = std::stoi(v);
     } else if (std::strcmp(argv[i], "--no-gl") == 0) {
       opt.gl = false;
-    } else if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
-      std::printf("rg1_bench [benchmark flags] [--scene=FILE] [--gl-png=PNG] [--chip-png=PNG] [--lp-threads=N] [--no-gl]\n"
-                  "  --scene       scene to render (default scenes/demo.json)\n"
-                  "  --gl-png      write llvmpipe's frame 0 as PNG\n"
-                  "  --chip-png    write the chip's frame 0 (render_scene, functional) as PNG\n"
-                  "  --lp-threads  LP_NUM_THREADS for llvmpipe (default 1)\n"
-                  "  --no-gl       chip benchmarks only, no OSMesa context (for profiling)\n");
-      return 0;
     } else {
       std::fprintf(stderr, "rg1_bench: unknown argument '%s' (--help lists them)\n", argv[i]);
       return 2;
@@ -534,7 +499,6 @@ int run(int argc, char** argv) {
   // A prototype that no longer matches the chip (the chip changed under it) is skipped with the
   // reason rather than failing the run: it is evidence for a proposal, not part of the chip.
   g_span_error = check_shade_span(work);
-  g_clear_error = check_clear(s);
 
   benchmark::AddCustomContext("scene", opt.scene);
   benchmark::AddCustomContext("chip_samples_per_frame", std::to_string(static_cast<uint64_t>(g_chip_samples_per_frame)));
@@ -568,7 +532,6 @@ int run(int argc, char** argv) {
   benchmark::RegisterBenchmark("core/span_walker", core_span_walker)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("core/shade_span", core_shade_span)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("proto/shade_span", proto_shade_span)->Unit(benchmark::kMicrosecond);
-  benchmark::RegisterBenchmark("proto/clear", proto_clear)->Unit(benchmark::kMicrosecond);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();
   g_gl = nullptr;  // before `gl` goes
