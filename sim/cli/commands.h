@@ -9,7 +9,7 @@ namespace rg1::cli {
 
 struct RenderArgs {
   std::string scene;
-  std::string fidelity = "functional";
+  std::string fidelity = "approx";
   std::optional<std::string> out, report, diff, capture;
   bool all_frames = false;
   bool no_golden = false;

@@ -5,6 +5,7 @@
 #include "rtl_model/chip/functional_chip.h"
 #include "sim/capture/capture.h"
 #include "sim/render/render_approx.h"
+#include "rtl_model/rtl/zunit_rtl.h"
 #include "sim/render/scene_player.h"
 
 namespace rg1::render {
@@ -59,6 +60,27 @@ const char* fidelity_name(Fidelity f) {
   return "?";
 }
 
+namespace {
+
+// The rtl fidelity: approx with the verilated Z unit clocked in place of the C++ core and its
+// cost model, then the same scene in approx for the cost model's error.
+RenderResult render_rtl(const scene::Scene& s, const RenderOptions& opt) {
+  rtl::ZUnitRtl zunit;
+  RenderOptions o = opt;
+  o.fidelity = Fidelity::Approx;
+  o.zunit = &zunit;
+  o.zunit_clocks = [&zunit] { return zunit.cycles(); };
+  RenderResult r = render_approx(s, o);
+  RenderOptions a = opt;
+  a.fidelity = Fidelity::Approx;
+  a.capture_path.clear();
+  a.trace_path.clear();
+  r.approx_reference = render_approx(s, a).timing;
+  return r;
+}
+
+}  // namespace
+
 RenderResult render_scene(const scene::Scene& scene_in, const RenderOptions& opt) {
   scene::Scene overridden;
   const scene::Scene* s = &scene_in;
@@ -71,10 +93,9 @@ RenderResult render_scene(const scene::Scene& scene_in, const RenderOptions& opt
   switch (opt.fidelity) {
     case Fidelity::Functional: return render_functional(*s, opt);
     case Fidelity::Approx: return render_approx(*s, opt);
-    case Fidelity::Rtl: break;
+    case Fidelity::Rtl: return render_rtl(*s, opt);
   }
-  throw std::runtime_error(std::string("the ") + fidelity_name(opt.fidelity) +
-                           " fidelity is not built yet; use --fidelity functional or approx");
+  throw std::invalid_argument("unknown fidelity");
 }
 
 namespace {

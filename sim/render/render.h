@@ -56,7 +56,9 @@ struct RenderResult {
   uint32_t bus_errors = 0;
   uint32_t memory_used = 0;
   double wall_seconds = 0;                     // the render alone, no loading or comparing
-  std::optional<TimingResult> timing;          // approx only
+  std::optional<TimingResult> timing;          // approx and rtl
+  // rtl only: the same scene in approx, so the cost models' error against the RTL shows.
+  std::optional<TimingResult> approx_reference;
 };
 
 // Throws std::runtime_error (driver errors, fidelities not built) with a message for the user.
