@@ -111,14 +111,21 @@ uint32_t Recorder::read32(uint32_t addr) {
   return v;
 }
 
-ReplayMismatch::ReplayMismatch(size_t i, const Record& r, uint32_t g)
-    : std::runtime_error("replay diverged at " + describe(i, r) + ": the chip returned " + hex(g)),
-      index(i), expected(r), got(g) {}
+ReplayMismatch::ReplayMismatch(size_t i, const Record& r, uint64_t g, bool time_mismatch)
+    : std::runtime_error("replay diverged at " + describe(i, r) +
+                         (time_mismatch ? ": the access happened at t=" + std::to_string(g) + " ps"
+                                        : ": the chip returned " + hex(static_cast<uint32_t>(g)))),
+      index(i), expected(r), got(g), timing(time_mismatch) {}
 
-ReplayStats replay(const Capture& c, driver::Mmio& bus, const std::function<void()>& on_swap) {
+ReplayStats replay(const Capture& c, driver::Mmio& bus, const std::function<void()>& on_swap,
+                   const std::function<uint64_t()>& now_ps) {
   ReplayStats st;
   for (size_t i = 0; i < c.records.size(); ++i) {
     const Record& r = c.records[i];
+    if (now_ps) {
+      const uint64_t t = now_ps();
+      if (t != r.time_ps) throw ReplayMismatch(i, r, t, true);
+    }
     if (r.op == Op::Write) {
       bus.write32(r.addr, r.data);
       ++st.writes;

@@ -53,12 +53,14 @@ class Recorder final : public driver::Mmio {
   std::function<uint64_t()> now_;
 };
 
-// The first read whose value differs from the capture.
+// The first read whose value differs from the capture, or (when the replay knows the time)
+// the first access that happens at another time than it did in the capture.
 struct ReplayMismatch : std::runtime_error {
   size_t index;
   Record expected;
-  uint32_t got;
-  ReplayMismatch(size_t i, const Record& r, uint32_t g);
+  uint64_t got;  // the value read, or the time in ps
+  bool timing;
+  ReplayMismatch(size_t i, const Record& r, uint64_t g, bool time_mismatch = false);
 };
 
 struct ReplayStats {
@@ -66,8 +68,10 @@ struct ReplayStats {
 };
 
 // Issues every access of the capture on `bus`; throws ReplayMismatch at the first read that
-// differs. `on_swap` is called after each CMD_SWAP write.
-ReplayStats replay(const Capture& c, driver::Mmio& bus, const std::function<void()>& on_swap = {});
+// differs. `on_swap` is called after each CMD_SWAP write. With `now_ps`, every access must also
+// happen at the simulated time the capture recorded.
+ReplayStats replay(const Capture& c, driver::Mmio& bus, const std::function<void()>& on_swap = {},
+                   const std::function<uint64_t()>& now_ps = {});
 
 // One line: "#12 t=1.234567us W MODELVIEW[3] = 0x3F800000 (1)".
 std::string describe(size_t index, const Record& r);

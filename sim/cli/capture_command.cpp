@@ -11,7 +11,10 @@
 #include "rtl_model/chip/functional_chip.h"
 #include "sim/capture/capture.h"
 #include "sim/cli/subcommand.h"
+#include "rtl_model/rtl/zunit_rtl.h"
 #include "sim/compare/png_io.h"
+#include "sim/render/render.h"
+#include "sim/render/render_approx.h"
 
 namespace rg1::cli {
 
@@ -33,33 +36,58 @@ class ChipBus final : public driver::Mmio {
 
 struct ReplayArgs {
   std::string file;
-  std::string fidelity = "functional";
+  std::string fidelity = "approx";
   std::optional<std::string> out, report;
 };
 
 int run_replay(const ReplayArgs& a) {
   const capture::Capture cap = capture::read_capture(a.file);
-  if (a.fidelity != "functional")
-    throw std::runtime_error("replay in the " + a.fidelity + " fidelity is not built yet; use --fidelity functional");
-  chip::FunctionalChip chip({cap.memory_bytes});
-  ChipBus bus(chip);
+  const render::Fidelity fid = render::parse_fidelity(a.fidelity);
   capture::ReplayStats st;
+  Image img;
+  std::optional<render::TimingResult> timing;
   try {
-    st = capture::replay(cap, bus);
+    if (fid == render::Fidelity::Functional) {
+      chip::FunctionalChip chip({cap.memory_bytes});
+      ChipBus bus(chip);
+      st = capture::replay(cap, bus);
+      img.rgba = chip.capture_front(img.width, img.height);
+    } else {
+      // A capture made in a timed fidelity carries the time of every access: the replay must
+      // hit each one, which is what makes its cycle count the original's.
+      const bool timed = !cap.records.empty() && cap.records.back().time_ps != 0;
+      std::unique_ptr<rtl::ZUnitRtl> zunit;
+      render::RenderOptions opt;
+      if (fid == render::Fidelity::Rtl) {
+        zunit = std::make_unique<rtl::ZUnitRtl>();
+        opt.zunit = zunit.get();
+        opt.zunit_clocks = [z = zunit.get()] { return z->cycles(); };
+      }
+      const render::RenderResult r = render::run_approx(
+          opt, a.file, cap.memory_bytes, [&](driver::Mmio& bus, const std::function<uint64_t()>& now, render::RenderResult&) {
+            st = capture::replay(cap, bus, {}, timed ? now : std::function<uint64_t()>());
+          });
+      if (!r.frames.empty()) img = r.frames.back();
+      timing = r.timing;
+    }
   } catch (const capture::ReplayMismatch& m) {
     std::cerr << "rg1 replay: " << a.file << ": " << m.what() << "\n";
     return 3;
   }
-  Image img;
-  img.rgba = chip.capture_front(img.width, img.height);
   if (a.out) write_png(*a.out, img);
   std::cout << "rg1 replay " << a.file << " (" << a.fidelity << "): " << st.writes << " writes, " << st.reads
             << " reads matched, " << st.swaps << " swaps";
+  if (timing) std::cout << ", " << timing->total_cycles << " cycles";
   if (a.out) std::cout << " -> " << *a.out;
   std::cout << "\n";
   if (a.report) {
     nlohmann::json j = {{"capture", a.file}, {"fidelity", a.fidelity}, {"writes", st.writes}, {"reads", st.reads},
-                        {"swaps", st.swaps}, {"width", img.width}, {"height", img.height}, {"cycles", nullptr}};
+                        {"swaps", st.swaps}, {"width", img.width}, {"height", img.height}};
+    if (timing) {
+      j["total_cycles"] = timing->total_cycles;
+    } else {
+      j["total_cycles"] = nullptr;
+    }
     std::ofstream f(*a.report);
     f << j.dump(2) << "\n";
     if (!f) throw std::runtime_error("cannot write " + *a.report);
@@ -73,7 +101,7 @@ Subcommand add_replay(CLI::App& app) {
   auto a = std::make_shared<ReplayArgs>();
   CLI::App* c = app.add_subcommand("replay", "Run a captured register stream on the chip without the driver");
   c->add_option("capture", a->file, "Capture file (.rg1cap, from rg1 render --capture)")->required();
-  c->add_option("--fidelity", a->fidelity, "functional | approx | rtl")->default_val("functional");
+  c->add_option("--fidelity", a->fidelity, "functional | approx | rtl (a timed capture needs a timed fidelity to reproduce its cycles)")->default_val("approx");
   c->add_option("--out", a->out, "PNG of what scanout shows at the end");
   c->add_option("--report", a->report, "JSON report file");
   return {c, [a] { return run_replay(*a); }};

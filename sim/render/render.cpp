@@ -37,10 +37,10 @@ RenderResult render_functional(const scene::Scene& s, const RenderOptions& opt);
 
 }  // namespace
 
-void read_counters(driver::Device& dev, RenderResult& r) {
+void read_counters(driver::Mmio& bus, RenderResult& r) {
   for (uint32_t i = 0; i < regs::COUNTER_COUNT; ++i) {
     const auto c = static_cast<regs::Counter>(i);
-    r.counters[regs::counter_name(c)] = dev.read_counter(c);
+    r.counters[regs::counter_name(c)] = bus.read32(regs::counter(c));
   }
 }
 
@@ -119,7 +119,7 @@ RenderResult render_functional(const scene::Scene& s, const RenderOptions& opt) 
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   // The capture ends with the last frame: the counter reads below are the tool's, not the run's.
   if (!opt.capture_path.empty()) capture::write_capture(opt.capture_path, cap);
-  read_counters(dev, r);
+  read_counters(chip_bus, r);
   r.driver = dev.stats();
   r.bus_errors = chip.host().bus_errors();
   r.memory_used = dev.memory_used();

@@ -32,31 +32,29 @@ class FrameGrabber final : public sc::TimingObserver {
 
 }  // namespace
 
-RenderResult render_approx(const scene::Scene& s, const RenderOptions& opt) {
+RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint32_t memory_bytes,
+                        const HostProgram& program) {
   RenderResult r;
   TimingResult t;
   const auto t0 = std::chrono::steady_clock::now();
   sc::fresh_kernel();
-  sc::ApproxChip chip("rg1", opt.timing, {opt.memory_bytes, opt.fault_color_bias_lsb});
+  sc::ApproxChip chip("rg1", opt.timing, {memory_bytes, opt.fault_color_bias_lsb});
   if (opt.zunit) chip.use_zunit(opt.zunit, opt.zunit_clocks);
   FrameGrabber grabber(chip, r.frames);
   chip.add_observer(&grabber);
   std::unique_ptr<traces::ChromeTrace> trace;
   if (!opt.trace_path.empty()) {
-    trace = std::make_unique<traces::ChromeTrace>(opt.trace_path, "RG-1 approx: " + s.path);
+    trace = std::make_unique<traces::ChromeTrace>(opt.trace_path, "RG-1 approx: " + title);
     chip.add_observer(trace.get());
   }
   capture::Capture cap;
-  cap.memory_bytes = opt.memory_bytes;
+  cap.memory_bytes = memory_bytes;
   size_t run_records = 0;
 
   sc::HostCpu host("host", opt.timing.bus, [&](sc::HostBus& hb) {
     capture::Recorder recorder(hb, cap, [&hb] { return hb.now_ps(); });
     driver::Mmio& bus = opt.capture_path.empty() ? static_cast<driver::Mmio&>(hb) : recorder;
-    driver::Device dev(bus, opt.memory_bytes);
-    ScenePlayer player(s, dev);
-    player.upload();
-    for (int f = 0; f < s.frames; ++f) player.frame(f);
+    program(bus, [&hb] { return hb.now_ps(); }, r);
     // The run ends when the chip has nothing left to do. The tool watches for that without a
     // bus access, so any host program issuing the same accesses (a replay) ends at the same
     // cycle.
@@ -64,9 +62,7 @@ RenderResult render_approx(const scene::Scene& s, const RenderOptions& opt) {
     t.end = chip.snapshot();
     run_records = cap.records.size();
     t.host_bus_ps = hb.bus_ps();
-    read_counters(dev, r);
-    r.driver = dev.stats();
-    r.memory_used = dev.memory_used();
+    read_counters(hb, r);
   });
   host.socket.bind(chip.socket());
   sc_core::sc_start();
@@ -91,6 +87,17 @@ RenderResult render_approx(const scene::Scene& s, const RenderOptions& opt) {
   t.flips = chip.flips();
   r.timing = t;
   return r;
+}
+
+RenderResult render_approx(const scene::Scene& s, const RenderOptions& opt) {
+  return run_approx(opt, s.path, opt.memory_bytes, [&](driver::Mmio& bus, const std::function<uint64_t()>&, RenderResult& r) {
+    driver::Device dev(bus, opt.memory_bytes);
+    ScenePlayer player(s, dev);
+    player.upload();
+    for (int f = 0; f < s.frames; ++f) player.frame(f);
+    r.driver = dev.stats();
+    r.memory_used = dev.memory_used();
+  });
 }
 
 }  // namespace rg1::render

@@ -1,6 +1,9 @@
 // The backends of render_scene() (render.cpp dispatches on the fidelity).
 #pragma once
 
+#include <functional>
+#include <string>
+
 #include "driver/device.h"
 #include "sim/render/render.h"
 
@@ -10,6 +13,13 @@ namespace rg1::render {
 RenderResult render_approx(const scene::Scene& s, const RenderOptions& opt);
 
 // Every chip counter, read over the bus by name.
-void read_counters(driver::Device& dev, RenderResult& r);
+void read_counters(driver::Mmio& bus, RenderResult& r);
+
+// A host program on the approx chip: it gets the bus (recorded when opt.capture_path is set),
+// the simulated time, and the result to fill; the run then lasts until the chip is quiet, and
+// the result gains the frames scanout showed, the counters and the timing.
+using HostProgram = std::function<void(driver::Mmio& bus, const std::function<uint64_t()>& now_ps, RenderResult& r)>;
+RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint32_t memory_bytes,
+                        const HostProgram& program);
 
 }  // namespace rg1::render
