@@ -154,18 +154,31 @@ void chip_frame(benchmark::State& st) {
 
 // All of render_scene: a new chip (4 MiB of video memory zeroed), mesh upload over the bus,
 // every frame of the scene and its capture from scanout.
-void chip_render_scene(benchmark::State& st) {
+// The whole render_scene in one fidelity, with swap interval 0 so that vsync idling does not
+// count: frame time, pixels/s and, for the timed fidelities, the real-time factor (simulated
+// chip time over wall time).
+void chip_render_scene(benchmark::State& st, render::Fidelity f) {
   render::RenderOptions o;
-  o.fidelity = render::Fidelity::Functional;
-  double wall = 0, samples = 0;
+  o.fidelity = f;
+  o.swap_interval = 0;
+  double wall = 0, samples = 0, chip_s = 0, cycles = 0;
   for (auto _ : st) {
     const render::RenderResult r = render::render_scene(*g_scene, o);
     wall += r.wall_seconds;
     samples += static_cast<double>(r.counters.at("samples_written"));
+    if (r.timing) {
+      chip_s += r.timing->chip_seconds;
+      cycles += static_cast<double>(r.timing->total_cycles);
+    }
     benchmark::DoNotOptimize(r.frames.data());
   }
   st.counters["wall_seconds"] = benchmark::Counter(wall, benchmark::Counter::kAvgIterations);
   st.counters["pixels_per_s"] = benchmark::Counter(samples, benchmark::Counter::kIsRate);
+  if (f != render::Fidelity::Functional) {
+    st.counters["cycles"] = benchmark::Counter(cycles, benchmark::Counter::kAvgIterations);
+    st.counters["chip_ms"] = benchmark::Counter(chip_s * 1e3, benchmark::Counter::kAvgIterations);
+    st.counters["real_time_factor"] = benchmark::Counter(wall > 0 ? chip_s / wall : 0);
+  }
 }
 
 // CMD_CLEAR alone (colour and depth, as each frame starts), through driver and chip.
@@ -520,7 +533,9 @@ int run(int argc, char** argv) {
   }
 
   benchmark::RegisterBenchmark("chip/frame", chip_frame)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
-  benchmark::RegisterBenchmark("chip/render_scene", chip_render_scene)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+  benchmark::RegisterBenchmark("chip/render_scene", chip_render_scene, render::Fidelity::Functional)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+  benchmark::RegisterBenchmark("approx/render_scene", chip_render_scene, render::Fidelity::Approx)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+  benchmark::RegisterBenchmark("rtl/render_scene", chip_render_scene, render::Fidelity::Rtl)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
   benchmark::RegisterBenchmark("chip/clear", chip_clear)->Unit(benchmark::kMicrosecond);
   if (gl) {
     benchmark::RegisterBenchmark("llvmpipe/frame", llvmpipe_frame)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
