@@ -11,9 +11,7 @@ target_compile_definitions(rg1_unit_tests PRIVATE
 gtest_discover_tests(rg1_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 
 # The contract documents name the tests that hold each row; those tests must exist.
-add_test(NAME Contract.NamedTestsExist
-  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_contract.py
-          ${PROJECT_SOURCE_DIR}/docs/arithmetic.md -- $<TARGET_FILE:rg1_unit_tests>)
+
 
 # RTL units against their C++ cores (tests/rtl, Rtl.*).
 add_subdirectory(rtl)
@@ -28,3 +26,10 @@ target_include_directories(rg1_sc_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rg1_sc_tests PRIVATE RG1_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(rg1_sc_tests DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS sc ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+
+# The contract documents name the tests that hold each row; those tests must exist.
+add_test(NAME Contract.NamedTestsExist
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_contract.py
+          ${PROJECT_SOURCE_DIR}/docs/arithmetic.md ${PROJECT_SOURCE_DIR}/docs/stability.md
+          -- $<TARGET_FILE:rg1_unit_tests> $<TARGET_FILE:rg1_sc_tests> $<TARGET_FILE:rg1_rtl_tests>)
+set_tests_properties(Contract.NamedTestsExist PROPERTIES ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
