@@ -43,37 +43,39 @@ class ZUnitCore final : public ZUnit {
     const uint32_t zb = s.z24 ? 4u : 2u;
     r = ZSpanResult{};
     if (s.addr % zb != 0 || !mem.contains(s.addr, s.count * zb)) return false;
-    uint8_t* row = mem.raw(s.addr);
-    const bool need_z = s.test || s.write;
+    if (!(s.test || s.write)) {
+      std::memset(pass, 1, s.count);
+      return true;
+    }
+    if (s.z24) {
+      run<uint32_t, true>(s, mem.raw(s.addr), pass, r);
+    } else {
+      run<uint16_t, false>(s, mem.raw(s.addr), pass, r);
+    }
+    return true;
+  }
+
+ private:
+  // One loop per storage word, so the format is not re-tested at every sample.
+  template <typename Word, bool kZ24>
+  static void run(const ZSpan& s, uint8_t* row, uint8_t* pass, ZSpanResult& r) {
     int64_t z = s.z;
     for (uint32_t i = 0; i < s.count; ++i, z += s.dz) {
-      pass[i] = 1;
-      if (!need_z) continue;
-      const uint32_t zin = depth_from_plane(z, s.z24);
-      uint32_t zold;
-      if (s.z24) {
-        std::memcpy(&zold, row + i * 4, 4);
-      } else {
-        uint16_t z16;
-        std::memcpy(&z16, row + i * 2, 2);
-        zold = z16;
-      }
-      if (s.test && !depth_pass(s.func, zin, zold)) {
+      const uint32_t zin = depth_from_plane(z, kZ24);
+      Word stored;
+      std::memcpy(&stored, row + i * sizeof(Word), sizeof(Word));
+      if (s.test && !depth_pass(s.func, zin, stored)) {
         pass[i] = 0;
         ++r.z_failed;
         continue;
       }
+      pass[i] = 1;
       if (s.write) {
-        if (s.z24) {
-          std::memcpy(row + i * 4, &zin, 4);
-        } else {
-          const uint16_t z16 = static_cast<uint16_t>(zin);
-          std::memcpy(row + i * 2, &z16, 2);
-        }
+        const Word w = static_cast<Word>(zin);
+        std::memcpy(row + i * sizeof(Word), &w, sizeof(Word));
         ++r.z_writes;
       }
     }
-    return true;
   }
 };
 

@@ -15,24 +15,11 @@
 #include "sim/compare/png_io.h"
 #include "sim/render/render.h"
 #include "sim/render/render_approx.h"
+#include "sim/render/functional_bus.h"
 
 namespace rg1::cli {
 
 namespace {
-
-class ChipBus final : public driver::Mmio {
- public:
-  explicit ChipBus(chip::FunctionalChip& c) : c_(c) {}
-  void write32(uint32_t a, uint32_t d) override { c_.write32(a, d); }
-  uint32_t read32(uint32_t a) override {
-    uint32_t v = 0;
-    c_.read32(a, v);
-    return v;
-  }
-
- private:
-  chip::FunctionalChip& c_;
-};
 
 struct ReplayArgs {
   std::string file;
@@ -49,7 +36,7 @@ int run_replay(const ReplayArgs& a) {
   try {
     if (fid == render::Fidelity::Functional) {
       chip::FunctionalChip chip({cap.memory_bytes});
-      ChipBus bus(chip);
+      render::FunctionalBus bus(chip);
       st = capture::replay(cap, bus);
       img.rgba = chip.capture_front(img.width, img.height);
     } else {

@@ -7,25 +7,11 @@
 #include "sim/render/render_approx.h"
 #include "rtl_model/rtl/zunit_rtl.h"
 #include "sim/render/scene_player.h"
+#include "sim/render/functional_bus.h"
 
 namespace rg1::render {
 
 namespace {
-
-// The functional chip as the driver's bus: a bus error reads as a PCI master abort.
-class FunctionalBus final : public driver::Mmio {
- public:
-  explicit FunctionalBus(chip::FunctionalChip& c) : chip_(c) {}
-  void write32(uint32_t addr, uint32_t data) override { chip_.write32(addr, data); }
-  uint32_t read32(uint32_t addr) override {
-    uint32_t v = 0;
-    chip_.read32(addr, v);
-    return v;
-  }
-
- private:
-  chip::FunctionalChip& chip_;
-};
 
 Image capture(const chip::FunctionalChip& c) {
   Image img;

@@ -10,24 +10,11 @@
 #include "rtl_model/rtl/zunit_rtl.h"
 #include "sim/render/scene_player.h"
 #include "sim/scene/loader.h"
+#include "sim/render/functional_bus.h"
 
 using namespace rg1;
 
 namespace {
-
-class ChipBus final : public driver::Mmio {
- public:
-  explicit ChipBus(chip::FunctionalChip& c) : c_(c) {}
-  void write32(uint32_t a, uint32_t d) override { c_.write32(a, d); }
-  uint32_t read32(uint32_t a) override {
-    uint32_t v = 0;
-    c_.read32(a, v);
-    return v;
-  }
-
- private:
-  chip::FunctionalChip& c_;
-};
 
 struct Frame {
   std::vector<uint8_t> image;
@@ -38,7 +25,7 @@ struct Frame {
 Frame render_frame(const scene::Scene& s, core::ZUnit* z) {
   chip::FunctionalChip chip({8u << 20});
   chip.processor().set_zunit(z);
-  ChipBus bus(chip);
+  render::FunctionalBus bus(chip);
   driver::Device dev(bus, 8u << 20);
   render::ScenePlayer player(s, dev);
   player.upload();

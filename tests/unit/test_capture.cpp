@@ -11,25 +11,12 @@
 #include "sim/capture/capture.h"
 #include "sim/render/render.h"
 #include "sim/scene/loader.h"
+#include "sim/render/functional_bus.h"
 
 using namespace rg1;
 namespace fs = std::filesystem;
 
 namespace {
-
-class ChipBus final : public driver::Mmio {
- public:
-  explicit ChipBus(chip::FunctionalChip& c) : c_(c) {}
-  void write32(uint32_t a, uint32_t d) override { c_.write32(a, d); }
-  uint32_t read32(uint32_t a) override {
-    uint32_t v = 0;
-    c_.read32(a, v);
-    return v;
-  }
-
- private:
-  chip::FunctionalChip& c_;
-};
 
 std::string tmp(const std::string& name) { return (fs::temp_directory_path() / ("rg1_test_" + name)).string(); }
 
@@ -93,7 +80,7 @@ TEST(Capture, ReplayOfEverySceneReproducesTheImage) {
     const render::RenderResult r = render::render_scene(s, o);
     const capture::Capture cap = capture::read_capture(o.capture_path);
     chip::FunctionalChip chip({cap.memory_bytes});
-    ChipBus bus(chip);
+    render::FunctionalBus bus(chip);
     const capture::ReplayStats st = capture::replay(cap, bus);
     EXPECT_EQ(st.swaps, static_cast<size_t>(s.frames)) << e.path();
     Image img;
@@ -111,7 +98,7 @@ TEST(Capture, ReplayStopsAtTheFirstDifferentRead) {
                {capture::Op::Write, regs::FB_SIZE, regs::fb_size::WIDTH.put(64) | regs::fb_size::HEIGHT.put(64), 0},
                {capture::Op::Read, regs::STATUS, 0x1234, 0}};
   chip::FunctionalChip chip;
-  ChipBus bus(chip);
+  render::FunctionalBus bus(chip);
   try {
     capture::replay(c, bus);
     FAIL() << "a different read must stop the replay";

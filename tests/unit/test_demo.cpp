@@ -13,26 +13,13 @@
 #include "sim/render/render.h"
 #include "sim/render/scene_player.h"
 #include "sim/scene/loader.h"
+#include "sim/render/functional_bus.h"
 
 using namespace rg1;
 
 namespace {
 
 scene::Scene demo() { return scene::load_scene(std::string(RG1_SOURCE_DIR) + "/scenes/demo.json"); }
-
-class ChipBus final : public driver::Mmio {
- public:
-  explicit ChipBus(chip::FunctionalChip& c) : c_(c) {}
-  void write32(uint32_t a, uint32_t d) override { c_.write32(a, d); }
-  uint32_t read32(uint32_t a) override {
-    uint32_t v = 0;
-    c_.read32(a, v);
-    return v;
-  }
-
- private:
-  chip::FunctionalChip& c_;
-};
 
 }  // namespace
 
@@ -52,7 +39,7 @@ TEST(Demo, MatchesGolden) {
 TEST(Demo, DepthWithinOneLsbOfGolden) {
   const scene::Scene s = demo();
   chip::FunctionalChip chip;
-  ChipBus bus(chip);
+  render::FunctionalBus bus(chip);
   driver::Device dev(bus, 4u << 20);
   render::ScenePlayer player(s, dev);
   player.upload();

@@ -9,6 +9,7 @@
 
 #include "driver/device.h"
 #include "rtl_model/chip/functional_chip.h"
+#include "sim/render/functional_bus.h"
 
 using namespace rg1;
 using namespace rg1::regs;
@@ -36,20 +37,6 @@ class FakeBus final : public driver::Mmio {
     for (const auto& w : writes) n += w.first == addr;
     return n;
   }
-};
-
-class ChipBus final : public driver::Mmio {
- public:
-  explicit ChipBus(chip::FunctionalChip& c) : c_(c) {}
-  void write32(uint32_t a, uint32_t d) override { c_.write32(a, d); }
-  uint32_t read32(uint32_t a) override {
-    uint32_t v = 0;
-    c_.read32(a, v);
-    return v;
-  }
-
- private:
-  chip::FunctionalChip& c_;
 };
 
 }  // namespace
@@ -151,7 +138,7 @@ TEST(Driver, NormalMatrix) {
 
 TEST(Driver, ReadFrontBufferThroughTheAperture) {
   chip::FunctionalChip chip;
-  ChipBus bus(chip);
+  render::FunctionalBus bus(chip);
   driver::Device dev(bus, 4u << 20);
   driver::FramebufferConfig fb;
   fb.width = 32;
