@@ -167,6 +167,10 @@ Result render(const scene::Scene& s, const Options& opt, const FrameMatrices& m)
   fs.color565 = e.spec && e.color565;
   fs.dither = e.dither;
   fs.lighting = &lighting;
+  // The chip's window z is binary32: good to a Z16 LSB, but only to a few Z24 LSBs near the far
+  // plane, so ties are wider there.
+  if (e.spec && e.depth == DepthStore::Z16) fs.z_tolerance = 1;
+  if (e.spec && e.depth == DepthStore::Z24) fs.z_tolerance = 4;
 
   Accumulator acc;
   accumulator_init(acc, w, h);
@@ -175,7 +179,10 @@ Result render(const scene::Scene& s, const Options& opt, const FrameMatrices& m)
     clear_layer(layer, fs, s.state.clear_color, s.state.clear_depth, buf);
     for (const SetupTriangle& t : tris) rasterize(t, layer, fs, buf, r.counts);
     accumulate(layer, buf, acc);
-    if (e.pattern.layers.size() == 1) r.depth = buf.surface_z;
+    if (e.pattern.layers.size() == 1) {
+      r.depth = buf.surface_z;
+      r.ambiguous = buf.ambiguous;
+    }
   }
 
   OutputFormat fmt;

@@ -66,6 +66,9 @@ struct Result {
   // mode gives the stored depth divided by the format's full scale (Z16: value / 65535), so
   // `depth * 65535` is the exact Z16 integer. Only for one-sample patterns; empty otherwise.
   std::vector<double> depth;
+  // 1 per pixel where two surfaces were within the visibility tolerance of each other (spec
+  // mode, Z16 and Z24, one-sample patterns; empty otherwise): the chip may show either.
+  std::vector<uint8_t> ambiguous;
   // RGB per pixel in [0, 1] before the final 8-bit rounding and the output colour format
   // (Spec mode: the resolved 8-bit sample values / 255), when Options::want_linear_rgb.
   std::vector<float> linear_rgb;

@@ -146,10 +146,15 @@ template <typename ColorFn>
 void fragment(size_t idx, double z, const FragmentState& fs, LayerBuffers& buf, Counts& counts,
               ColorFn color) {
   ++counts.samples_covered;
+  const bool tie = fs.z_tolerance > 0 && !std::isnan(buf.surface_z[idx]) && std::fabs(z - buf.depth[idx]) <= fs.z_tolerance;
   if (fs.depth_test) {
-    if (!depth_passes(fs.depth_func, z, buf.depth[idx])) return;
+    if (!depth_passes(fs.depth_func, z, buf.depth[idx])) {
+      if (tie) buf.ambiguous[idx] = 1;  // the stored surface won by rounding
+      return;
+    }
     if (fs.depth_write) buf.depth[idx] = z;
   }
+  buf.ambiguous[idx] = tie ? 1 : 0;  // a clear winner settles the pixel, whatever came before
   color(&buf.color[idx * 3]);
   buf.surface_z[idx] = z / depth_full_scale(fs.depth);
   ++counts.pixels_drawn;
@@ -250,6 +255,7 @@ void clear_layer(const SampleLayer& layer, const FragmentState& fs, const glm::d
   buf.color.assign(n * 3, 0.0);
   buf.depth.assign(n, depth_clear_value(fs.depth, clear_depth));
   buf.surface_z.assign(n, std::numeric_limits<double>::quiet_NaN());
+  buf.ambiguous.assign(n, 0);
   if (!fs.spec) {
     for (size_t s = 0; s < n; ++s)
       for (int ch = 0; ch < 3; ++ch) buf.color[s * 3 + ch] = clamp01(clear_color[ch]);

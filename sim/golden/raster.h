@@ -20,6 +20,9 @@ struct LayerBuffers {
   std::vector<double> color;      // 3 per sample
   std::vector<double> depth;      // the stored representation (depth.h)
   std::vector<double> surface_z;  // window z of the last fragment written, NaN where none
+  // 1 where a fragment met an earlier one within the visibility tolerance (FragmentState::
+  // z_tolerance): which of the two wins is decided by rounding, not by the scene.
+  std::vector<uint8_t> ambiguous;
 };
 
 struct FragmentState {
@@ -38,6 +41,9 @@ struct FragmentState {
   bool color565 = false;
   bool dither = false;
   const LightingSetup* lighting = nullptr;
+  // Stored-depth units within which two surfaces count as tied for the visibility check (0:
+  // none); spec mode with integer depth only (docs/arithmetic.md, Error bounds).
+  double z_tolerance = 0;
 };
 
 // Fills the layer with the clear colour (Spec: rounded to 8 bits and converted to the buffer

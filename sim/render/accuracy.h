@@ -2,7 +2,9 @@
 // docs/arithmetic.md ("Error bounds: chip against the golden spec mode").
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "sim/compare/metrics.h"
 
@@ -20,10 +22,15 @@ struct Accuracy {
   Comparison cmp;
   int64_t reference_pixels = 0;   // pixels the golden model drew
   int interior_bound = 1;         // LSB (8-bit units)
+  int masked_pixels = 0;          // differing pixels left out as visibility ties
   bool within_bound = false;
   std::string verdict;            // one line for people
 };
 
-Accuracy judge(const Image& chip, const Image& golden, int64_t golden_pixels_drawn, bool rgb565);
+// `ambiguous` (per pixel, may be empty) marks where the golden model saw two surfaces within
+// a depth LSB of each other: the chip may show either, so those pixels are left out
+// (docs/arithmetic.md, Error bounds).
+Accuracy judge(const Image& chip, const Image& golden, int64_t golden_pixels_drawn, bool rgb565,
+               const std::vector<uint8_t>& ambiguous = {});
 
 }  // namespace rg1::render

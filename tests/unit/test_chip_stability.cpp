@@ -119,3 +119,31 @@ TEST(ChipStability, ExtremeExponents) {
     EXPECT_TRUE(r.acc.within_bound) << "shininess " << s << ": " << r.acc.verdict;
   }
 }
+
+TEST(ChipStability, DepthTiesAreLeftOutOfTheVisibilityCheckAndOnlyThey) {
+  // Two walls 200 units away crossing at 6 degrees, near 0.01, far 1000, Z24: along the crossing
+  // the two depths are within a few Z24 LSBs, where binary32 window z cannot decide.
+  const std::string walls = R"({"builtin": "plane"}, "transform": {"translate": [0, 0, -200], "rotate_deg": [90, 0, 0], "scale": [120, 1, 120]},
+      "material": {"ambient": [0.9, 0.2, 0.2], "diffuse": [0, 0, 0]}}, {"mesh": {"builtin": "plane"},
+      "transform": {"translate": [0, 0, -200], "rotate_deg": [90, 6, 0], "scale": [120, 1, 120]},
+      "material": {"ambient": [0.2, 0.3, 0.9], "diffuse": [0, 0, 0]})";
+  const std::string text = R"({"viewport": {"width": 160, "height": 120}, "global_ambient": [1, 1, 1], "lights": [],
+      "camera": {"eye": [0, 0, 0], "target": [0, 0, -1], "fov_y_deg": 30, "near": 0.01, "far": 1000},
+      "state": {"cull": "none", "depth_format": "z24"}, "objects": [{"mesh": )" + walls + "}]}";
+  const scene::Scene s = scene::parse_scene(text, "ties.json", "");
+  const render::RenderResult chip = render::render_scene(s, {});
+  const golden::Result g = golden::render(s, golden::Options{});
+  size_t ties = 0;
+  for (uint8_t t : g.ambiguous) ties += t;
+  EXPECT_GT(ties, 0u);
+  EXPECT_LT(ties, g.ambiguous.size() / 4);  // a band along the shallow crossing (about 14 %), not the image
+  const render::Accuracy masked = render::judge(chip.frames.back(), g.image, g.counts.pixels_drawn, false, g.ambiguous);
+  EXPECT_TRUE(masked.within_bound) << masked.verdict;
+  EXPECT_GT(masked.masked_pixels, 0);
+  // Away from the ties the walls are decided, and a Z core that is off shows there.
+  render::RenderOptions off;
+  off.fault_color_bias_lsb = 2;
+  const render::Accuracy broken =
+      render::judge(render::render_scene(s, off).frames.back(), g.image, g.counts.pixels_drawn, false, g.ambiguous);
+  EXPECT_FALSE(broken.within_bound);
+}
