@@ -6,7 +6,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # The GL side alone links OSMesa, which carries its own GL entry points; libGL (glvnd) must
 # not come in as well, or the gl* symbols would resolve to a dispatcher with no context.
 add_library(rg1_gl_reference STATIC gl_reference.cpp)
-target_link_libraries(rg1_gl_reference PUBLIC rg1_scene rg1_compare PRIVATE PkgConfig::OSMESA PkgConfig::GLM rg1_options)
+target_link_libraries(rg1_gl_reference PUBLIC rg1_scene rg1_compare PRIVATE rg1_player PkgConfig::OSMESA PkgConfig::GLM rg1_options)
 
 add_executable(rg1_bench rg1_bench.cpp prototypes.cpp)
 target_compile_definitions(rg1_bench PRIVATE RG1_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,4 +1,5 @@
 #include "sim/bench/gl_reference.h"
+#include "sim/render/scene_player.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -101,12 +102,7 @@ void GlReference::upload() {
   for (const scene::Mesh& m : s_.meshes) {
     // The chip's vertex layout (position xyz, normal xyz, float32) in one interleaved buffer,
     // 16-bit indices whenever they fit, as the driver uploads them.
-    std::vector<float> v;
-    v.reserve(m.positions.size() * 6);
-    for (size_t i = 0; i < m.positions.size(); ++i) {
-      for (int k = 0; k < 3; ++k) v.push_back(static_cast<float>(m.positions[i][k]));
-      for (int k = 0; k < 3; ++k) v.push_back(static_cast<float>(i < m.normals.size() ? m.normals[i][k] : 0.0));
-    }
+    const std::vector<float> v = render::interleave_vertices(m);
     GpuMesh g;
     g.count = static_cast<int>(m.indices.size());
     g.u32 = m.positions.size() > 0xFFFF;

@@ -375,49 +375,44 @@ void core_span_walker(benchmark::State& st) {
   st.counters["spans_per_frame"] = static_cast<double>(w.spans.size());
 }
 
-void core_shade_span(benchmark::State& st) {
+using ShadeSpanFn = bool (*)(const core::Span&, const core::Triangle&, const core::PixelState&, core::VideoMemory&,
+                             core::Counters&);
+
+// One frame's spans through a shade_span implementation, with the depth buffer reset to its
+// cleared state before each pass (not timed), so every pass passes and fails as the frame did.
+void time_shade_span(benchmark::State& st, ShadeSpanFn fn) {
   const FrameWork& w = *g_work;
-  if (w.draws.empty()) {
-    st.SkipWithError("the scene draws nothing");
-    return;
-  }
   core::VideoMemory mem(4u << 20);
   core::Counters cnt;
   const core::PixelState& p0 = w.draws.front().ds.pixel;
   for (auto _ : st) {
-    // Z as cleared, so every iteration passes and fails the depth test as the frame did.
     st.PauseTiming();
     std::memcpy(mem.raw(p0.depth_base), w.cleared_depth.data(), w.cleared_depth.size());
     st.ResumeTiming();
     for (const FrameWork::SpanJob& j : w.spans) {
       const FrameWork::SetTri& t = w.raster_in[j.tri];
-      benchmark::DoNotOptimize(core::shade_span(j.span, t.t, w.draws[t.draw].ds.pixel, mem, cnt));
+      benchmark::DoNotOptimize(fn(j.span, t.t, w.draws[t.draw].ds.pixel, mem, cnt));
     }
   }
   per_item(st, w.pixels, "pixel", "pixels");
 }
 
+void core_shade_span(benchmark::State& st) {
+  if (g_work->draws.empty()) {
+    st.SkipWithError("the scene draws nothing");
+    return;
+  }
+  time_shade_span(st, &core::shade_span);
+}
+
 // ---- The proposed replacement (prototypes.h), on the same work -----------------------------
 
 void proto_shade_span(benchmark::State& st) {
-  const FrameWork& w = *g_work;
   if (!g_span_error.empty()) {
     st.SkipWithError(g_span_error.c_str());
     return;
   }
-  core::VideoMemory mem(4u << 20);
-  core::Counters cnt;
-  const core::PixelState& p0 = w.draws.front().ds.pixel;
-  for (auto _ : st) {
-    st.PauseTiming();
-    std::memcpy(mem.raw(p0.depth_base), w.cleared_depth.data(), w.cleared_depth.size());
-    st.ResumeTiming();
-    for (const FrameWork::SpanJob& j : w.spans) {
-      const FrameWork::SetTri& t = w.raster_in[j.tri];
-      benchmark::DoNotOptimize(proto::shade_span(j.span, t.t, w.draws[t.draw].ds.pixel, mem, cnt));
-    }
-  }
-  per_item(st, w.pixels, "pixel", "pixels");
+  time_shade_span(st, &proto::shade_span);
 }
 
 // The prototype must leave exactly what the chip leaves; a benchmark of a wrong answer would be

@@ -86,18 +86,20 @@ uint32_t clear_depth_value(const scene::Scene& s) {
 
 ScenePlayer::ScenePlayer(const scene::Scene& s, driver::Device& dev) : s_(s), dev_(dev) {}
 
+std::vector<float> interleave_vertices(const scene::Mesh& m) {
+  std::vector<float> v;
+  v.reserve(m.positions.size() * 6);
+  for (size_t i = 0; i < m.positions.size(); ++i) {
+    for (int k = 0; k < 3; ++k) v.push_back(static_cast<float>(m.positions[i][k]));
+    for (int k = 0; k < 3; ++k) v.push_back(static_cast<float>(i < m.normals.size() ? m.normals[i][k] : 0.0));
+  }
+  return v;
+}
+
 void ScenePlayer::upload() {
   dev_.configure(framebuffer_config(s_));
   meshes_.clear();
-  for (const scene::Mesh& m : s_.meshes) {
-    std::vector<float> v;
-    v.reserve(m.positions.size() * 6);
-    for (size_t i = 0; i < m.positions.size(); ++i) {
-      for (int k = 0; k < 3; ++k) v.push_back(static_cast<float>(m.positions[i][k]));
-      for (int k = 0; k < 3; ++k) v.push_back(static_cast<float>(i < m.normals.size() ? m.normals[i][k] : 0.0));
-    }
-    meshes_.push_back(dev_.upload_mesh(v, m.indices));
-  }
+  for (const scene::Mesh& m : s_.meshes) meshes_.push_back(dev_.upload_mesh(interleave_vertices(m), m.indices));
 }
 
 void ScenePlayer::frame(int f) {

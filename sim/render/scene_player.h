@@ -25,6 +25,8 @@ class ScenePlayer {
 };
 
 driver::FramebufferConfig framebuffer_config(const scene::Scene& s);
+// The chip's vertex layout: position xyz then normal xyz, float32, interleaved (VB_BASE).
+std::vector<float> interleave_vertices(const scene::Mesh& m);
 uint32_t clear_depth_value(const scene::Scene& s);
 
 }  // namespace rg1::render
