@@ -33,7 +33,7 @@ struct ChipState {
     irq_changed.notify();
   }
   // Nothing queued, decoding or in the pipeline: what a memory-aperture read waits for.
-  bool quiet() const { return cmd.empty() && cp_idle && in_flight == 0; }
+  bool quiet() const { return cmd.empty() && cp_idle && in_flight == 0 && !flip_pending; }
 
   TimingConfig cfg;
   uint64_t cycle_ps;
@@ -53,6 +53,7 @@ struct ChipState {
 
   uint32_t swaps_pending = 0;   // counted at the host write, as on the Voodoo
   uint32_t displayed = 0;       // the colour buffer scanout shows
+  bool flip_pending = false;    // triple buffering: a SWAP waits for its vblank while drawing goes on
   uint32_t vsyncs = 0;
   uint32_t scan_line = 0;       // v_active and beyond: vertical blank
 

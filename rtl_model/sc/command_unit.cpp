@@ -9,6 +9,7 @@ CommandUnit::CommandUnit(sc_core::sc_module_name name, ChipState& st)
     : sc_core::sc_module(name), st_(st), recorder_(st.cfg, st.cp) {
   st_.cp.set_observer(&recorder_);
   SC_THREAD(run);
+  SC_THREAD(flipper);
 }
 
 void CommandUnit::flush() {
@@ -90,6 +91,14 @@ void CommandUnit::fence(const chip::Command& c) {
 
 void CommandUnit::swap(const chip::Command& c) {
   drain();
+  const uint64_t drawn_ps = now_ps();  // everything before the SWAP has drawn
+  const bool waited = st_.flip_pending;
+  if (st_.flip_pending) {
+    // Triple buffering: the one spare buffer is taken by the flip still waiting.
+    stats_.enter(kBlocked);
+    while (st_.flip_pending) wait(flip_done_);
+    stats_.enter(kBusy);
+  }
   const chip::WorkItem w = st_.cp.execute(st_.host.decode(c.addr), c);
   WorkBatch resolve;
   if (recorder_.resolve_batch(w, resolve)) {
@@ -99,7 +108,18 @@ void CommandUnit::swap(const chip::Command& c) {
   FlipRecord f;
   f.frame = static_cast<uint32_t>(st_.flips.size());
   f.interval = w.swap_interval;
-  f.ready_ps = now_ps();
+  // Ready is when the frame was done: after its resolve, or, when it had to wait for the
+  // previous flip to free a buffer, when its drawing ended.
+  f.ready_ps = waited ? drawn_ps : now_ps();
+  if (w.swap_interval > 0 && st_.cp.reg(regs::BUFFER_COUNT) == 3) {
+    // With a third buffer, drawing after the SWAP goes into a buffer scanout does not show, so
+    // the command processor goes on and the flip happens on its own at the vblank.
+    pending_ = f;
+    pending_target_vsync_ = st_.vsyncs + w.swap_interval;
+    st_.flip_pending = true;
+    flip_requested_.notify();
+    return;
+  }
   if (w.swap_interval > 0) {
     // The n-th vertical blank from now; later commands wait with the flip.
     const uint32_t target = st_.vsyncs + w.swap_interval;
@@ -112,12 +132,29 @@ void CommandUnit::swap(const chip::Command& c) {
     f.tear_line = static_cast<int>(st_.scan_line);
     ++st_.tearing_flips;
   }
+  complete_flip(f);
+}
+
+void CommandUnit::complete_flip(FlipRecord f) {
   st_.displayed = st_.cp.front_buffer();
   if (st_.swaps_pending > 0) --st_.swaps_pending;
   f.flip_ps = now_ps();
   f.vsync = st_.vsyncs;
   st_.flips.push_back(f);
   for (TimingObserver* o : st_.observers) o->on_flip(f);
+}
+
+void CommandUnit::flipper() {
+  for (;;) {
+    wait(flip_requested_);
+    while (st_.vsyncs < pending_target_vsync_) wait(st_.vblank);
+    ++st_.vsync_waits;
+    st_.vsync_wait_ps += now_ps() - pending_.ready_ps;
+    complete_flip(pending_);
+    st_.flip_pending = false;
+    flip_done_.notify();
+    if (st_.quiet()) st_.quieted.notify();
+  }
 }
 
 }  // namespace rg1::sc

@@ -31,12 +31,17 @@ class CommandUnit : public sc_core::sc_module {
   void issue(const WorkBatch& b);
   void drain();
   void flush();  // waits out the decode cycles charged so far
+  void flipper();  // triple buffering: completes a pending flip at its vblank
+  void complete_flip(FlipRecord f);
 
   ChipState& st_;
   WorkRecorder recorder_;
   UnitStats stats_;
   uint64_t pending_cycles_ = 0;
   uint32_t draws_ = 0;
+  FlipRecord pending_;
+  uint32_t pending_target_vsync_ = 0;
+  sc_core::sc_event flip_requested_, flip_done_;
 };
 
 }  // namespace rg1::sc

@@ -71,6 +71,7 @@ driver::FramebufferConfig framebuffer_config(const scene::Scene& s) {
     case scene::AAMode::Quincunx: fb.aa = fb_format::Aa::QUINCUNX; break;
   }
   fb.dither = s.state.dither;
+  fb.buffers = s.state.buffers;
   for (const glm::ivec2& j : s.state.jitter)
     fb.jitter.emplace_back(static_cast<uint8_t>(j.x), static_cast<uint8_t>(j.y));
   return fb;

@@ -666,7 +666,7 @@ class Loader {
     members(n, path,
             {"shading", "cull", "depth_test", "depth_write", "depth_func", "depth_format", "color_format",
              "dither", "aa", "jitter", "lighting", "specular_needs_ndotl", "local_viewer", "clear_color",
-             "clear_depth", "swap_interval"},
+             "clear_depth", "swap_interval", "buffers"},
             [&](const Member& m, const std::string& p) {
               const Node& v = m.value;
               if (m.key == "shading") {
@@ -714,6 +714,8 @@ class Loader {
                   fail(v, p + ": must be from 0 (near) to 1 (far), got " + spelled(v));
               } else if (m.key == "swap_interval") {
                 s.swap_interval = static_cast<int>(integer(v, p, 0, 4));
+              } else if (m.key == "buffers") {
+                s.buffers = static_cast<int>(integer(v, p, 2, 3));
               }
             });
     if (s.aa == AAMode::Random && s.jitter.empty())

@@ -110,6 +110,7 @@ struct RenderState {
   glm::dvec3 clear_color{0.0};
   double clear_depth = 1.0;
   int swap_interval = 1;
+  int buffers = 2;  // display buffers: 2 (double buffering) or 3 (triple)
 };
 
 struct Viewport {

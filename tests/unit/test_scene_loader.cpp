@@ -486,6 +486,7 @@ TEST(SceneLoader, AllKeysRead) {
   EXPECT_EQ(st.clear_color, glm::dvec3(0.1, 0.2, 0.3));
   EXPECT_EQ(st.clear_depth, 0.5);
   EXPECT_EQ(st.swap_interval, 2);
+  EXPECT_EQ(st.buffers, 3);
   EXPECT_EQ(s.frames, 7);
   EXPECT_FALSE(s.allow_nonfinite);
 }
