@@ -17,6 +17,7 @@ struct RenderArgs {
   int memory_mib = 4;
   // approx fidelity
   std::optional<std::string> trace;    // Chrome/Perfetto JSON
+  std::optional<std::string> trace_csv;  // the same counter samples as CSV
   uint64_t trace_interval = 1000;      // cycles between counter samples
   std::optional<int> swap_interval;    // overrides the scene's
   double clock_mhz = 100.0;

@@ -60,11 +60,12 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   if (a.batch_triangles < 1 || a.batch_triangles > 4096) throw std::invalid_argument("--batch-triangles must be 1..4096");
   opt.timing.batch_triangles = static_cast<uint32_t>(a.batch_triangles);
   opt.timing.trace_interval_cycles = a.trace_interval;
-  if (a.trace) {
+  if (a.trace || a.trace_csv) {
     if (opt.fidelity == render::Fidelity::Functional)
-      throw std::invalid_argument("--trace needs a timed fidelity (--fidelity approx): functional has no time");
+      throw std::invalid_argument("--trace and --trace-csv need a timed fidelity (--fidelity approx): functional has no time");
     if (a.trace_interval == 0) throw std::invalid_argument("--trace-interval must be at least 1 cycle");
-    opt.trace_path = *a.trace;
+    if (a.trace) opt.trace_path = *a.trace;
+    if (a.trace_csv) opt.csv_path = *a.trace_csv;
   }
   const render::RenderResult r = render::render_scene(s, opt);
 
@@ -204,6 +205,7 @@ Subcommand add_render(CLI::App& app) {
   r->add_option("--memory-mib", a->memory_mib, "Video memory of the board")->default_val(4);
   r->add_option("--capture", a->capture, "Record every host access into a .rg1cap file (rg1 replay, rg1 dump)");
   r->add_option("--trace", a->trace, "approx: write a Chrome/Perfetto JSON trace of the counters (docs/timing.md)");
+  r->add_option("--trace-csv", a->trace_csv, "approx: write the counter samples as CSV, one row per sample, cumulative counters");
   r->add_option("--trace-interval", a->trace_interval, "approx: cycles between trace counter samples")->default_val(1000);
   r->add_option("--swap-interval", a->swap_interval, "Override the scene's swap interval (0: flip at once, for benchmarks)");
   r->add_option("--clock-mhz", a->clock_mhz, "approx: core clock")->default_val(100.0);

@@ -61,6 +61,7 @@ RenderResult render_rtl(const scene::Scene& s, const RenderOptions& opt) {
   a.fidelity = Fidelity::Approx;
   a.capture_path.clear();
   a.trace_path.clear();
+  a.csv_path.clear();
   r.approx_reference = render_approx(s, a).timing;
   return r;
 }

@@ -32,6 +32,7 @@ struct RenderOptions {
   std::optional<int> swap_interval;  // overrides the scene's (0: benchmarks measure busy time alone)
   sc::TimingConfig timing;       // approx: clock, FIFOs, cost models, memory, bus, display
   std::string trace_path;        // approx: non-empty: write a Chrome/Perfetto JSON trace here
+  std::string csv_path;          // approx: non-empty: write the counter samples as CSV here
   // approx: a Z unit in place of the C++ core (not owned), and its clock count for timing.
   core::ZUnit* zunit = nullptr;
   std::function<uint64_t()> zunit_clocks;

@@ -9,6 +9,7 @@
 #include "sim/capture/capture.h"
 #include "sim/render/scene_player.h"
 #include "traces/chrome_trace.h"
+#include "traces/csv_trace.h"
 
 namespace rg1::render {
 
@@ -47,6 +48,11 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
     trace = std::make_unique<traces::ChromeTrace>(opt.trace_path, "RG-1 approx: " + title);
     chip.add_observer(trace.get());
   }
+  std::unique_ptr<traces::CsvTrace> csv;
+  if (!opt.csv_path.empty()) {
+    csv = std::make_unique<traces::CsvTrace>(opt.csv_path);
+    chip.add_observer(csv.get());
+  }
   capture::Capture cap;
   cap.memory_bytes = memory_bytes;
   size_t run_records = 0;
@@ -79,6 +85,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
     trace->finish(t.end);
     t.trace_events = trace->events();
   }
+  if (csv) csv->finish(t.end);
   r.bus_errors = chip.host().bus_errors();
   t.clock_hz = opt.timing.core_clock_hz;
   t.total_cycles = t.end.cycles;
