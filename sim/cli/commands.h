@@ -1,9 +1,12 @@
 // The rg1 subcommands as functions, so tests can run them without a process.
 #pragma once
 
+#include <map>
 #include <optional>
 #include <ostream>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 namespace rg1::cli {
 
@@ -34,6 +37,10 @@ struct GoldenArgs {
 };
 
 // Exit codes: 0 done, 1 error (message on stderr via exception), 2 error bound broken (--check).
+// Every number in a JSON document by its path ("units.zunit.busy", "rows[3].chip_cycles"):
+// what rg1 diff compares.
+void flatten_numbers(const nlohmann::json& j, const std::string& at, std::map<std::string, double>& out);
+
 int render_command(const RenderArgs& a, std::ostream& out);
 int golden_command(const GoldenArgs& a, std::ostream& out);
 

@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
       rg1::cli::add_replay(app),
       rg1::cli::add_dump(app),
       rg1::cli::add_quality(app),
+      rg1::cli::add_diff(app),
   };
   CLI11_PARSE(app, argc, argv);
   try {

@@ -19,5 +19,6 @@ Subcommand add_golden(CLI::App& app);   // golden_command.cpp
 Subcommand add_replay(CLI::App& app);   // capture_command.cpp
 Subcommand add_dump(CLI::App& app);     // capture_command.cpp
 Subcommand add_quality(CLI::App& app);  // quality_command.cpp
+Subcommand add_diff(CLI::App& app);     // diff_command.cpp
 
 }  // namespace rg1::cli

@@ -1,0 +1,88 @@
+// rg1 diff: two JSON reports (rg1 render, rg1 replay, rg1 quality) side by side: every number
+// that differs, with its change, so two runs of a sweep or a before/after of a change read as
+// one table.
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/cli/commands.h"
+#include "sim/cli/subcommand.h"
+
+namespace rg1::cli {
+
+namespace {
+
+nlohmann::json read_json(const std::string& path) {
+  std::ifstream f(path);
+  if (!f) throw std::runtime_error("cannot open " + path);
+  try {
+    return nlohmann::json::parse(f);
+  } catch (const nlohmann::json::parse_error& e) {
+    throw std::runtime_error(path + ": not a JSON report: " + e.what());
+  }
+}
+
+}  // namespace
+
+void flatten_numbers(const nlohmann::json& j, const std::string& at, std::map<std::string, double>& out) {
+  if (j.is_number()) {
+    out[at] = j.get<double>();
+  } else if (j.is_object()) {
+    for (auto it = j.begin(); it != j.end(); ++it) flatten_numbers(it.value(), at.empty() ? it.key() : at + "." + it.key(), out);
+  } else if (j.is_array()) {
+    for (size_t i = 0; i < j.size(); ++i) flatten_numbers(j[i], at + "[" + std::to_string(i) + "]", out);
+  }
+}
+
+namespace {
+
+struct DiffArgs {
+  std::string a, b;
+  bool all = false;
+  std::string filter;
+};
+
+int run_diff(const DiffArgs& d) {
+  std::map<std::string, double> a, b;
+  flatten_numbers(read_json(d.a), "", a);
+  flatten_numbers(read_json(d.b), "", b);
+  std::map<std::string, bool> keys;
+  for (const auto& [k, v] : a) keys[k] = true;
+  for (const auto& [k, v] : b) keys[k] = true;
+  std::printf("%-48s %16s %16s %12s %9s\n", "value", d.a.c_str(), d.b.c_str(), "change", "%");
+  int differing = 0;
+  for (const auto& [k, unused] : keys) {
+    (void)unused;
+    if (!d.filter.empty() && k.find(d.filter) == std::string::npos) continue;
+    const bool in_a = a.count(k) != 0, in_b = b.count(k) != 0;
+    const double va = in_a ? a[k] : NAN, vb = in_b ? b[k] : NAN;
+    const bool same = in_a && in_b && va == vb;
+    if (same && !d.all) continue;
+    if (!same) ++differing;
+    char pct[32] = "";
+    if (in_a && in_b && va != 0) std::snprintf(pct, sizeof pct, "%+.2f", 100.0 * (vb - va) / std::fabs(va));
+    std::printf("%-48s %16.6g %16.6g %12.6g %9s\n", k.c_str(), va, vb, in_a && in_b ? vb - va : NAN, pct);
+  }
+  std::printf("%d values differ of %zu\n", differing, keys.size());
+  return 0;
+}
+
+}  // namespace
+
+Subcommand add_diff(CLI::App& app) {
+  auto d = std::make_shared<DiffArgs>();
+  CLI::App* c = app.add_subcommand("diff", "Compare two JSON reports: every number that differs, with its change");
+  c->add_option("a", d->a, "First report (the baseline)")->required();
+  c->add_option("b", d->b, "Second report")->required();
+  c->add_flag("--all", d->all, "Also list the values that are equal");
+  c->add_option("--filter", d->filter, "Only values whose path contains this text, e.g. timing or error");
+  return {c, [d] { return run_diff(*d); }};
+}
+
+}  // namespace rg1::cli
