@@ -22,6 +22,7 @@
 #include "sim/bench/prototypes.h"
 #include "sim/compare/metrics.h"
 #include "sim/compare/png_io.h"
+#include "sim/golden/golden.h"
 #include "sim/render/render.h"
 #include "sim/render/scene_player.h"
 #include "sim/scene/loader.h"
@@ -179,6 +180,21 @@ void chip_render_scene(benchmark::State& st, render::Fidelity f) {
     st.counters["chip_ms"] = benchmark::Counter(chip_s * 1e3, benchmark::Counter::kAvgIterations);
     st.counters["real_time_factor"] = benchmark::Counter(wall > 0 ? chip_s / wall : 0);
   }
+}
+
+// The golden model alone, per mode: the yardstick's own cost beside the chip's.
+void golden_render(benchmark::State& st, golden::Mode mode, scene::Shading shading, int samples_per_axis) {
+  golden::Options o;
+  o.mode = mode;
+  o.shading = shading;
+  o.ideal_samples_per_axis = samples_per_axis;
+  double drawn = 0;
+  for (auto _ : st) {
+    const golden::Result r = golden::render(*g_scene, o);
+    drawn += static_cast<double>(r.counts.pixels_drawn);
+    benchmark::DoNotOptimize(r.image.rgba.data());
+  }
+  st.counters["pixels_per_s"] = benchmark::Counter(drawn, benchmark::Counter::kIsRate);
 }
 
 // CMD_CLEAR alone (colour and depth, as each frame starts), through driver and chip.
@@ -531,6 +547,9 @@ int run(int argc, char** argv) {
   benchmark::RegisterBenchmark("chip/render_scene", chip_render_scene, render::Fidelity::Functional)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
   benchmark::RegisterBenchmark("approx/render_scene", chip_render_scene, render::Fidelity::Approx)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
   benchmark::RegisterBenchmark("rtl/render_scene", chip_render_scene, render::Fidelity::Rtl)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+  benchmark::RegisterBenchmark("golden/spec_gouraud", golden_render, golden::Mode::Spec, scene::Shading::Gouraud, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark("golden/spec_phong", golden_render, golden::Mode::Spec, scene::Shading::Phong, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
+  benchmark::RegisterBenchmark("golden/ideal_phong_8x8", golden_render, golden::Mode::Ideal, scene::Shading::Phong, 8)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
   benchmark::RegisterBenchmark("chip/clear", chip_clear)->Unit(benchmark::kMicrosecond);
   if (gl) {
     benchmark::RegisterBenchmark("llvmpipe/frame", llvmpipe_frame)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
