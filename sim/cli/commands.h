@@ -5,6 +5,7 @@
 #include <optional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -40,6 +41,9 @@ struct GoldenArgs {
 // Every number in a JSON document by its path ("units.zunit.busy", "rows[3].chip_cycles"):
 // what rg1 diff compares.
 void flatten_numbers(const nlohmann::json& j, const std::string& at, std::map<std::string, double>& out);
+
+// Merges the point_<i>.json files of sweep shards into one CSV; 2 when points are missing.
+int sweep_merge(const std::vector<std::string>& dirs, const std::string& csv);
 
 int render_command(const RenderArgs& a, std::ostream& out);
 int golden_command(const GoldenArgs& a, std::ostream& out);

@@ -13,6 +13,7 @@
 #include "sim/compare/png_io.h"
 #include "sim/compare/report_json.h"
 #include "sim/golden/golden.h"
+#include "sim/render/sweep.h"
 #include "sim/render/accuracy.h"
 #include "sim/render/render.h"
 #include "sim/scene/loader.h"
@@ -20,23 +21,6 @@
 namespace rg1::cli {
 
 namespace {
-
-scene::Shading parse_shading(const std::string& s) {
-  if (s == "flat") return scene::Shading::Flat;
-  if (s == "gouraud") return scene::Shading::Gouraud;
-  if (s == "phong") return scene::Shading::Phong;
-  throw std::invalid_argument("unknown shading '" + s + "' (flat, gouraud, phong)");
-}
-
-scene::AAMode parse_aa(const std::string& s) {
-  if (s == "none") return scene::AAMode::None;
-  if (s == "grid2x2") return scene::AAMode::Grid2x2;
-  if (s == "grid4x4") return scene::AAMode::Grid4x4;
-  if (s == "rotated4") return scene::AAMode::Rotated4;
-  if (s == "random") return scene::AAMode::Random;
-  if (s == "quincunx") return scene::AAMode::Quincunx;
-  throw std::invalid_argument("unknown AA mode '" + s + "' (none, grid2x2, grid4x4, rotated4, random, quincunx)");
-}
 
 }  // namespace
 
@@ -50,8 +34,8 @@ int golden_command(const GoldenArgs& a, std::ostream& out) {
   } else {
     throw std::invalid_argument("unknown golden mode '" + a.mode + "' (spec, ideal)");
   }
-  if (a.shading) o.shading = parse_shading(*a.shading);
-  if (a.aa) o.aa = parse_aa(*a.aa);
+  if (a.shading) o.shading = render::parse_shading(*a.shading);
+  if (a.aa) o.aa = render::parse_aa_mode(*a.aa);
   o.ideal_samples_per_axis = a.samples_per_axis;
   if (a.frame < 0 || a.frame >= s.frames) throw std::invalid_argument("--frame must be in 0.." + std::to_string(s.frames - 1));
   const golden::Result g = golden::render(s, o, a.frame);

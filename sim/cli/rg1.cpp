@@ -16,6 +16,8 @@ int main(int argc, char** argv) {
       rg1::cli::add_dump(app),
       rg1::cli::add_quality(app),
       rg1::cli::add_diff(app),
+      rg1::cli::add_sweep(app),
+      rg1::cli::add_sweep_merge(app),
   };
   CLI11_PARSE(app, argc, argv);
   try {

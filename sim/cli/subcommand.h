@@ -20,5 +20,7 @@ Subcommand add_replay(CLI::App& app);   // capture_command.cpp
 Subcommand add_dump(CLI::App& app);     // capture_command.cpp
 Subcommand add_quality(CLI::App& app);  // quality_command.cpp
 Subcommand add_diff(CLI::App& app);     // diff_command.cpp
+Subcommand add_sweep(CLI::App& app);    // sweep_command.cpp
+Subcommand add_sweep_merge(CLI::App& app);  // sweep_command.cpp
 
 }  // namespace rg1::cli

@@ -1,0 +1,47 @@
+// Parameter sweeps: the cartesian product of a few chip and scene parameters, each point an
+// independent simulation. Points are numbered, a shard k/n takes the points i with i % n == k-1,
+// and each point is its own result file, so GNU Parallel or a Slurm job array can run the
+// shards anywhere and a merge step puts the table together (no scheduler of our own).
+#pragma once
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/render/render.h"
+#include "sim/scene/scene.h"
+
+namespace rg1::render {
+
+struct SweepAxis {
+  std::string name;                 // one of sweep_parameters()
+  std::vector<std::string> values;  // as written after '='
+};
+
+// The parameters a sweep can vary, with the values each takes, for --help and errors.
+const std::vector<std::pair<std::string, std::string>>& sweep_parameters();
+
+// "pipes=1,2,4" -> {pipes, {1, 2, 4}}; throws std::invalid_argument naming what is wrong.
+SweepAxis parse_axis(const std::string& spec);
+size_t sweep_size(const std::vector<SweepAxis>& axes);
+// Point i: the first axis varies slowest.
+std::map<std::string, std::string> sweep_point(const std::vector<SweepAxis>& axes, size_t index);
+// Applies one point to a copy of the scene and options; throws std::invalid_argument for a value
+// the parameter does not take.
+void apply_point(const std::map<std::string, std::string>& point, scene::Scene& s, RenderOptions& o);
+
+// Renders one point (approx fidelity, swap interval 0 unless the point sets it) and returns its
+// result: the parameters, cycles, simulated frame time, wall time, real-time factor, per-unit
+// busy share and, with `golden`, the error against the golden model's spec mode.
+nlohmann::json run_point(const scene::Scene& base, const std::map<std::string, std::string>& point, size_t index,
+                         bool golden);
+
+// "k/n" with 1 <= k <= n.
+std::pair<size_t, size_t> parse_shard(const std::string& spec);
+
+scene::AAMode parse_aa_mode(const std::string& s);
+scene::Shading parse_shading(const std::string& s);
+
+}  // namespace rg1::render

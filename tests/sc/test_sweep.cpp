@@ -1,0 +1,64 @@
+// Sweep.*: points, shards and the merge of a parameter sweep.
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "sim/cli/commands.h"
+#include "sim/render/sweep.h"
+#include "tests/sc/approx_test_util.h"
+
+namespace rg1::test {
+
+namespace fs = std::filesystem;
+
+TEST(Sweep, PointsAreTheCartesianProductAndShardsPartitionThem) {
+  const std::vector<render::SweepAxis> axes = {render::parse_axis("pipes=1,2,4"), render::parse_axis("aa=none,quincunx")};
+  ASSERT_EQ(render::sweep_size(axes), 6u);
+  EXPECT_EQ(render::sweep_point(axes, 0), (std::map<std::string, std::string>{{"pipes", "1"}, {"aa", "none"}}));
+  EXPECT_EQ(render::sweep_point(axes, 5), (std::map<std::string, std::string>{{"pipes", "4"}, {"aa", "quincunx"}}));
+  std::set<std::map<std::string, std::string>> seen;
+  for (size_t i = 0; i < 6; ++i) seen.insert(render::sweep_point(axes, i));
+  EXPECT_EQ(seen.size(), 6u);
+  EXPECT_EQ(render::parse_shard("2/3"), (std::pair<size_t, size_t>{2, 3}));
+  EXPECT_THROW(render::parse_shard("4/3"), std::invalid_argument);
+  EXPECT_THROW(render::parse_axis("pipes=3"), std::invalid_argument);    // a value the chip does not have
+  EXPECT_THROW(render::parse_axis("colour=rgb565"), std::invalid_argument);  // an unknown parameter
+  EXPECT_THROW(render::parse_axis("pipes"), std::invalid_argument);
+}
+
+TEST(Sweep, PointsRunAndTheMergeFindsMissingOnes) {
+  const scene::Scene s = quad_scene(0.5, 0.5);
+  const fs::path dir = fs::temp_directory_path() / "rg1_sweep_test";
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::vector<render::SweepAxis> axes = {render::parse_axis("clock_mhz=50,100")};
+  double chip_ms[2] = {};
+  for (size_t i = 0; i < 2; ++i) {
+    nlohmann::json j = render::run_point(s, render::sweep_point(axes, i), i, true);
+    j["points"] = 2;
+    ASSERT_FALSE(j.contains("error")) << j.dump();
+    EXPECT_TRUE(j["within_bound"].get<bool>());
+    chip_ms[i] = j["chip_ms"].get<double>();
+    std::ofstream(dir / ("point_" + std::to_string(i) + ".json")) << j.dump();
+  }
+  EXPECT_GT(chip_ms[0], 1.5 * chip_ms[1]);  // half the clock, about twice the frame time
+  const std::string csv = (dir / "table.csv").string();
+  EXPECT_EQ(cli::sweep_merge({dir.string()}, csv), 0);
+  std::ifstream f(csv);
+  std::string header, row0, row1, extra;
+  std::getline(f, header);
+  std::getline(f, row0);
+  std::getline(f, row1);
+  EXPECT_FALSE(std::getline(f, extra));
+  EXPECT_EQ(header.rfind("index,clock_mhz,", 0), 0u) << header;
+  EXPECT_EQ(row1.rfind("1,100,", 0), 0u) << row1;
+  fs::remove(dir / "point_1.json");
+  EXPECT_EQ(cli::sweep_merge({dir.string()}, csv), 2);  // point 1 of 2 is missing
+  fs::remove_all(dir);
+}
+
+}  // namespace rg1::test
