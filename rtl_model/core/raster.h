@@ -22,13 +22,25 @@ class SpanWalker {
   bool next(Span& s);
 
  private:
+  // One edge's bound on the row's pixels, stepped from row to row exactly: the bound is
+  // floor or ceil of n / d where n changes by a constant per row, so quotient and remainder are
+  // carried instead of dividing every row (the edge walker of a period rasterizer).
+  struct EdgeStep {
+    int kind = 0;        // +1: lower bound (A > 0), -1: upper bound (A < 0), 0: whole rows in or out
+    int64_t d = 1;       // divisor, > 0
+    int64_t q = 0, r = 0;    // n = q * d + r, 0 <= r < d
+    int64_t dq = 0, dr = 0;  // the per-row change of n, in the same form
+    int64_t k = 0, dk = 0;   // kind 0: the edge function at the row, and its per-row change
+  };
+
   const Triangle& t_;
-  int ox_, oy_;
   int y_;
   int64_t origin_[kPlaneCount];  // plane values at (bbox.x0, bbox.y0)
+  EdgeStep edge_[3];
 };
 
-// Covered pixel range of row `py` at sample offset (ox, oy): [x0, x1), possibly empty.
+// Covered pixel range of row `py` at sample offset (ox, oy): [x0, x1), possibly empty. The
+// definition SpanWalker steps incrementally (Setup.SpanWalkerStepsLikeSpanExtent).
 void span_extent(const Triangle& t, int py, int ox, int oy, int& x0, int& x1);
 
 }  // namespace rg1::core

@@ -241,3 +241,36 @@ TEST(Interp, Flat) {
   EXPECT_EQ(t.plane[kPlaneR].dy, 0);
   EXPECT_EQ(plane_at(t, kPlaneR, 5, 5, 8, 8), int64_t{32640} << 16);
 }
+
+TEST(Setup, SpanWalkerStepsLikeSpanExtent) {
+  // The walker's incremental edges against the per-row divisions of span_extent, on random
+  // triangles up to the guard band and at every sample offset corner.
+  std::mt19937 rng(6);
+  std::uniform_real_distribution<double> big(-4000, 4000);
+  SetupState st = state();
+  int rows = 0;
+  for (int n = 0; n < 400; ++n) {
+    Triangle t;
+    if (setup_triangle(st, at(big(rng), big(rng)), at(big(rng), big(rng)), at(big(rng), big(rng)), nullptr, t) != SetupOutcome::Ok)
+      continue;
+    for (const int o : {0, 8, 15}) {
+      SpanWalker w(t, o, 15 - o);
+      Span s;
+      int y = t.bbox.y0;
+      while (w.next(s)) {
+        for (; y < s.y; ++y) {  // rows the walker skipped must be empty
+          int x0, x1;
+          span_extent(t, y, o, 15 - o, x0, x1);
+          ASSERT_GE(x0, x1) << "triangle " << n << " row " << y;
+        }
+        int x0, x1;
+        span_extent(t, s.y, o, 15 - o, x0, x1);
+        ASSERT_EQ(s.x0, x0) << "triangle " << n << " row " << s.y;
+        ASSERT_EQ(s.x1, x1) << "triangle " << n << " row " << s.y;
+        ++y;
+        ++rows;
+      }
+    }
+  }
+  EXPECT_GT(rows, 1000);
+}
