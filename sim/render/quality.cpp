@@ -4,6 +4,7 @@
 
 #include "sim/golden/golden.h"
 #include "sim/render/render.h"
+#include "sim/render/sweep.h"
 
 namespace rg1::render {
 
@@ -85,10 +86,7 @@ scene::Scene apply(const scene::Scene& s, const Variant& v) {
   o.state.dither = v.dither;
   o.fog.per_pixel = v.fog_per_pixel;
   o.state.swap_interval = 0;
-  if (v.aa == scene::AAMode::Random && o.state.jitter.empty()) {
-    // A fixed table (hardware has no random generator): 4 well-spread offsets in 1/16 px.
-    o.state.jitter = {{3, 5}, {11, 2}, {6, 13}, {14, 9}};
-  }
+  ensure_jitter(o);
   return o;
 }
 

@@ -71,6 +71,10 @@ scene::AAMode parse_aa_mode(const std::string& s) {
   throw std::invalid_argument("unknown AA mode '" + s + "' (none, grid2x2, grid4x4, rotated4, random, quincunx)");
 }
 
+void ensure_jitter(scene::Scene& s) {
+  if (s.state.aa == scene::AAMode::Random && s.state.jitter.empty()) s.state.jitter = {{3, 5}, {11, 2}, {6, 13}, {14, 9}};
+}
+
 scene::Shading parse_shading(const std::string& s) {
   if (s == "flat") return scene::Shading::Flat;
   if (s == "gouraud") return scene::Shading::Gouraud;
@@ -138,7 +142,7 @@ void apply_point(const std::map<std::string, std::string>& point, scene::Scene& 
       o.swap_interval = static_cast<int>(to_int(name, v, 0, 4));
     } else if (name == "aa") {
       s.state.aa = parse_aa_mode(v);
-      if (s.state.aa == scene::AAMode::Random && s.state.jitter.empty()) s.state.jitter = {{3, 5}, {11, 2}, {6, 13}, {14, 9}};
+      ensure_jitter(s);
     } else if (name == "depth_format") {
       if (v == "z16") {
         s.state.depth_format = scene::DepthFormat::Z16;

@@ -42,6 +42,9 @@ nlohmann::json run_point(const scene::Scene& base, const std::map<std::string, s
 std::pair<size_t, size_t> parse_shard(const std::string& spec);
 
 scene::AAMode parse_aa_mode(const std::string& s);
+// The jitter table RANDOM anti-aliasing uses when a scene has none: 4 well-spread offsets in
+// 1/16 px (hardware has no random generator; the table is loaded through registers).
+void ensure_jitter(scene::Scene& s);
 scene::Shading parse_shading(const std::string& s);
 
 }  // namespace rg1::render
