@@ -151,7 +151,7 @@ DrawState CommandProcessor::decode_draw_state() const {
   p.fog_end = t.fog_end;
   p.fog_density = t.fog_density;
   p.color_bias_lsb = color_bias_lsb_;
-  p.zunit = zunit_;
+  p.units = units_;
   const uint32_t fog_rgb = reg(FOG_COLOR);
   for (int k = 0; k < 3; ++k) p.fog_rgb[k] = static_cast<uint8_t>(fog_rgb >> (8 * k));
 

@@ -53,9 +53,9 @@ class CommandProcessor {
   uint32_t fence_done() const { return fence_done_; }
   uint32_t memory_faults() const { return memory_faults_; }
   DrawState decode_draw_state() const;
-  // Replaces the C++ Z core with another implementation (the verilated RTL); nullptr restores
-  // the core. Not owned.
-  void set_zunit(core::ZUnit* z) { zunit_ = z; }
+  // Replaces C++ cores with other implementations (the verilated RTL); a null slot is the core.
+  // Not owned.
+  void set_units(const core::PixelUnits& u) { units_ = u; }
   // Receives the per-triangle and per-span work of every later draw; nullptr to stop.
   void set_observer(WorkObserver* o) { observer_ = o; }
 
@@ -76,7 +76,7 @@ class CommandProcessor {
   uint32_t fence_done_ = 0;
   uint32_t memory_faults_ = 0;
   int color_bias_lsb_ = 0;  // fault injection (core::PixelState::color_bias_lsb)
-  core::ZUnit* zunit_ = nullptr;
+  core::PixelUnits units_;
   WorkObserver* observer_ = nullptr;
 };
 

@@ -8,6 +8,9 @@ namespace rg1::core {
 
 inline constexpr uint8_t kBayer4[4][4] = {{0, 8, 2, 10}, {12, 4, 14, 6}, {3, 11, 1, 9}, {15, 7, 13, 5}};
 
+// Bytes per colour sample.
+inline uint32_t color_bytes(bool rgb565) { return rgb565 ? 2u : 4u; }
+
 inline uint32_t pack8888(uint32_t r, uint32_t g, uint32_t b) {
   return r | (g << 8) | (b << 16) | 0xFF000000u;
 }

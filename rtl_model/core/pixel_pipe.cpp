@@ -13,63 +13,79 @@ namespace {
 
 enum class FogPath { kNone, kVertex, kPixel };
 
-// The colour half of a span, specialised on the state that changes per pixel work (fog, colour
-// format, fault bias), so a scene without fog steps no fog planes and tests no fog state:
-// the software image of "a disabled unit costs nothing". Returns the samples written.
+// The interpolator's colour and fog outputs along a span, specialised on the fog path, so a
+// scene without fog steps no fog planes: the software image of "a disabled unit costs nothing".
+template <FogPath kFog>
+class ColorStepper {
+ public:
+  ColorStepper(const Span& s, const Triangle& t, const PixelState& ps) : t_(t), ps_(ps) {
+    r_ = s.start[kPlaneR];
+    g_ = s.start[kPlaneG];
+    b_ = s.start[kPlaneB];
+    if constexpr (kFog == FogPath::kVertex) f_ = s.start[kPlaneFog];
+    if constexpr (kFog == FogPath::kPixel) {
+      q_ = s.start[kPlaneQ];
+      dq_ = s.start[kPlaneDQ];
+    }
+  }
+  // This sample's 8-bit colour, R | G << 8 | B << 16.
+  uint32_t rgb() const { return color_from_plane(r_) | color_from_plane(g_) << 8 | color_from_plane(b_) << 16; }
+  // This sample's fog amount f9 in 1/256 steps, 0..256.
+  uint32_t fog() const {
+    int64_t fa = 0;
+    if constexpr (kFog == FogPath::kPixel) {
+      const float d = q_ > 0 ? t_.fog_dmax * (static_cast<float>(dq_) / static_cast<float>(q_)) : 0.0f;
+      const float amount = fog_amount(ps_.fog_kind, ps_.fog_start, ps_.fog_end, ps_.fog_density, d);
+      fa = static_cast<int64_t>(__builtin_floorf(amount * 256.0f + 0.5f));
+    } else if constexpr (kFog == FogPath::kVertex) {
+      fa = (f_ + (int64_t{1} << 23)) >> 24;
+    }
+    return static_cast<uint32_t>(fa < 0 ? 0 : (fa > int64_t{kFogFull} ? int64_t{kFogFull} : fa));
+  }
+  void step() {
+    r_ += t_.plane[kPlaneR].dx;
+    g_ += t_.plane[kPlaneG].dx;
+    b_ += t_.plane[kPlaneB].dx;
+    if constexpr (kFog == FogPath::kVertex) f_ += t_.plane[kPlaneFog].dx;
+    if constexpr (kFog == FogPath::kPixel) {
+      q_ += t_.plane[kPlaneQ].dx;
+      dq_ += t_.plane[kPlaneDQ].dx;
+    }
+  }
+
+ private:
+  const Triangle& t_;
+  const PixelState& ps_;
+  int64_t r_ = 0, g_ = 0, b_ = 0, f_ = 0, q_ = 0, dq_ = 0;
+};
+
+// The colour half of a span with the C++ core, fused with the stepping and specialised on the
+// state that changes per pixel work (fog, colour format, fault bias). The arithmetic is
+// color_unit.h's, so it writes what ColorUnitCore writes. Returns the samples written.
 template <FogPath kFog, bool kRgb565, bool kBias>
 uint32_t color_span(const Span& s, const Triangle& t, const PixelState& ps, const uint8_t* pass, uint8_t* crow,
                     uint32_t n) {
-  int64_t r = s.start[kPlaneR], g = s.start[kPlaneG], b = s.start[kPlaneB];
-  const int64_t dr = t.plane[kPlaneR].dx, dg = t.plane[kPlaneG].dx, db = t.plane[kPlaneB].dx;
-  int64_t f = 0, df = 0, q = 0, dq = 0, qx = 0, dqx = 0;
-  if constexpr (kFog == FogPath::kVertex) {
-    f = s.start[kPlaneFog];
-    df = t.plane[kPlaneFog].dx;
-  }
-  if constexpr (kFog == FogPath::kPixel) {
-    q = s.start[kPlaneQ];
-    dq = s.start[kPlaneDQ];
-    qx = t.plane[kPlaneQ].dx;
-    dqx = t.plane[kPlaneDQ].dx;
-  }
+  ColorStepper<kFog> st(s, t, ps);
   uint32_t written = 0;
-  for (uint32_t i = 0; i < n; ++i) {
-    if (pass[i]) {
-      uint32_t c[3] = {color_from_plane(r), color_from_plane(g), color_from_plane(b)};
-      if constexpr (kFog != FogPath::kNone) {
-        // Fog amount in 1/256 steps, 0..256; the blend is exact in integers.
-        int64_t fa;
-        if constexpr (kFog == FogPath::kPixel) {
-          const float d = q > 0 ? t.fog_dmax * (static_cast<float>(dq) / static_cast<float>(q)) : 0.0f;
-          const float amount = fog_amount(ps.fog_kind, ps.fog_start, ps.fog_end, ps.fog_density, d);
-          fa = static_cast<int64_t>(__builtin_floorf(amount * 256.0f + 0.5f));
-        } else {
-          fa = (f + (int64_t{1} << 23)) >> 24;
-        }
-        fa = fa < 0 ? 0 : (fa > 256 ? 256 : fa);
-        const uint32_t a = static_cast<uint32_t>(fa);
-        for (int k = 0; k < 3; ++k) c[k] = (c[k] * (256 - a) + ps.fog_rgb[k] * a + 128) >> 8;
-      }
-      if constexpr (kBias) {
-        for (uint32_t& ch : c) ch = static_cast<uint32_t>(std::clamp(static_cast<int>(ch) + ps.color_bias_lsb, 0, 255));
-      }
-      if constexpr (kRgb565) {
-        const uint16_t p = pack565(c[0], c[1], c[2], ps.dither, s.x0 + static_cast<int>(i), s.y);
-        std::memcpy(crow + i * 2, &p, 2);
-      } else {
-        const uint32_t p = pack8888(c[0], c[1], c[2]);
-        std::memcpy(crow + i * 4, &p, 4);
-      }
-      ++written;
+  for (uint32_t i = 0; i < n; ++i, st.step()) {
+    if (!pass[i]) continue;
+    const uint32_t rgb = st.rgb();
+    uint32_t c[3] = {rgb & 0xFFu, (rgb >> 8) & 0xFFu, rgb >> 16};
+    if constexpr (kFog != FogPath::kNone) {
+      const uint32_t a = st.fog();
+      for (int k = 0; k < 3; ++k) c[k] = fog_blend(c[k], ps.fog_rgb[k], a);
     }
-    r += dr;
-    g += dg;
-    b += db;
-    if constexpr (kFog == FogPath::kVertex) f += df;
-    if constexpr (kFog == FogPath::kPixel) {
-      q += qx;
-      dq += dqx;
+    if constexpr (kBias) {
+      for (uint32_t& ch : c) ch = bias_channel(ch, ps.color_bias_lsb);
     }
+    if constexpr (kRgb565) {
+      const uint16_t p = pack565(c[0], c[1], c[2], ps.dither, s.x0 + static_cast<int>(i), s.y);
+      std::memcpy(crow + i * 2, &p, 2);
+    } else {
+      const uint32_t p = pack8888(c[0], c[1], c[2]);
+      std::memcpy(crow + i * 4, &p, 4);
+    }
+    ++written;
   }
   return written;
 }
@@ -80,6 +96,47 @@ uint32_t color_span_fog(const Span& s, const Triangle& t, const PixelState& ps, 
   const bool bias = ps.color_bias_lsb != 0;
   if (ps.rgb565) return bias ? color_span<kFog, true, true>(s, t, ps, pass, crow, n) : color_span<kFog, true, false>(s, t, ps, pass, crow, n);
   return bias ? color_span<kFog, false, true>(s, t, ps, pass, crow, n) : color_span<kFog, false, false>(s, t, ps, pass, crow, n);
+}
+
+// The interpolator's outputs for an installed colour unit (the RTL): every sample's colour and,
+// with fog, its amount, into the arrays the unit reads.
+template <FogPath kFog>
+void color_inputs(const Span& s, const Triangle& t, const PixelState& ps, uint32_t n, uint32_t* rgb, uint16_t* fog) {
+  ColorStepper<kFog> st(s, t, ps);
+  for (uint32_t i = 0; i < n; ++i, st.step()) {
+    rgb[i] = st.rgb();
+    if constexpr (kFog != FogPath::kNone) fog[i] = static_cast<uint16_t>(st.fog());
+  }
+}
+
+// The colour half through an installed ColorUnit. False when the unit refuses the row.
+bool color_span_unit(const Span& s, const Triangle& t, const PixelState& ps, const uint8_t* pass, uint32_t caddr,
+                     uint32_t n, VideoMemory& mem, uint32_t& written) {
+  uint32_t rgb[kMaxSpan];
+  uint16_t fog[kMaxSpan];
+  if (!ps.fog) {
+    color_inputs<FogPath::kNone>(s, t, ps, n, rgb, fog);
+  } else if (ps.fog_per_pixel) {
+    color_inputs<FogPath::kPixel>(s, t, ps, n, rgb, fog);
+  } else {
+    color_inputs<FogPath::kVertex>(s, t, ps, n, rgb, fog);
+  }
+  ColorSpan cs;
+  cs.addr = caddr;
+  cs.count = n;
+  cs.x0 = s.x0;
+  cs.y = s.y;
+  cs.pass = pass;
+  cs.rgb = rgb;
+  cs.fog = ps.fog ? fog : nullptr;
+  cs.rgb565 = ps.rgb565;
+  cs.dither = ps.dither;
+  for (int k = 0; k < 3; ++k) cs.fog_rgb[k] = ps.fog_rgb[k];
+  cs.bias_lsb = ps.color_bias_lsb;
+  ColorSpanResult r;
+  if (!ps.units.color->process_span(cs, mem, r)) return false;
+  written = r.written;
+  return true;
 }
 
 }  // namespace
@@ -93,20 +150,23 @@ bool shade_span(const Span& s, const Triangle& t, const PixelState& ps, VideoMem
   const bool need_z = ps.depth_test || ps.depth_write;
   if (n > kMaxSpan || (need_z && !mem.contains(zaddr, n * zb)) || !mem.contains(caddr, n * cb)) return false;
 
-  // The Z unit decides which samples go on; the C++ core or its RTL twin (ps.zunit).
+  // The Z unit decides which samples go on; the C++ core or its RTL twin (ps.units.zunit).
   uint8_t pass[kMaxSpan];
   ZSpanResult zr;
   if (need_z) {
     static ZUnitCore core_zunit;
-    ZUnit& zu = ps.zunit ? *ps.zunit : core_zunit;
+    ZUnit& zu = ps.units.zunit ? *ps.units.zunit : core_zunit;
     const ZSpan zs{zaddr, n, s.start[kPlaneZ], t.plane[kPlaneZ].dx, ps.depth_func, ps.depth_test, ps.depth_write, ps.z24};
     if (!zu.process_span(zs, mem, pass, zr)) return false;
   } else {
     std::memset(pass, 1, n);
   }
-  uint8_t* crow = mem.raw(caddr);
   uint32_t written = 0;
-  if (!ps.fog) {
+  uint8_t* crow = mem.raw(caddr);
+  if (ps.units.color) {
+    // Z has already written: a colour unit refusing the row is a fault, as a bad Z row is.
+    if (!color_span_unit(s, t, ps, pass, caddr, n, mem, written)) return false;
+  } else if (!ps.fog) {
     written = color_span_fog<FogPath::kNone>(s, t, ps, pass, crow, n);
   } else if (ps.fog_per_pixel) {
     written = color_span_fog<FogPath::kPixel>(s, t, ps, pass, crow, n);

@@ -3,6 +3,7 @@
 
 #include <cstdint>
 
+#include "rtl_model/core/color_unit.h"
 #include "rtl_model/core/counters.h"
 #include "rtl_model/core/memory.h"
 #include "rtl_model/core/raster.h"
@@ -11,6 +12,13 @@
 #include "rtl_model/core/zunit_if.h"
 
 namespace rg1::core {
+
+// The unit implementations shade_span() runs; nullptr is the C++ core. The rtl fidelity installs
+// verilated twins (sim/render/rtl_units.h). Not owned.
+struct PixelUnits {
+  ZUnit* zunit = nullptr;
+  ColorUnit* color = nullptr;
+};
 
 struct PixelState {
   bool depth_test = true, depth_write = true;
@@ -29,16 +37,14 @@ struct PixelState {
   // Fault injection for validation: added to every colour channel before the write, so a
   // test can show that a 1 LSB error in one core breaks the chip-vs-golden bound.
   int color_bias_lsb = 0;
-  // The Z unit to run: nullptr is the C++ core; the rtl fidelity installs the verilated twin.
-  ZUnit* zunit = nullptr;
+  PixelUnits units;
 };
 
 // Longest span: a row of the largest render target (FB_SIZE allows 2048 pixels).
 constexpr uint32_t kMaxSpan = 2048;
 
-// Bytes per depth and colour sample.
+// Bytes per depth sample (color_bytes() is in color.h).
 inline uint32_t depth_bytes(bool z24) { return z24 ? 4u : 2u; }
-inline uint32_t color_bytes(bool rgb565) { return rgb565 ? 2u : 4u; }
 
 // Runs the span through Z, fog and colour write. Returns false (and writes nothing) when a
 // buffer row of the span lies outside video memory.

@@ -2,7 +2,7 @@
 # wrapper classes that implement the same interfaces as the C++ cores (docs/rtl.md).
 find_package(verilator REQUIRED HINTS /usr/share/verilator)
 
-option(RG1_RTL_TRACE "Verilate the RTL with FST tracing (ZUnitRtl::trace_to)" OFF)
+option(RG1_RTL_TRACE "Verilate the RTL with FST tracing (ZUnitRtl::trace_to, ColorUnitRtl::trace_to)" OFF)
 
 # verilate() runs Verilator at configure time to learn which C++ files it will generate, so the
 # generated register package the RTL imports has to exist then, not only at build time. Same
@@ -46,8 +46,31 @@ target_link_libraries(rg1_rtl_zunit PUBLIC rg1_core PRIVATE rg1_rtl_zunit_model 
 target_include_directories(rg1_rtl_zunit PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rg1_rtl_zunit PRIVATE RG1_RTL_TRACE=$<BOOL:${RG1_RTL_TRACE}>)
 
+# Colour write, the same way.
+set(RG1_RTL_COLOR_SV
+  ${RG1_RTL_GEN_DIR}/rg1_regs_pkg.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rg1_color_pkg.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rg1_color.sv)
+add_library(rg1_rtl_color_model STATIC)
+if(RG1_RTL_TRACE)
+  verilate(rg1_rtl_color_model TRACE_FST PREFIX Vrg1_color TOP_MODULE rg1_color
+    SOURCES ${RG1_RTL_COLOR_SV} VERILATOR_ARGS ${RG1_RTL_VERILATE_ARGS})
+else()
+  verilate(rg1_rtl_color_model PREFIX Vrg1_color TOP_MODULE rg1_color
+    SOURCES ${RG1_RTL_COLOR_SV} VERILATOR_ARGS ${RG1_RTL_VERILATE_ARGS})
+endif()
+set_target_properties(rg1_rtl_color_model PROPERTIES SYSTEM ON)
+add_library(rg1_rtl_color STATIC color_rtl.cpp)
+target_link_libraries(rg1_rtl_color PUBLIC rg1_core PRIVATE rg1_rtl_color_model rg1_options)
+target_include_directories(rg1_rtl_color PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(rg1_rtl_color PRIVATE RG1_RTL_TRACE=$<BOOL:${RG1_RTL_TRACE}>)
+
 # Lint gate: -Wall, only the checked-in waivers; Verilator exits non-zero on any warning.
 add_test(NAME Rtl.Lint
   COMMAND ${VERILATOR_BIN} --lint-only -Wall ${RG1_RTL_WAIVERS} ${RG1_RTL_ZUNIT_SV}
           --top-module rg1_zunit)
 set_tests_properties(Rtl.Lint PROPERTIES LABELS rtl FAIL_REGULAR_EXPRESSION "%Warning|%Error")
+add_test(NAME Rtl.LintColor
+  COMMAND ${VERILATOR_BIN} --lint-only -Wall ${RG1_RTL_WAIVERS} ${RG1_RTL_COLOR_SV}
+          --top-module rg1_color)
+set_tests_properties(Rtl.LintColor PROPERTIES LABELS rtl FAIL_REGULAR_EXPRESSION "%Warning|%Error")

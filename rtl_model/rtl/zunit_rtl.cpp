@@ -4,6 +4,8 @@
 #include <stdexcept>
 #include <vector>
 
+#include "rtl_model/rtl/sim_env.h"
+
 #include "Vrg1_zunit.h"
 #include "verilated.h"
 #if RG1_RTL_TRACE
@@ -19,23 +21,6 @@ namespace {
 constexpr uint64_t kWatchdogCycles = 100000;
 
 constexpr uint32_t kTagMask = 0xFFFF;  // the RTL's TagW = 16
-
-// xorshift64*: cheap, and the same seed gives the same stall pattern on every platform.
-class Rng {
- public:
-  explicit Rng(uint64_t seed) : s_(seed ? seed : 0x9E3779B97F4A7C15ull) {}
-  uint64_t next() {
-    s_ ^= s_ >> 12;
-    s_ ^= s_ << 25;
-    s_ ^= s_ >> 27;
-    return s_ * 0x2545F4914F6CDD1Dull;
-  }
-  // True with probability p / 256; p = 0 costs no draw, so an unstalled run stays cheap.
-  bool chance(uint32_t p) { return p != 0 && (next() >> 56) < p; }
-
- private:
-  uint64_t s_;
-};
 
 struct PendingRead {
   uint32_t data;      // captured at the request handshake, before that cycle's write
@@ -93,25 +78,6 @@ struct ZUnitRtl::Impl {
     if (fst) fst->dump(trace_time);
     ++trace_time;
 #endif
-  }
-
-  static uint32_t read_word(const core::VideoMemory& mem, uint32_t waddr) {
-    const uint64_t base = uint64_t{waddr} * 4;
-    uint32_t w = 0;
-    for (uint32_t b = 0; b < 4; ++b) {
-      const uint64_t a = base + b;
-      if (a < mem.size()) w |= uint32_t{*mem.raw(static_cast<uint32_t>(a))} << (8 * b);
-    }
-    return w;
-  }
-
-  static void write_word(core::VideoMemory& mem, uint32_t waddr, uint32_t data, uint32_t strb) {
-    const uint64_t base = uint64_t{waddr} * 4;
-    for (uint32_t b = 0; b < 4; ++b) {
-      const uint64_t a = base + b;
-      if ((strb >> b & 1u) && a < mem.size())
-        *mem.raw(static_cast<uint32_t>(a)) = static_cast<uint8_t>(data >> (8 * b));
-    }
   }
 
   ZRtlStats run(const ZSample* s, size_t n, core::VideoMemory& mem, uint8_t* pass) {
@@ -204,7 +170,7 @@ struct ZUnitRtl::Impl {
   VerilatedContext ctx;
   std::unique_ptr<Vrg1_zunit> top;
   ZRtlEnv env;
-  Rng rng;
+  StallRng rng;
   std::deque<PendingRead> reads;
   std::vector<ZSample> scratch;  // process_span's samples, kept to avoid an allocation per span
   uint64_t cycle = 0;
@@ -219,7 +185,7 @@ ZUnitRtl::~ZUnitRtl() = default;
 
 void ZUnitRtl::set_env(const ZRtlEnv& env) {
   impl_->env = env;
-  impl_->rng = Rng(env.seed);
+  impl_->rng = StallRng(env.seed);
 }
 const ZRtlEnv& ZUnitRtl::env() const { return impl_->env; }
 uint64_t ZUnitRtl::cycles() const { return impl_->cycle; }

@@ -24,7 +24,9 @@ struct Frame {
 
 Frame render_frame(const scene::Scene& s, core::ZUnit* z) {
   chip::FunctionalChip chip({8u << 20});
-  chip.processor().set_zunit(z);
+  core::PixelUnits units;
+  units.zunit = z;
+  chip.processor().set_units(units);
   render::FunctionalBus bus(chip);
   driver::Device dev(bus, 8u << 20);
   render::ScenePlayer player(s, dev);
