@@ -35,6 +35,15 @@ ApproxChip::ApproxChip(sc_core::sc_module_name name, const TimingConfig& cfg, co
   }
 }
 
+void ApproxChip::use_units(const std::vector<TimedUnit*>& units) {
+  core::PixelUnits slots;
+  for (TimedUnit* t : units) {
+    t->install(slots);
+    cp_.recorder().use_unit_clocks(t->unit(), t);
+  }
+  st_.cp.set_units(slots);
+}
+
 void ApproxChip::batch_done(const WorkBatch& b) {
   if (b.last && b.draw > 0) {
     const uint64_t begin = st_.draw_begin_ps[b.draw - 1];

@@ -5,9 +5,7 @@
 
 #include <array>
 #include <cstdint>
-#include <functional>
 #include <memory>
-#include <utility>
 #include <vector>
 
 #include <systemc>
@@ -20,6 +18,7 @@
 #include "rtl_model/sc/pipeline_stage.h"
 #include "rtl_model/sc/sampler.h"
 #include "rtl_model/sc/scanout.h"
+#include "rtl_model/sc/timed_unit.h"
 #include "rtl_model/sc/timing_config.h"
 #include "rtl_model/sc/timing_snapshot.h"
 
@@ -32,12 +31,10 @@ class ApproxChip : public sc_core::sc_module, private chip::ImmediateSource, pri
   tlm::tlm_target_socket<>& socket() { return target_.socket; }
   // Observers attach before sc_start.
   void add_observer(TimingObserver* o) { st_.observers.push_back(o); }
-  // Another Z unit implementation (the verilated RTL) in place of the C++ core. With `clocks`,
-  // its own clock count times the Z unit instead of the cost model (docs/timing.md).
-  void use_zunit(core::ZUnit* z, std::function<uint64_t()> clocks = {}) {
-    st_.cp.set_zunit(z);
-    cp_.recorder().use_z_clocks(std::move(clocks));
-  }
+  // Unit implementations that keep their own time (the verilated RTL) in place of the C++ cores;
+  // each one's clock count times its unit's spans instead of the cost model (docs/timing.md).
+  // Not owned; before sc_start.
+  void use_units(const std::vector<TimedUnit*>& units);
 
   TimingSnapshot snapshot() const;
   const std::vector<FlipRecord>& flips() const { return st_.flips; }

@@ -32,21 +32,27 @@ void WorkRecorder::draw_begin(const chip::DrawState& ds) {
                 ds.pixel.depth_func != core::DepthFunc::Always;
   zb_ = core::depth_bytes(ds.pixel.z24);
   cb_ = core::color_bytes(ds.pixel.rgb565);
-  if (z_clocks_) z_clocks_seen_ = z_clocks_();
+  for (int u = 0; u < kUnitCount; ++u)
+    if (timed_[u]) clocks_seen_[u] = timed_[u]->clocks();
 }
 
 void WorkRecorder::span(const core::Span& s, const core::PixelState& ps, const chip::SpanWork& w) {
   const uint32_t n = static_cast<uint32_t>(s.x1 - s.x0);
   const uint32_t pipes = cfg_.pixel_pipes;
-  cur_.cycles[kRaster] += raster_span_cycles(cfg_.cost, n, pipes);
-  if (z_clocks_) {
-    const uint64_t now = z_clocks_();
-    cur_.cycles[kZunit] += now - z_clocks_seen_;
-    z_clocks_seen_ = now;
-  } else {
-    cur_.cycles[kZunit] += pipe_cycles(cfg_.cost.z_per_sample, n, pipes);
+  // The cost model's cycles for the span's units, each replaced by the clocks of a unit that
+  // keeps its own time.
+  uint64_t cycles[kUnitCount] = {};
+  cycles[kRaster] = raster_span_cycles(cfg_.cost, n, pipes);
+  cycles[kZunit] = pipe_cycles(cfg_.cost.z_per_sample, n, pipes);
+  cycles[kColor] = pipe_cycles(cfg_.cost.color_per_sample, w.written, pipes);
+  for (int u = kRaster; u <= kColor; ++u) {
+    if (const TimedUnit* t = timed_[u]) {
+      const uint64_t now = t->clocks();
+      cycles[u] = now - clocks_seen_[u];
+      clocks_seen_[u] = now;
+    }
+    cur_.cycles[u] += cycles[u];
   }
-  cur_.cycles[kColor] += pipe_cycles(cfg_.cost.color_per_sample, w.written, pipes);
   // The span's bursts in the order the back end issues them: read the Z run, write it back,
   // write the colour run. Writes of a partly failing span still open the span's rows.
   const uint32_t y = static_cast<uint32_t>(s.y), x0 = static_cast<uint32_t>(s.x0);

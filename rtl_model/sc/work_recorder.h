@@ -3,13 +3,13 @@
 // and the timing (cycles per unit and bytes per memory client).
 #pragma once
 
+#include <array>
 #include <cstdint>
-#include <functional>
-#include <utility>
 #include <vector>
 
 #include "rtl_model/chip/command_processor.h"
 #include "rtl_model/sc/dram_pages.h"
+#include "rtl_model/sc/timed_unit.h"
 #include "rtl_model/sc/timing_config.h"
 #include "rtl_model/sc/work_batch.h"
 
@@ -29,9 +29,10 @@ class WorkRecorder final : public chip::WorkObserver {
   bool resolve_batch(const chip::WorkItem& w, WorkBatch& b);
   // Traffic of one host write through the memory aperture.
   MemTraffic host_write(uint32_t offset, uint32_t bytes);
-  // A Z unit that keeps its own time (the verilated RTL): its clock count, read around each
-  // span, replaces the Z cost model.
-  void use_z_clocks(std::function<uint64_t()> clocks) { z_clocks_ = std::move(clocks); }
+  // A unit that keeps its own time (the verilated RTL): its clock count, read around each span,
+  // replaces that unit's span cost model. Clears and resolves stay on the cost model. Not owned;
+  // nullptr returns the unit to the cost model.
+  void use_unit_clocks(Unit u, const TimedUnit* t) { timed_[u] = t; }
 
   void draw_begin(const chip::DrawState& ds) override;
   void span(const core::Span& s, const core::PixelState& ps, const chip::SpanWork& w) override;
@@ -52,8 +53,8 @@ class WorkRecorder final : public chip::WorkObserver {
   uint32_t index_bytes_ = 2;
   bool depth_read_ = true;
   uint32_t zb_ = 2, cb_ = 4;
-  std::function<uint64_t()> z_clocks_;
-  uint64_t z_clocks_seen_ = 0;
+  std::array<const TimedUnit*, kUnitCount> timed_{};
+  std::array<uint64_t, kUnitCount> clocks_seen_{};
 };
 
 }  // namespace rg1::sc

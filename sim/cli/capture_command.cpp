@@ -11,10 +11,10 @@
 #include "rtl_model/chip/functional_chip.h"
 #include "sim/capture/capture.h"
 #include "sim/cli/subcommand.h"
-#include "rtl_model/rtl/zunit_rtl.h"
 #include "sim/compare/png_io.h"
 #include "sim/render/render.h"
 #include "sim/render/render_approx.h"
+#include "sim/render/rtl_units.h"
 #include "sim/render/functional_bus.h"
 
 namespace rg1::cli {
@@ -43,12 +43,11 @@ int run_replay(const ReplayArgs& a) {
       // A capture made in a timed fidelity carries the time of every access: the replay must
       // hit each one, which is what makes its cycle count the original's.
       const bool timed = !cap.records.empty() && cap.records.back().time_ps != 0;
-      std::unique_ptr<rtl::ZUnitRtl> zunit;
+      render::RtlUnitSet units;
       render::RenderOptions opt;
       if (fid == render::Fidelity::Rtl) {
-        zunit = std::make_unique<rtl::ZUnitRtl>();
-        opt.zunit = zunit.get();
-        opt.zunit_clocks = [z = zunit.get()] { return z->cycles(); };
+        units = render::make_rtl_units({});  // every RTL unit, as rg1 render's default
+        opt.timed_units = units.pointers();
       }
       const render::RenderResult r = render::run_approx(
           opt, a.file, cap.memory_bytes, [&](driver::Mmio& bus, const std::function<uint64_t()>& now, render::RenderResult&) {

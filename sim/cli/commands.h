@@ -19,6 +19,7 @@ struct RenderArgs {
   bool no_golden = false;
   bool check = false;
   int memory_mib = 4;
+  std::optional<std::string> rtl;      // rtl fidelity: RTL unit names, comma-separated
   // approx fidelity
   std::optional<std::string> trace;    // Chrome/Perfetto JSON
   std::optional<std::string> trace_csv;  // the same counter samples as CSV

@@ -15,7 +15,7 @@
 #include "sim/golden/golden.h"
 #include "sim/render/accuracy.h"
 #include "sim/render/render.h"
-#include "rtl_model/sc/work_batch.h"
+#include "sim/render/rtl_units.h"
 #include "sim/render/timing_report.h"
 #include "sim/scene/loader.h"
 
@@ -49,6 +49,10 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   const scene::Scene s = scene::load_scene(a.scene);
   render::RenderOptions opt;
   opt.fidelity = render::parse_fidelity(a.fidelity);
+  if (a.rtl) {
+    if (opt.fidelity != render::Fidelity::Rtl) throw std::invalid_argument("--rtl needs --fidelity rtl");
+    opt.rtl_units = render::parse_rtl_units(*a.rtl);
+  }
   if (a.memory_mib < 1 || a.memory_mib > 16) throw std::invalid_argument("--memory-mib must be 1..16 (the aperture is 16 MiB)");
   opt.memory_bytes = static_cast<uint32_t>(a.memory_mib) << 20;
   if (a.capture) opt.capture_path = *a.capture;
@@ -91,14 +95,7 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   rep["memory_used_bytes"] = r.memory_used;
   if (r.timing) {
     render::add_timing_json(rep, *r.timing);
-    if (r.approx_reference) {
-      const auto& ap = *r.approx_reference;
-      rep["rtl_vs_approx"] = {{"rtl_units", {"zunit"}},
-                              {"rtl_total_cycles", r.timing->total_cycles},
-                              {"approx_total_cycles", ap.total_cycles},
-                              {"rtl_zunit_busy_cycles", r.timing->end.unit[sc::kZunit].busy},
-                              {"approx_zunit_busy_cycles", ap.end.unit[sc::kZunit].busy}};
-    }
+    if (r.approx_reference) rep["rtl_vs_approx"] = render::to_json(render::compare_rtl(r));
   } else {
     rep["cycles"] = nullptr;  // the functional fidelity has no time
     rep["total_cycles"] = nullptr;
@@ -168,18 +165,7 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   out << line;
   if (r.timing) {
     render::print_timing(out, *r.timing);
-    if (r.approx_reference) {
-      const auto& t = *r.timing;
-      const auto& ap = *r.approx_reference;
-      const uint64_t zr = t.end.unit[sc::kZunit].busy, za = ap.end.unit[sc::kZunit].busy;
-      std::snprintf(line, sizeof line,
-                    "  rtl/approx total %llu vs %llu cycles (approx %+.2f%%); Z unit busy %llu (RTL) vs %llu (cost model, %+.2f%%)\n",
-                    (unsigned long long)t.total_cycles, (unsigned long long)ap.total_cycles,
-                    100.0 * (static_cast<double>(ap.total_cycles) - static_cast<double>(t.total_cycles)) / static_cast<double>(t.total_cycles ? t.total_cycles : 1),
-                    (unsigned long long)zr, (unsigned long long)za,
-                    100.0 * (static_cast<double>(za) - static_cast<double>(zr)) / static_cast<double>(zr ? zr : 1));
-      out << line;
-    }
+    if (r.approx_reference) render::print_rtl_comparison(out, render::compare_rtl(r));
   } else {
     out << "  cycles     n/a (the functional fidelity has no time; use --fidelity approx)\n";
   }
@@ -196,6 +182,9 @@ Subcommand add_render(CLI::App& app) {
   CLI::App* r = app.add_subcommand("render", "Render a scene through the driver and the chip, compare with the golden model");
   r->add_option("scene", a->scene, "Scene file (JSON)")->required();
   r->add_option("--fidelity", a->fidelity, "functional | approx | rtl")->default_val("approx");
+  r->add_option("--rtl", a->rtl,
+                "rtl: the RTL units to run inside approx, comma-separated (" + render::rtl_unit_names() +
+                    "; default: all)");
   r->add_option("--out", a->out, "PNG of the last frame (frame-numbered files with --all-frames)");
   r->add_flag("--all-frames", a->all_frames, "Write every frame: OUT becomes NAME_0000.png, ...");
   r->add_option("--report", a->report, "JSON report file");

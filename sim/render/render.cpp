@@ -5,7 +5,7 @@
 #include "rtl_model/chip/functional_chip.h"
 #include "sim/capture/capture.h"
 #include "sim/render/render_approx.h"
-#include "rtl_model/rtl/zunit_rtl.h"
+#include "sim/render/rtl_units.h"
 #include "sim/render/scene_player.h"
 #include "sim/render/functional_bus.h"
 
@@ -48,20 +48,21 @@ const char* fidelity_name(Fidelity f) {
 
 namespace {
 
-// The rtl fidelity: approx with the verilated Z unit clocked in place of the C++ core and its
-// cost model, then the same scene in approx for the cost model's error.
+// The rtl fidelity: approx with the chosen verilated units clocked in place of the C++ cores and
+// their cost models, then the same scene in approx for the cost models' error.
 RenderResult render_rtl(const scene::Scene& s, const RenderOptions& opt) {
-  rtl::ZUnitRtl zunit;
+  const RtlUnitSet units = make_rtl_units(opt.rtl_units);
   RenderOptions o = opt;
   o.fidelity = Fidelity::Approx;
-  o.zunit = &zunit;
-  o.zunit_clocks = [&zunit] { return zunit.cycles(); };
+  o.timed_units = units.pointers();
   RenderResult r = render_approx(s, o);
+  r.rtl_units = units.names;
   RenderOptions a = opt;
   a.fidelity = Fidelity::Approx;
   a.capture_path.clear();
   a.trace_path.clear();
   a.csv_path.clear();
+  a.timed_units.clear();
   r.approx_reference = render_approx(s, a).timing;
   return r;
 }

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <cstdint>
-#include <functional>
 #include <map>
 #include <optional>
 #include <stdexcept>
@@ -11,7 +10,7 @@
 #include <vector>
 
 #include "driver/device.h"
-#include "rtl_model/core/zunit_if.h"
+#include "rtl_model/sc/timed_unit.h"
 #include "rtl_model/sc/timing_config.h"
 #include "rtl_model/sc/timing_snapshot.h"
 #include "sim/compare/image.h"
@@ -33,9 +32,11 @@ struct RenderOptions {
   sc::TimingConfig timing;       // approx: clock, FIFOs, cost models, memory, bus, display
   std::string trace_path;        // approx: non-empty: write a Chrome/Perfetto JSON trace here
   std::string csv_path;          // approx: non-empty: write the counter samples as CSV here
-  // approx: a Z unit in place of the C++ core (not owned), and its clock count for timing.
-  core::ZUnit* zunit = nullptr;
-  std::function<uint64_t()> zunit_clocks;
+  // rtl: the RTL units to run inside approx, by name (sim/render/rtl_units.h); empty: all.
+  std::vector<std::string> rtl_units;
+  // approx: unit implementations that keep their own time, in place of C++ cores and of their
+  // units' cost models (not owned). The rtl fidelity fills it from rtl_units.
+  std::vector<sc::TimedUnit*> timed_units;
 };
 
 // What the approx fidelity measured. Times are simulated unless named wall.
@@ -48,6 +49,7 @@ struct TimingResult {
   std::vector<sc::FlipRecord> flips;
   uint64_t host_bus_ps = 0;      // time the host spent on bus transfers
   uint64_t trace_events = 0;
+  double wall_seconds = 0;       // the timed run's, as RenderResult::wall_seconds
 };
 
 struct RenderResult {
@@ -58,7 +60,9 @@ struct RenderResult {
   uint32_t memory_used = 0;
   double wall_seconds = 0;                     // the render alone, no loading or comparing
   std::optional<TimingResult> timing;          // approx and rtl
-  // rtl only: the same scene in approx, so the cost models' error against the RTL shows.
+  // rtl only: the RTL units that ran, and the same scene in approx, so the cost models' error
+  // against the RTL shows (timing_report.h, compare_rtl).
+  std::vector<std::string> rtl_units;
   std::optional<TimingResult> approx_reference;
 };
 

@@ -40,7 +40,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   const auto t0 = std::chrono::steady_clock::now();
   sc::fresh_kernel();
   sc::ApproxChip chip("rg1", opt.timing, {memory_bytes, opt.fault_color_bias_lsb});
-  if (opt.zunit) chip.use_zunit(opt.zunit, opt.zunit_clocks);
+  if (!opt.timed_units.empty()) chip.use_units(opt.timed_units);
   FrameGrabber grabber(chip, r.frames);
   chip.add_observer(&grabber);
   std::unique_ptr<traces::ChromeTrace> trace;
@@ -88,6 +88,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   if (csv) csv->finish(t.end);
   r.bus_errors = chip.host().bus_errors();
   t.clock_hz = opt.timing.core_clock_hz;
+  t.wall_seconds = r.wall_seconds;
   t.total_cycles = t.end.cycles;
   t.chip_seconds = static_cast<double>(t.end.time_ps) * 1e-12;
   t.real_time_factor = r.wall_seconds > 0 ? t.chip_seconds / r.wall_seconds : 0;

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "sim/render/rtl_units.h"
+
 namespace rg1::render {
 
 namespace {
@@ -97,6 +99,67 @@ void print_timing(std::ostream& out, const TimingResult& t) {
   std::snprintf(line, sizeof line, "  host bus   %.4f ms busy, %u FIFO-full stalls (%llu cycles)\n",
                 static_cast<double>(t.host_bus_ps) * 1e-9, e.fifo_stalls,
                 static_cast<unsigned long long>(e.host_stall_cycles));
+  out << line;
+}
+
+namespace {
+RtlComparison::Row row(const std::string& name, uint64_t rtl, uint64_t approx) {
+  const double err = rtl ? 100.0 * (static_cast<double>(approx) - static_cast<double>(rtl)) / static_cast<double>(rtl) : 0.0;
+  return {name, rtl, approx, err};
+}
+double per_second(uint64_t cycles, double wall) { return wall > 0 ? static_cast<double>(cycles) / wall : 0.0; }
+}  // namespace
+
+RtlComparison compare_rtl(const RenderResult& r) {
+  RtlComparison c;
+  if (!r.timing || !r.approx_reference) return c;
+  const TimingResult& t = *r.timing;
+  const TimingResult& a = *r.approx_reference;
+  for (const std::string& name : r.rtl_units) {
+    const RtlUnitInfo* u = find_rtl_unit(name);
+    if (!u) continue;
+    c.units.push_back(row(name, t.end.unit[u->unit].busy, a.end.unit[u->unit].busy));
+  }
+  c.total = row("frame", t.total_cycles, a.total_cycles);
+  c.rtl_wall_seconds = t.wall_seconds;
+  c.approx_wall_seconds = a.wall_seconds;
+  c.rtl_cycles_per_second = per_second(t.total_cycles, t.wall_seconds);
+  c.approx_cycles_per_second = per_second(a.total_cycles, a.wall_seconds);
+  return c;
+}
+
+nlohmann::json to_json(const RtlComparison& c) {
+  nlohmann::json units = nlohmann::json::object();
+  nlohmann::json names = nlohmann::json::array();
+  for (const RtlComparison::Row& u : c.units) {
+    names.push_back(u.unit);
+    units[u.unit] = {{"rtl_busy_cycles", u.rtl}, {"approx_busy_cycles", u.approx}, {"error_pct", u.error_pct}};
+  }
+  return {{"rtl_units", names},
+          {"units", units},
+          {"total_cycles", {{"rtl", c.total.rtl}, {"approx", c.total.approx}, {"error_pct", c.total.error_pct}}},
+          {"wall_seconds", {{"rtl", c.rtl_wall_seconds}, {"approx", c.approx_wall_seconds}}},
+          {"cycles_per_second", {{"rtl", c.rtl_cycles_per_second}, {"approx", c.approx_cycles_per_second}}}};
+}
+
+void print_rtl_comparison(std::ostream& out, const RtlComparison& c) {
+  char line[256];
+  std::snprintf(line, sizeof line, "  rtl/approx %-8s %14s %14s %9s\n", "unit", "rtl busy", "approx busy", "error");
+  out << line;
+  for (const RtlComparison::Row& u : c.units) {
+    std::snprintf(line, sizeof line, "             %-8s %14llu %14llu %+8.2f%%\n", u.unit.c_str(),
+                  static_cast<unsigned long long>(u.rtl), static_cast<unsigned long long>(u.approx), u.error_pct);
+    out << line;
+  }
+  std::snprintf(line, sizeof line, "             %-8s %14llu %14llu %+8.2f%%  (total cycles)\n", c.total.unit.c_str(),
+                static_cast<unsigned long long>(c.total.rtl), static_cast<unsigned long long>(c.total.approx),
+                c.total.error_pct);
+  out << line;
+  const double speedup = c.approx_wall_seconds > 0 ? c.rtl_wall_seconds / c.approx_wall_seconds : 0.0;
+  std::snprintf(line, sizeof line,
+                "             wall %.4f s rtl, %.4f s approx (approx %.1fx faster); %.3f M vs %.3f M cycles/s\n",
+                c.rtl_wall_seconds, c.approx_wall_seconds, speedup, c.rtl_cycles_per_second * 1e-6,
+                c.approx_cycles_per_second * 1e-6);
   out << line;
 }
 

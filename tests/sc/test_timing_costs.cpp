@@ -99,16 +99,19 @@ TEST(Timing, DepthFormatSetsZTraffic) {
 
 namespace {
 // The C++ Z core, claiming three clocks per sample: a stand-in for a Z unit with its own time.
-class SlowZ final : public core::ZUnit {
+class SlowZ final : public core::ZUnit, public sc::TimedUnit {
  public:
   bool process_span(const core::ZSpan& s, core::VideoMemory& mem, uint8_t* pass, core::ZSpanResult& r) override {
-    clocks += 3 * uint64_t{s.count};
+    clocks_ += 3 * uint64_t{s.count};
     return core_.process_span(s, mem, pass, r);
   }
-  uint64_t clocks = 0;
+  sc::Unit unit() const override { return sc::kZunit; }
+  void install(core::PixelUnits& slots) override { slots.zunit = this; }
+  uint64_t clocks() const override { return clocks_; }
 
  private:
   core::ZUnitCore core_;
+  uint64_t clocks_ = 0;
 };
 }  // namespace
 
@@ -116,13 +119,12 @@ TEST(Timing, AZUnitWithItsOwnClockTimesTheZUnit) {
   const scene::Scene s = test::quad_scene(2, 2);
   SlowZ z;
   render::RenderOptions opt;
-  opt.zunit = &z;
-  opt.zunit_clocks = [&z] { return z.clocks; };
+  opt.timed_units = {&z};
   const render::RenderResult own = test::render_as(s, Fidelity::Approx);
   const render::RenderResult slow = test::render_as(s, Fidelity::Approx, opt);
   EXPECT_TRUE(own.frames.back().rgba == slow.frames.back().rgba);
   const uint64_t samples = own.counters.at("samples_rasterized");
-  ASSERT_EQ(z.clocks, 3 * samples);
+  ASSERT_EQ(z.clocks(), 3 * samples);
   // The model charged one cycle a sample; the stand-in three.
   EXPECT_EQ(end_of(slow).unit[sc::kZunit].busy - end_of(own).unit[sc::kZunit].busy, 2 * samples);
 }

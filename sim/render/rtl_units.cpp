@@ -1,0 +1,107 @@
+#include "sim/render/rtl_units.h"
+
+#include <stdexcept>
+
+#include "rtl_model/rtl/color_rtl.h"
+#include "rtl_model/rtl/zunit_rtl.h"
+
+namespace rg1::render {
+
+namespace {
+
+// A verilated unit as a TimedUnit: `Slot` is its place among the chip's unit implementations.
+template <class Rtl, sc::Unit kUnit, auto Slot>
+class RtlUnit final : public sc::TimedUnit {
+ public:
+  sc::Unit unit() const override { return kUnit; }
+  void install(core::PixelUnits& slots) override { slots.*Slot = &rtl_; }
+  uint64_t clocks() const override { return rtl_.cycles(); }
+
+ private:
+  Rtl rtl_;
+};
+
+template <class T>
+std::unique_ptr<sc::TimedUnit> make() {
+  return std::make_unique<T>();
+}
+
+std::string trim(const std::string& s) {
+  const auto b = s.find_first_not_of(" \t");
+  if (b == std::string::npos) return {};
+  return s.substr(b, s.find_last_not_of(" \t") - b + 1);
+}
+
+}  // namespace
+
+const std::vector<RtlUnitInfo>& rtl_unit_table() {
+  static const std::vector<RtlUnitInfo> t = {
+      {"zunit", sc::kZunit, "Z unit (rg1_zunit.sv)",
+       &make<RtlUnit<rtl::ZUnitRtl, sc::kZunit, &core::PixelUnits::zunit>>},
+      {"color", sc::kColor, "colour write (rg1_color.sv)",
+       &make<RtlUnit<rtl::ColorUnitRtl, sc::kColor, &core::PixelUnits::color>>},
+  };
+  return t;
+}
+
+const RtlUnitInfo* find_rtl_unit(const std::string& name) {
+  for (const RtlUnitInfo& u : rtl_unit_table())
+    if (name == u.name) return &u;
+  return nullptr;
+}
+
+std::string rtl_unit_names() {
+  std::string s;
+  for (const RtlUnitInfo& u : rtl_unit_table()) s += (s.empty() ? "" : ", ") + std::string(u.name);
+  return s;
+}
+
+std::vector<std::string> parse_rtl_units(const std::string& list) {
+  const std::vector<RtlUnitInfo>& table = rtl_unit_table();
+  std::vector<bool> want(table.size(), false);
+  const std::string whole = trim(list);
+  if (whole.empty() || whole == "all") {
+    want.assign(table.size(), true);
+  } else {
+    for (size_t pos = 0;;) {
+      const size_t comma = list.find(',', pos);
+      const std::string name = trim(list.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos));
+      const RtlUnitInfo* u = find_rtl_unit(name);
+      if (!u)
+        throw std::invalid_argument("unknown RTL unit '" + name + "' in --rtl (choose from: " + rtl_unit_names() +
+                                    ", or all)");
+      want[static_cast<size_t>(u - table.data())] = true;
+      if (comma == std::string::npos) break;
+      pos = comma + 1;
+    }
+  }
+  std::vector<std::string> names;
+  for (size_t i = 0; i < table.size(); ++i)
+    if (want[i]) names.push_back(table[i].name);
+  return names;
+}
+
+std::vector<sc::TimedUnit*> RtlUnitSet::pointers() const {
+  std::vector<sc::TimedUnit*> p;
+  for (const auto& u : units) p.push_back(u.get());
+  return p;
+}
+
+RtlUnitSet make_rtl_units(const std::vector<std::string>& names) {
+  RtlUnitSet set;
+  if (names.empty()) {
+    for (const RtlUnitInfo& u : rtl_unit_table()) set.names.push_back(u.name);
+  } else {
+    set.names = names;
+  }
+  for (const std::string& n : set.names) {
+    const RtlUnitInfo* u = find_rtl_unit(n);
+    if (!u) throw std::invalid_argument("unknown RTL unit '" + n + "' (choose from: " + rtl_unit_names() + ")");
+    for (const auto& have : set.units)
+      if (have->unit() == u->unit) throw std::invalid_argument("RTL unit '" + n + "' asked for twice");
+    set.units.push_back(u->make());
+  }
+  return set;
+}
+
+}  // namespace rg1::render

@@ -1,0 +1,41 @@
+// The RTL units the rtl fidelity can run inside the approx model, described once: each one's
+// name (as --rtl takes it), the pipeline unit it times and how to build it. A new RTL unit is one
+// row of the table in rtl_units.cpp.
+#pragma once
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "rtl_model/sc/timed_unit.h"
+#include "rtl_model/sc/work_batch.h"
+
+namespace rg1::render {
+
+struct RtlUnitInfo {
+  const char* name;   // "zunit", "color", ...
+  sc::Unit unit;      // the pipeline unit whose span cycles its clocks replace
+  const char* what;   // for --help and reports
+  std::unique_ptr<sc::TimedUnit> (*make)();
+};
+
+// Every RTL unit that exists, in pipeline order.
+const std::vector<RtlUnitInfo>& rtl_unit_table();
+// The row of `name`, or nullptr.
+const RtlUnitInfo* find_rtl_unit(const std::string& name);
+// "zunit, color" into names in table order, each once; "" and "all" are every unit. Throws
+// std::invalid_argument naming the unknown unit and the choices.
+std::vector<std::string> parse_rtl_units(const std::string& list);
+// "zunit, color": the table's names, for messages and --help.
+std::string rtl_unit_names();
+
+// A set of built RTL units, owned, with the names they were asked by.
+struct RtlUnitSet {
+  std::vector<std::string> names;
+  std::vector<std::unique_ptr<sc::TimedUnit>> units;
+  std::vector<sc::TimedUnit*> pointers() const;
+};
+// Builds the named units; empty is every unit. Throws std::invalid_argument for an unknown name.
+RtlUnitSet make_rtl_units(const std::vector<std::string>& names);
+
+}  // namespace rg1::render
