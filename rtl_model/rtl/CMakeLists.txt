@@ -51,3 +51,29 @@ add_test(NAME Rtl.Lint
   COMMAND ${VERILATOR_BIN} --lint-only -Wall ${RG1_RTL_WAIVERS} ${RG1_RTL_ZUNIT_SV}
           --top-module rg1_zunit)
 set_tests_properties(Rtl.Lint PROPERTIES LABELS rtl FAIL_REGULAR_EXPRESSION "%Warning|%Error")
+
+# The interpolator (rg1_raster): scan conversion and per-sample plane stepping, the RTL twin of
+# core::SpanWalker (docs/rtl.md). Same build pattern as the Z unit.
+set(RG1_RTL_RASTER_SV
+  ${CMAKE_CURRENT_SOURCE_DIR}/rg1_raster_pkg.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rg1_raster_div.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rg1_raster.sv)
+add_library(rg1_rtl_raster_model STATIC)
+if(RG1_RTL_TRACE)
+  verilate(rg1_rtl_raster_model TRACE_FST PREFIX Vrg1_raster TOP_MODULE rg1_raster
+    SOURCES ${RG1_RTL_RASTER_SV} VERILATOR_ARGS ${RG1_RTL_VERILATE_ARGS})
+else()
+  verilate(rg1_rtl_raster_model PREFIX Vrg1_raster TOP_MODULE rg1_raster
+    SOURCES ${RG1_RTL_RASTER_SV} VERILATOR_ARGS ${RG1_RTL_VERILATE_ARGS})
+endif()
+set_target_properties(rg1_rtl_raster_model PROPERTIES SYSTEM ON)
+
+add_library(rg1_rtl_raster STATIC raster_rtl.cpp)
+target_link_libraries(rg1_rtl_raster PUBLIC rg1_core PRIVATE rg1_rtl_raster_model rg1_options)
+target_include_directories(rg1_rtl_raster PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(rg1_rtl_raster PRIVATE RG1_RTL_TRACE=$<BOOL:${RG1_RTL_TRACE}>)
+
+add_test(NAME Rtl.LintRaster
+  COMMAND ${VERILATOR_BIN} --lint-only -Wall ${RG1_RTL_WAIVERS} ${RG1_RTL_RASTER_SV}
+          --top-module rg1_raster)
+set_tests_properties(Rtl.LintRaster PROPERTIES LABELS rtl FAIL_REGULAR_EXPRESSION "%Warning|%Error")

@@ -1,0 +1,265 @@
+#include "rtl_model/rtl/raster_rtl.h"
+
+#include <stdexcept>
+#include <string>
+
+#include "Vrg1_raster.h"
+#include "verilated.h"
+#if RG1_RTL_TRACE
+#include "verilated_fst_c.h"
+#endif
+
+namespace rg1::rtl {
+
+namespace {
+
+// Cycles without any handshake after which run() gives up. The longest quiet stretch the unit
+// has is a triangle's 18 set-up clocks plus its empty rows (at most 4095), so only a hung
+// pipeline or an environment that never becomes ready reaches it.
+constexpr uint64_t kWatchdogCycles = 100000;
+
+constexpr uint32_t kTagMask = 0xFFFF;  // the RTL's TagW = 16
+
+// xorshift64*: cheap, and the same seed gives the same stall pattern on every platform.
+class Rng {
+ public:
+  explicit Rng(uint64_t seed) : s_(seed ? seed : 0x9E3779B97F4A7C15ull) {}
+  uint64_t next() {
+    s_ ^= s_ >> 12;
+    s_ ^= s_ << 25;
+    s_ ^= s_ >> 27;
+    return s_ * 0x2545F4914F6CDD1Dull;
+  }
+  // True with probability p / 256; p = 0 costs no draw, so an unstalled run stays cheap.
+  bool chance(uint32_t p) { return p != 0 && (next() >> 56) < p; }
+
+ private:
+  uint64_t s_;
+};
+
+void check_job(const core::RasterJob& j, size_t index) {
+  const auto fail = [&](const char* what) {
+    throw std::invalid_argument("RasterRtl: job " + std::to_string(index) + ": " + what);
+  };
+  if (!j.t) fail("no triangle");
+  const core::Rect& b = j.t->bbox;
+  if (b.x0 < 0 || b.y0 < 0 || b.x0 > RasterRtl::kMaxCoord || b.y0 > RasterRtl::kMaxCoord ||
+      b.x1 < 0 || b.y1 < 0 || b.x1 > RasterRtl::kMaxCoord || b.y1 > RasterRtl::kMaxCoord)
+    fail("bounding box outside [0, 4095]");
+  if (j.ox < 0 || j.ox > 15 || j.oy < 0 || j.oy > 15) fail("sample offset outside 0..15");
+  if (j.t->plane_count < 0 || j.t->plane_count > core::kPlaneCount) fail("bad plane count");
+  // plane_at divides by it; setup never hands over a triangle without area.
+  if (j.t->plane_count > 0 && j.t->area2 <= 0) fail("area2 <= 0");
+}
+
+}  // namespace
+
+struct RasterRtl::Impl {
+  explicit Impl(const RasterRtlEnv& e) : env(e), rng(e.seed) {
+    ctx.debug(0);
+    ctx.randReset(0);
+#if RG1_RTL_TRACE
+    ctx.traceEverOn(true);  // before the model exists, so it allocates its trace hooks
+#endif
+    current();
+    top = std::make_unique<Vrg1_raster>(&ctx, "raster");
+    top->rst_ni = 0;
+    top->clk_i = 0;
+    top->in_valid_i = 0;
+    top->out_ready_i = 0;
+    for (int i = 0; i < 2; ++i) tick();
+    top->rst_ni = 1;
+    top->eval();
+  }
+  ~Impl() {
+#if RG1_RTL_TRACE
+    if (fst) fst->close();
+#endif
+    current();
+    top->final();
+    top.reset();
+  }
+
+  // Each unit has its own VerilatedContext; make it the thread's current one before evaluating
+  // or destroying the model (see ZUnitRtl: several units alive in one process).
+  void current() { Verilated::threadContextp(&ctx); }
+
+  void tick() {  // a reset clock, not counted
+    top->clk_i = 0;
+    top->eval();
+    dump();
+    top->clk_i = 1;
+    top->eval();
+    dump();
+  }
+
+  void dump() {
+#if RG1_RTL_TRACE
+    if (fst) fst->dump(trace_time);
+    ++trace_time;
+#endif
+  }
+
+  // Puts the job on the input port; it stays there until its handshake. The plane values at the
+  // box origin for this sample offset are setup's (core::plane_at, one rounded division each).
+  void offer(const core::RasterJob& j, size_t index) {
+    const core::Triangle& t = *j.t;
+    top->in_x0_i = static_cast<uint16_t>(t.bbox.x0);
+    top->in_y0_i = static_cast<uint16_t>(t.bbox.y0);
+    top->in_x1_i = static_cast<uint16_t>(t.bbox.x1);
+    top->in_y1_i = static_cast<uint16_t>(t.bbox.y1);
+    top->in_ox_i = static_cast<uint8_t>(j.ox);
+    top->in_oy_i = static_cast<uint8_t>(j.oy);
+    uint8_t bias = 0;
+    for (int k = 0; k < 3; ++k) {
+      top->in_a_i[k] = static_cast<uint64_t>(t.A[k]);
+      top->in_b_i[k] = static_cast<uint64_t>(t.B[k]);
+      top->in_c_i[k] = static_cast<uint64_t>(t.C[k]);
+      if (t.bias[k]) bias = static_cast<uint8_t>(bias | (1u << k));
+    }
+    top->in_bias_i = bias;
+    for (int p = 0; p < core::kPlaneCount; ++p) {
+      const bool used = p < t.plane_count;
+      top->in_origin_i[p] =
+          used ? static_cast<uint64_t>(core::plane_at(t, p, t.bbox.x0, t.bbox.y0, j.ox, j.oy)) : 0;
+      top->in_dx_i[p] = used ? static_cast<uint64_t>(t.plane[p].dx) : 0;
+      top->in_dy_i[p] = used ? static_cast<uint64_t>(t.plane[p].dy) : 0;
+    }
+    top->in_tag_i = static_cast<uint16_t>(index & kTagMask);
+  }
+
+  RasterRtlStats run(const core::RasterJob* jobs, size_t n, std::vector<core::RasterSpan>& spans,
+                     std::vector<RasterSample>* samples) {
+    for (size_t i = 0; i < n; ++i) check_job(jobs[i], i);
+    current();
+    RasterRtlStats st;
+    const uint64_t start = cycle;
+    size_t next_in = 0;
+    bool offered = false;
+    uint64_t last_progress = cycle;
+    // The span being received, and the job the last sample belonged to.
+    bool open = false;
+    core::RasterSpan cur;
+    int expect_x = 0;
+    size_t last_job = 0;
+
+    while (next_in < n || !top->idle_o) {
+      if (!offered && next_in < n && !rng.chance(env.in_stall)) {
+        offer(jobs[next_in], next_in);
+        offered = true;
+      }
+      top->in_valid_i = offered;
+      const bool out_ready = !rng.chance(env.out_stall);
+      top->out_ready_i = out_ready;
+
+      top->clk_i = 0;
+      top->eval();
+      dump();
+
+      bool progress = false;
+      if (offered && top->in_ready_o) {
+        ++next_in;
+        offered = false;
+        progress = true;
+      }
+      if (top->out_valid_o && out_ready) {
+        progress = true;
+        const int x = top->out_x_o, y = top->out_y_o;
+        // Jobs leave in order and at most two are in flight, so the 16-bit tag names the job.
+        const size_t job = last_job + ((top->out_tag_o - last_job) & kTagMask);
+        if (job >= next_in) throw std::runtime_error("RasterRtl: sample of a job not yet given");
+        if (top->out_first_o) {
+          if (open) throw std::runtime_error("RasterRtl: span started inside a span");
+          open = true;
+          cur.job = static_cast<uint32_t>(job);
+          cur.span.y = y;
+          cur.span.x0 = x;
+          for (int p = 0; p < core::kPlaneCount; ++p)
+            cur.span.start[p] = static_cast<int64_t>(top->out_plane_o[p]);
+          expect_x = x;
+        } else if (!open || x != expect_x || y != cur.span.y || job != cur.job) {
+          throw std::runtime_error("RasterRtl: sample out of span order");
+        }
+        last_job = job;
+        if (samples) {
+          RasterSample s;
+          s.x = x;
+          s.y = y;
+          s.job = static_cast<uint32_t>(job);
+          s.first = top->out_first_o;
+          s.last = top->out_last_o;
+          for (int p = 0; p < core::kPlaneCount; ++p)
+            s.plane[p] = static_cast<int64_t>(top->out_plane_o[p]);
+          samples->push_back(s);
+        }
+        ++expect_x;
+        ++st.samples;
+        if (top->out_last_o) {
+          cur.span.x1 = x + 1;
+          spans.push_back(cur);
+          open = false;
+          ++st.spans;
+        }
+      }
+
+      top->clk_i = 1;
+      top->eval();
+      dump();
+      ++cycle;
+      if (progress) {
+        last_progress = cycle;
+      } else if (cycle - last_progress > kWatchdogCycles) {
+        throw std::runtime_error("RasterRtl: no handshake for too long (environment never ready?)");
+      }
+    }
+    if (open) throw std::runtime_error("RasterRtl: idle inside a span");
+    st.cycles = cycle - start;
+    return st;
+  }
+
+  VerilatedContext ctx;
+  std::unique_ptr<Vrg1_raster> top;
+  RasterRtlEnv env;
+  Rng rng;
+  uint64_t cycle = 0;
+#if RG1_RTL_TRACE
+  std::unique_ptr<VerilatedFstC> fst;
+  uint64_t trace_time = 0;
+#endif
+};
+
+RasterRtl::RasterRtl(const RasterRtlEnv& env) : impl_(std::make_unique<Impl>(env)) {}
+RasterRtl::~RasterRtl() = default;
+
+void RasterRtl::set_env(const RasterRtlEnv& env) {
+  impl_->env = env;
+  impl_->rng = Rng(env.seed);
+}
+const RasterRtlEnv& RasterRtl::env() const { return impl_->env; }
+uint64_t RasterRtl::cycles() const { return impl_->cycle; }
+
+RasterRtlStats RasterRtl::run(const core::RasterJob* jobs, size_t n,
+                              std::vector<core::RasterSpan>& spans,
+                              std::vector<RasterSample>* samples) {
+  return impl_->run(jobs, n, spans, samples);
+}
+
+void RasterRtl::walk(const core::RasterJob* jobs, size_t n, std::vector<core::RasterSpan>& out,
+                     core::RasterResult& r) {
+  r = core::RasterResult{};
+  r.cycles = impl_->run(jobs, n, out, nullptr).cycles;
+}
+
+bool RasterRtl::trace_to(const std::string& path) {
+#if RG1_RTL_TRACE
+  impl_->fst = std::make_unique<VerilatedFstC>();
+  impl_->top->trace(impl_->fst.get(), 99);
+  impl_->fst->open(path.c_str());
+  return impl_->fst->isOpen();
+#else
+  (void)path;
+  return false;
+#endif
+}
+
+}  // namespace rg1::rtl
