@@ -192,6 +192,7 @@ struct RasterRtl::Impl {
             s.plane[p] = static_cast<int64_t>(top->out_plane_o[p]);
           samples->push_back(s);
         }
+        if (st.samples == 0) st.first_sample = cycle - start;
         ++expect_x;
         ++st.samples;
         if (top->out_last_o) {

@@ -32,9 +32,14 @@ struct RasterSample {
 };
 
 struct RasterRtlStats {
-  uint64_t cycles = 0;   // from the first triangle offered until the unit is idle again
+  uint64_t cycles = 0;        // from the first triangle offered until the unit is idle again
+  uint64_t first_sample = 0;  // cycle of the first sample's handshake, counted from 0
   uint64_t spans = 0, samples = 0;
 };
+
+// The unit's fixed timing (docs/rtl.md, rg1_raster.sv): clocks from a triangle's handshake to
+// its first sample on the output when its first row is covered, with DivBitsPerCycle = 4.
+constexpr uint64_t kRasterLatency = 21;
 
 class RasterRtl final : public core::Rasterizer {
  public:

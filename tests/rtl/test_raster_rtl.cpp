@@ -479,3 +479,60 @@ TEST(Rtl, RasterRefusesWhatItCannotHold) {
 }
 
 }  // namespace
+
+namespace {
+
+// A triangle whose edges keep everything (E = 0 everywhere, on a top-left edge): its spans are
+// exactly the rows of its bounding box, so the expected cycles follow from the box alone.
+Triangle box(int x0, int y0, int x1, int y1) {
+  Triangle t{};
+  t.bbox = {x0, y0, x1, y1};
+  t.plane_count = 4;
+  t.area2 = 1;
+  for (int p = 0; p < 4; ++p) t.plane[p].dx = t.plane[p].dy = int64_t{1} << 20;
+  return t;
+}
+
+TEST(Rtl, RasterLatencyAndThroughputAreAsDocumented) {
+  using rg1::rtl::kRasterLatency;
+  // One triangle: the first sample leaves kRasterLatency clocks after the triangle came in, then
+  // one sample per clock, across span boundaries without a bubble, down to 1-sample spans.
+  for (int w : {1, 2, 7, 64, 2048}) {
+    for (int h : {1, 5, 33}) {
+      const Triangle t = box(0, 100, w, 100 + h);
+      const RasterJob j{&t, 8, 8};
+      RasterRtl rtl;
+      std::vector<RasterSpan> out;
+      const RasterRtlStats st = expect_same(rtl, {j}, "box");
+      EXPECT_EQ(st.first_sample, kRasterLatency) << w << "x" << h;
+      EXPECT_EQ(st.cycles, kRasterLatency + uint64_t(w) * uint64_t(h)) << w << "x" << h;
+      EXPECT_EQ(st.spans, uint64_t(h));
+    }
+  }
+  // Rows outside the triangle cost the walker one clock each: 10 leading empty rows delay the
+  // first sample by 10; behind a long span they are hidden.
+  {
+    Triangle t = box(0, 0, 100, 20);
+    t.A[0] = 0;
+    t.B[0] = 1;
+    t.C[0] = -16 * 10 - 8;  // E = 16*py + 8 - 168 >= 0 from row 10 on (sample offset 8)
+    RasterRtl rtl;
+    const RasterRtlStats st = expect_same(rtl, {RasterJob{&t, 8, 8}}, "leading empty rows");
+    EXPECT_EQ(st.first_sample, kRasterLatency + 10);
+    EXPECT_EQ(st.cycles, kRasterLatency + 10 + 100 * 10);
+  }
+  // Back to back: the next triangle is taken once the last span is in the stepper, so its set-up
+  // runs while that span leaves. Tiny triangles pay the whole latency each; a last span of at
+  // least kRasterLatency samples hides it.
+  {
+    const Triangle a = box(0, 0, 1, 1), b = box(5, 5, 6, 6);
+    RasterRtl rtl;
+    const RasterRtlStats st = expect_same(rtl, {RasterJob{&a, 8, 8}, RasterJob{&b, 8, 8}}, "tiny pair");
+    EXPECT_EQ(st.cycles, 2 * kRasterLatency + 1);  // b comes in as a's sample leaves
+    const Triangle c = box(0, 0, 40, 1), d = box(0, 1, 40, 2);
+    const RasterRtlStats st2 = expect_same(rtl, {RasterJob{&c, 8, 8}, RasterJob{&d, 8, 8}}, "long pair");
+    EXPECT_EQ(st2.cycles, kRasterLatency + 80);  // d's set-up hidden behind c's 40 samples
+  }
+}
+
+}  // namespace
