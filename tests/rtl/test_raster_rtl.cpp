@@ -536,3 +536,26 @@ TEST(Rtl, RasterLatencyAndThroughputAreAsDocumented) {
 }
 
 }  // namespace
+
+namespace {
+
+TEST(Rtl, RasterTraceWritesAnFstWhenBuiltWithIt) {
+  const std::string path = ::testing::TempDir() + "rg1_raster_trace.fst";
+  std::remove(path.c_str());
+  {
+    RasterRtl rtl;
+    if (!rtl.trace_to(path)) GTEST_SKIP() << "built without RG1_RTL_TRACE";
+    const Triangle t = box(0, 0, 4, 3);
+    std::vector<RasterSpan> out;
+    const RasterJob j{&t, 8, 8};
+    rtl.run(&j, 1, out);
+    EXPECT_EQ(out.size(), 3u);
+  }
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  ASSERT_NE(f, nullptr);
+  std::fseek(f, 0, SEEK_END);
+  EXPECT_GT(std::ftell(f), 0L);
+  std::fclose(f);
+}
+
+}  // namespace
