@@ -1,6 +1,8 @@
 // Speed of the verilated interpolator stepped in its C++ loop: model cycles per wall second, and
 // the unit's cycles per span and per sample on triangles of a few sizes, and how many times the
 // C++ walker's CPU time the model takes ("C++ x"; the walker gives spans, the RTL steps samples).
+// "model" is the approx cost model's interpolator cycles for the same work (docs/timing.md, one
+// pixel pipe) and "err" its error against the RTL's cycles.
 //   rg1_rtl_raster_bench [triangles]   (default 20000 per size)
 #include <chrono>
 #include <cstdint>
@@ -13,6 +15,7 @@
 #include "rtl_model/core/raster_if.h"
 #include "rtl_model/core/setup.h"
 #include "rtl_model/rtl/raster_rtl.h"
+#include "rtl_model/sc/cost_model.h"
 
 namespace {
 
@@ -58,8 +61,10 @@ std::vector<Triangle> triangles(uint32_t n, double size, uint64_t seed) {
 
 int main(int argc, char** argv) {
   const uint32_t n = argc > 1 ? static_cast<uint32_t>(std::strtoul(argv[1], nullptr, 10)) : 20000u;
-  std::printf("%-14s %9s %9s %10s %9s %8s %8s %10s %10s %7s\n", "triangles", "spans", "samples",
-              "cycles", "cyc/span", "cyc/smp", "cyc/tri", "Mcyc/s cpu", "Mcyc/s wall", "C++ x");
+  std::printf("%-14s %9s %9s %10s %9s %8s %8s %10s %7s %10s %10s %7s\n", "triangles", "spans",
+              "samples", "cycles", "cyc/span", "cyc/smp", "cyc/tri", "model", "err %", "Mcyc/s cpu",
+              "Mcyc/s wall", "C++ x");
+  const rg1::sc::CostParams cost;
   for (double size : {4.0, 16.0, 64.0, 256.0}) {
     const std::vector<Triangle> tris = triangles(n, size, 7);
     std::vector<RasterJob> jobs;
@@ -73,8 +78,12 @@ int main(int argc, char** argv) {
     RasterResult r;
     rtl.walk(jobs.data(), jobs.size(), spans, r);
     const double s = seconds_since(t0), cs = cpu_seconds() - c0;
-    uint64_t samples = 0;
-    for (const RasterSpan& sp : spans) samples += static_cast<uint64_t>(sp.span.x1 - sp.span.x0);
+    uint64_t samples = 0, model = uint64_t{cost.raster_per_triangle} * n;
+    for (const RasterSpan& sp : spans) {
+      const auto len = static_cast<uint32_t>(sp.span.x1 - sp.span.x0);
+      samples += len;
+      model += rg1::sc::raster_span_cycles(cost, len, 1);
+    }
 
     // The C++ walker on the same jobs, for the slowdown factor.
     std::vector<RasterSpan> ref;
@@ -94,9 +103,10 @@ int main(int argc, char** argv) {
     char label[32];
     std::snprintf(label, sizeof label, "%u x %gpx", n, size);
     const double cyc = static_cast<double>(rtl.cycles());
-    std::printf("%-14s %9zu %9llu %10.0f %9.2f %8.3f %8.1f %10.2f %10.2f %7.0f\n", label,
-                spans.size(), static_cast<unsigned long long>(samples), cyc,
+    std::printf("%-14s %9zu %9llu %10.0f %9.2f %8.3f %8.1f %10llu %7.1f %10.2f %10.2f %7.0f\n",
+                label, spans.size(), static_cast<unsigned long long>(samples), cyc,
                 cyc / static_cast<double>(spans.size()), cyc / static_cast<double>(samples), cyc / n,
+                static_cast<unsigned long long>(model), (static_cast<double>(model) - cyc) / cyc * 100,
                 cyc / cs / 1e6, cyc / s / 1e6, cs / sc);
   }
   return 0;
