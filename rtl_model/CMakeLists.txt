@@ -11,5 +11,8 @@ target_link_libraries(rg1_core PUBLIC rg1_regs PRIVATE rg1_options)
 # The approx fidelity: SystemC modules around the cores (sc/, docs/timing.md).
 add_subdirectory(sc)
 
+# The SDRAM controller's C++ reference model (mem/, docs/rtl.md).
+add_subdirectory(mem)
+
 # RTL twins of the cores, verilated (rtl/, docs/rtl.md).
 add_subdirectory(rtl)

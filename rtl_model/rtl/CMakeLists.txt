@@ -46,8 +46,31 @@ target_link_libraries(rg1_rtl_zunit PUBLIC rg1_core PRIVATE rg1_rtl_zunit_model 
 target_include_directories(rg1_rtl_zunit PUBLIC ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rg1_rtl_zunit PRIVATE RG1_RTL_TRACE=$<BOOL:${RG1_RTL_TRACE}>)
 
+# The SDRAM controller (rg1_memctl.sv): the same recipe, its own model library and wrapper.
+set(RG1_RTL_MEMCTL_SV
+  ${CMAKE_CURRENT_SOURCE_DIR}/rg1_memctl_pkg.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rg1_memctl.sv)
+add_library(rg1_rtl_memctl_model STATIC)
+if(RG1_RTL_TRACE)
+  verilate(rg1_rtl_memctl_model TRACE_FST PREFIX Vrg1_memctl TOP_MODULE rg1_memctl
+    SOURCES ${RG1_RTL_MEMCTL_SV} VERILATOR_ARGS ${RG1_RTL_VERILATE_ARGS})
+else()
+  verilate(rg1_rtl_memctl_model PREFIX Vrg1_memctl TOP_MODULE rg1_memctl
+    SOURCES ${RG1_RTL_MEMCTL_SV} VERILATOR_ARGS ${RG1_RTL_VERILATE_ARGS})
+endif()
+set_target_properties(rg1_rtl_memctl_model PROPERTIES SYSTEM ON)
+
+add_library(rg1_rtl_memctl STATIC memctl_rtl.cpp)
+target_link_libraries(rg1_rtl_memctl PUBLIC rg1_mem PRIVATE rg1_rtl_memctl_model rg1_options)
+target_include_directories(rg1_rtl_memctl PUBLIC ${PROJECT_SOURCE_DIR})
+target_compile_definitions(rg1_rtl_memctl PRIVATE RG1_RTL_TRACE=$<BOOL:${RG1_RTL_TRACE}>)
+
 # Lint gate: -Wall, only the checked-in waivers; Verilator exits non-zero on any warning.
 add_test(NAME Rtl.Lint
   COMMAND ${VERILATOR_BIN} --lint-only -Wall ${RG1_RTL_WAIVERS} ${RG1_RTL_ZUNIT_SV}
           --top-module rg1_zunit)
 set_tests_properties(Rtl.Lint PROPERTIES LABELS rtl FAIL_REGULAR_EXPRESSION "%Warning|%Error")
+add_test(NAME Rtl.LintMemCtl
+  COMMAND ${VERILATOR_BIN} --lint-only -Wall ${RG1_RTL_WAIVERS} ${RG1_RTL_MEMCTL_SV}
+          --top-module rg1_memctl)
+set_tests_properties(Rtl.LintMemCtl PROPERTIES LABELS rtl FAIL_REGULAR_EXPRESSION "%Warning|%Error")

@@ -1,0 +1,143 @@
+#include "rtl_model/rtl/memctl_rtl.h"
+
+#include <stdexcept>
+
+#include "Vrg1_memctl.h"
+#include "verilated.h"
+#if RG1_RTL_TRACE
+#include "verilated_fst_c.h"
+#endif
+
+namespace rg1::rtl {
+
+struct MemCtlRtl::Impl {
+  Impl() {
+    ctx.debug(0);
+    ctx.randReset(0);
+#if RG1_RTL_TRACE
+    ctx.traceEverOn(true);  // before the model exists, so it allocates its trace hooks
+#endif
+    current();
+    top = std::make_unique<Vrg1_memctl>(&ctx, "memctl");
+    top->rst_ni = 0;
+    top->clk_i = 0;
+    top->cnt_clear_i = 0;
+    for (uint32_t c = 0; c < mem::kPortCount; ++c) {
+      top->req_valid_i[c] = 0;
+      top->rsp_ready_i[c] = 0;
+    }
+    for (int i = 0; i < 2; ++i) {
+      top->clk_i = 0;
+      top->eval();
+      top->clk_i = 1;
+      top->eval();
+    }
+    top->rst_ni = 1;
+    top->clk_i = 0;
+    top->eval();
+  }
+  ~Impl() {
+#if RG1_RTL_TRACE
+    if (fst) fst->close();
+#endif
+    current();
+    top->final();
+    top.reset();
+  }
+
+  // Each model has its own context; make it Verilator's thread-current one before evaluating or
+  // destroying (zunit_rtl.cpp explains why several units in one process need this).
+  void current() { Verilated::threadContextp(&ctx); }
+
+  void dump() {
+#if RG1_RTL_TRACE
+    if (fst) fst->dump(trace_time);
+    ++trace_time;
+#endif
+  }
+
+  void step(const mem::MemCtlIn& in, mem::MemCtlOut& out) {
+    const uint32_t n = cfg.clients;
+    for (uint32_t c = 0; c < n; ++c) {
+      const mem::ClientIn& x = in.c[c];
+      mem::check_request(x, cfg);
+      top->req_valid_i[c] = x.req_valid;
+      top->req_write_i[c] = x.req_write;
+      top->req_addr_i[c] = x.req_addr & 0x1FFFFFFFu;
+      top->req_len_i[c] = static_cast<uint8_t>(x.req_len & 0xF);
+      top->wr_data_i[c] = x.wr_data;
+      top->wr_strb_i[c] = x.wr_strb;
+      top->rsp_ready_i[c] = x.rsp_ready;
+    }
+    top->mem_rdata_i = in.mem_rdata;
+    top->cnt_clear_i = in.cnt_clear;
+    // Low phase: the combinational outputs settle on this cycle's inputs.
+    top->clk_i = 0;
+    top->eval();
+    dump();
+    for (uint32_t c = 0; c < n; ++c) {
+      mem::ClientOut& o = out.c[c];
+      o.req_ready = top->req_ready_o[c];
+      o.wr_beat = top->wr_beat_o[c];
+      o.wr_done = top->wr_done_o[c];
+      o.rsp_valid = top->rsp_valid_o[c];
+      o.rsp_last = top->rsp_last_o[c];
+      o.rsp_data = top->rsp_data_o[c];
+    }
+    out.mem_en = top->mem_en_o;
+    out.mem_we = top->mem_we_o;
+    out.mem_addr = top->mem_addr_o;
+    out.mem_wdata = top->mem_wdata_o;
+    out.mem_wstrb = top->mem_wstrb_o;
+    out.cnt_busy = top->cnt_busy_o;
+    out.cnt_row_miss = top->cnt_row_miss_o;
+    out.idle = top->idle_o;
+    // Rising edge.
+    top->clk_i = 1;
+    top->eval();
+    dump();
+    ++cycle;
+  }
+
+  mem::MemCtlConfig cfg = verilated_config();
+  VerilatedContext ctx;
+  std::unique_ptr<Vrg1_memctl> top;
+  uint64_t cycle = 0;
+#if RG1_RTL_TRACE
+  std::unique_ptr<VerilatedFstC> fst;
+  uint64_t trace_time = 0;
+#endif
+};
+
+mem::MemCtlConfig MemCtlRtl::verilated_config() { return mem::MemCtlConfig{}; }
+
+MemCtlRtl::MemCtlRtl(const mem::MemCtlConfig& c) {
+  mem::validate(c);
+  if (c != verilated_config())
+    throw std::invalid_argument(
+        "MemCtlRtl: the RTL is verilated with rg1_memctl_pkg's defaults; other parameters need a "
+        "new verilate() target");
+  impl_ = std::make_unique<Impl>();
+}
+MemCtlRtl::~MemCtlRtl() = default;
+
+const mem::MemCtlConfig& MemCtlRtl::config() const { return impl_->cfg; }
+void MemCtlRtl::step(const mem::MemCtlIn& in, mem::MemCtlOut& out) {
+  impl_->current();
+  impl_->step(in, out);
+}
+uint64_t MemCtlRtl::cycles() const { return impl_->cycle; }
+
+bool MemCtlRtl::trace_to(const std::string& path) {
+#if RG1_RTL_TRACE
+  impl_->fst = std::make_unique<VerilatedFstC>();
+  impl_->top->trace(impl_->fst.get(), 99);
+  impl_->fst->open(path.c_str());
+  return impl_->fst->isOpen();
+#else
+  (void)path;
+  return false;
+#endif
+}
+
+}  // namespace rg1::rtl
