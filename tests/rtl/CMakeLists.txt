@@ -9,3 +9,12 @@ gtest_discover_tests(rg1_rtl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl)
 # Model speed and cycles per sample: run by hand, quoted in docs/rtl.md.
 add_executable(rg1_rtl_bench bench_zunit_rtl.cpp)
 target_link_libraries(rg1_rtl_bench PRIVATE rg1_options rg1_rtl_zunit)
+
+# The approx model's memory charge against the SDRAM controller RTL on real scene traffic
+# (docs/rtl.md, "Memory controller"): rg1_memctl_calibrate scenes/demo.json
+add_library(rg1_memctl_calibration STATIC memctl_calibration.cpp)
+target_link_libraries(rg1_memctl_calibration PUBLIC rg1_mem rg1_scene PRIVATE rg1_options rg1_sc rg1_player
+  rg1_driver rg1_core)
+target_include_directories(rg1_memctl_calibration PUBLIC ${PROJECT_SOURCE_DIR})
+add_executable(rg1_memctl_calibrate calibrate_memctl.cpp)
+target_link_libraries(rg1_memctl_calibrate PRIVATE rg1_options rg1_memctl_calibration rg1_rtl_memctl rg1_scene)
