@@ -27,9 +27,16 @@ inline uint64_t raster_span_cycles(const CostParams& p, uint32_t samples, uint32
   return p.raster_per_span + pipe_cycles(1, samples, pipes);
 }
 
-// Cycles the SDRAM is occupied by some traffic: bytes at the bus width plus row openings.
+// Cycles the SDRAM is occupied by some traffic: its bus words (counted per burst, or else its
+// bytes at the bus width) plus row openings.
 inline uint64_t memory_cycles(const MemoryParams& m, const MemTraffic& t) {
-  return (t.bytes + m.bus_bytes - 1) / m.bus_bytes + t.row_misses * m.row_miss_cycles;
+  const uint64_t words = t.words ? t.words : (t.bytes + m.bus_bytes - 1) / m.bus_bytes;
+  return words + t.row_misses * m.row_miss_cycles;
+}
+// Bus words a burst over bytes [addr, addr + len) occupies.
+inline uint64_t bus_words(const MemoryParams& m, uint32_t addr, uint32_t len) {
+  if (len == 0) return 0;
+  return (uint64_t{addr} + len - 1) / m.bus_bytes - addr / m.bus_bytes + 1;
 }
 
 }  // namespace rg1::sc

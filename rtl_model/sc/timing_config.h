@@ -38,6 +38,10 @@ struct MemoryParams {
   uint32_t row_bytes = 2048;
   uint32_t banks = 4;
   uint32_t row_miss_cycles = 6;    // precharge (tRP 2) + activate (tRCD 2) + CAS bubble (2)
+  // Charge each span's Z and colour bursts in the whole bus words they cover, the span's full run
+  // for a write with any sample written (byte strobes mask the rest), as the SDRAM controller RTL
+  // moves them (docs/rtl.md, "Memory controller"). Off: the batch's bytes at the bus width.
+  bool span_words = false;
 };
 
 // The host bus: 32-bit, 33 MHz, PCI-like.

@@ -28,9 +28,11 @@ inline const char* client_name(int c) {
 struct MemTraffic {
   uint64_t bytes = 0;
   uint64_t row_misses = 0;
+  uint64_t words = 0;  // bus words occupied, when counted per burst (MemoryParams::span_words)
   MemTraffic& operator+=(const MemTraffic& o) {
     bytes += o.bytes;
     row_misses += o.row_misses;
+    words += o.words;
     return *this;
   }
 };

@@ -52,17 +52,22 @@ void WorkRecorder::span(const core::Span& s, const core::PixelState& ps, const c
   const uint32_t y = static_cast<uint32_t>(s.y), x0 = static_cast<uint32_t>(s.x0);
   const uint32_t zaddr = ps.depth_base + y * ps.depth_pitch + x0 * zb_;
   const uint32_t caddr = ps.color_base + y * ps.color_pitch + x0 * cb_;
+  // With span_words each burst costs the bus words it covers (a write: the span's whole run).
+  const MemoryParams& m = cfg_.memory;
   if (depth_read_) {
     cur_.mem[kZRead].bytes += uint64_t{n} * zb_;
     cur_.mem[kZRead].row_misses += pages_.touch(zaddr, n * zb_);
+    if (m.span_words) cur_.mem[kZRead].words += bus_words(m, zaddr, n * zb_);
   }
   if (w.z_writes) {
     cur_.mem[kZWrite].bytes += uint64_t{w.z_writes} * zb_;
     cur_.mem[kZWrite].row_misses += pages_.touch(zaddr, n * zb_);
+    if (m.span_words) cur_.mem[kZWrite].words += bus_words(m, zaddr, n * zb_);
   }
   if (w.written) {
     cur_.mem[kColorWrite].bytes += uint64_t{w.written} * cb_;
     cur_.mem[kColorWrite].row_misses += pages_.touch(caddr, n * cb_);
+    if (m.span_words) cur_.mem[kColorWrite].words += bus_words(m, caddr, n * cb_);
   }
 }
 

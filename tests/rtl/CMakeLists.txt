@@ -1,7 +1,16 @@
 # RTL against the C++ cores (Rtl.*): plain C++ loops around verilated models, no SystemC kernel.
+# The approx model's memory charge against the SDRAM controller RTL on real scene traffic
+# (docs/rtl.md, "Memory controller"): rg1_memctl_calibrate scenes/demo.json
+add_library(rg1_memctl_calibration STATIC memctl_calibration.cpp)
+target_link_libraries(rg1_memctl_calibration PUBLIC rg1_mem rg1_scene PRIVATE rg1_options rg1_sc_costs rg1_player
+  rg1_driver rg1_core)
+target_include_directories(rg1_memctl_calibration PUBLIC ${PROJECT_SOURCE_DIR})
+add_executable(rg1_memctl_calibrate calibrate_memctl.cpp)
+target_link_libraries(rg1_memctl_calibrate PRIVATE rg1_options rg1_memctl_calibration rg1_rtl_memctl rg1_scene)
+
 add_executable(rg1_rtl_tests test_zunit_rtl.cpp test_chip_with_rtl_zunit.cpp test_memctl_rtl.cpp)
 target_link_libraries(rg1_rtl_tests PRIVATE rg1_options GTest::gtest GTest::gtest_main
-  rg1_rtl_zunit rg1_rtl_memctl rg1_mem rg1_core rg1_player rg1_scene rg1_driver)
+  rg1_rtl_zunit rg1_rtl_memctl rg1_mem rg1_memctl_calibration rg1_sc_costs rg1_core rg1_player rg1_scene rg1_driver)
 target_include_directories(rg1_rtl_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rg1_rtl_tests PRIVATE RG1_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(rg1_rtl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl)
@@ -10,11 +19,6 @@ gtest_discover_tests(rg1_rtl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl)
 add_executable(rg1_rtl_bench bench_zunit_rtl.cpp)
 target_link_libraries(rg1_rtl_bench PRIVATE rg1_options rg1_rtl_zunit)
 
-# The approx model's memory charge against the SDRAM controller RTL on real scene traffic
-# (docs/rtl.md, "Memory controller"): rg1_memctl_calibrate scenes/demo.json
-add_library(rg1_memctl_calibration STATIC memctl_calibration.cpp)
-target_link_libraries(rg1_memctl_calibration PUBLIC rg1_mem rg1_scene PRIVATE rg1_options rg1_sc rg1_player
-  rg1_driver rg1_core)
-target_include_directories(rg1_memctl_calibration PUBLIC ${PROJECT_SOURCE_DIR})
-add_executable(rg1_memctl_calibrate calibrate_memctl.cpp)
-target_link_libraries(rg1_memctl_calibrate PRIVATE rg1_options rg1_memctl_calibration rg1_rtl_memctl rg1_scene)
+# SDRAM controller model speed, RTL and C++ reference: run by hand, quoted in docs/rtl.md.
+add_executable(rg1_memctl_bench bench_memctl_rtl.cpp)
+target_link_libraries(rg1_memctl_bench PRIVATE rg1_options rg1_rtl_memctl rg1_mem)

@@ -18,6 +18,9 @@
 
 namespace {
 
+const char* const kPortNames[rg1::mem::kPortCount] = {"scanout", "z_read", "z_write", "color_write",
+                                                       "color_read", "vertex", "host"};
+
 double pct(double approx, double rtl) { return rtl == 0 ? 0 : 100.0 * (approx - rtl) / rtl; }
 
 }  // namespace
@@ -46,14 +49,22 @@ int main(int argc, char** argv) {
   try {
     for (const std::string& path : scenes) {
       const rg1::scene::Scene s = rg1::scene::load_scene(path);
-      const rg1::sc::TimingConfig cfg;
+      rg1::sc::TimingConfig cfg;
       const rg1::calib::CapturedTraffic t = rg1::calib::capture(s, cfg);
+      cfg.memory.span_words = true;
+      const rg1::calib::ApproxCharge sw = rg1::calib::capture(s, cfg).approx;
       std::printf("%s: %zu bursts from %llu spans and %llu clears; approx charges %llu words + %llu misses = %llu cycles"
                   " (%.1f %% of its memory cycles for all clients)\n",
                   path.c_str(), t.bursts.size(), static_cast<unsigned long long>(t.spans),
                   static_cast<unsigned long long>(t.clears), static_cast<unsigned long long>(t.approx.words),
                   static_cast<unsigned long long>(t.approx.misses), static_cast<unsigned long long>(t.approx.cycles),
                   t.approx_all_cycles ? 100.0 * static_cast<double>(t.approx.cycles) / static_cast<double>(t.approx_all_cycles) : 0.0);
+      uint64_t words[rg1::mem::kPortCount] = {};
+      for (const rg1::mem::Burst& b : t.bursts) words[b.port] += b.words;
+      for (int p : {rg1::mem::kPortZRead, rg1::mem::kPortZWrite, rg1::mem::kPortColorWrite})
+        std::printf("  %-11s words: approx %llu, RTL %llu (%+.2f %%)\n", kPortNames[p],
+                    static_cast<unsigned long long>(t.approx.port_words[p]), static_cast<unsigned long long>(words[p]),
+                    pct(static_cast<double>(t.approx.port_words[p]), static_cast<double>(words[p])));
       for (uint32_t w : windows) {
         rg1::mem::SdramController ref;
         rg1::rtl::MemCtlRtl rtl;
@@ -64,7 +75,7 @@ int main(int argc, char** argv) {
         const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
         std::printf("  window %2u: %s busy %llu cycles (%llu words, %llu misses), %llu cycles to drain;"
-                    " approx error %+.2f %% (words %+.2f %%, misses %+.2f %%);"
+                    " approx error %+.2f %% (words %+.2f %%, misses %+.2f %%), with span_words %+.2f %%;"
                     " %.2f M cycles/s wall, %.2f M per CPU second (model and driver)\n",
                     w, cpp_only ? "C++" : "RTL", static_cast<unsigned long long>(r.st.busy),
                     static_cast<unsigned long long>(r.words), static_cast<unsigned long long>(r.st.row_misses),
@@ -72,6 +83,7 @@ int main(int argc, char** argv) {
                     pct(static_cast<double>(t.approx.cycles), static_cast<double>(r.st.busy)),
                     pct(static_cast<double>(t.approx.words), static_cast<double>(r.words)),
                     pct(static_cast<double>(t.approx.misses), static_cast<double>(r.st.row_misses)),
+                    pct(static_cast<double>(sw.cycles), static_cast<double>(r.st.busy)),
                     static_cast<double>(r.st.cycles) / sec / 1e6, static_cast<double>(r.st.cycles) / cpu / 1e6);
       }
     }

@@ -1,5 +1,7 @@
 #include "tests/rtl/memctl_calibration.h"
 
+#include <utility>
+
 #include "driver/device.h"
 #include "rg1/regs.h"
 #include "rtl_model/chip/functional_chip.h"
@@ -78,9 +80,14 @@ class RecordingBus final : public driver::Mmio {
  private:
   void charge(const sc::WorkBatch& b) {
     for (int c = 0; c < sc::kClientCount; ++c) out_.approx_all_cycles += sc::memory_cycles(cfg_.memory, b.mem[c]);
-    for (int c : {sc::kZRead, sc::kZWrite, sc::kColorWrite}) {
+    constexpr std::pair<int, int> kClients[] = {{sc::kZRead, mem::kPortZRead},
+                                                 {sc::kZWrite, mem::kPortZWrite},
+                                                 {sc::kColorWrite, mem::kPortColorWrite}};
+    for (const auto& [c, port] : kClients) {
       const sc::MemTraffic& t = b.mem[c];
-      out_.approx.words += (t.bytes + cfg_.memory.bus_bytes - 1) / cfg_.memory.bus_bytes;
+      const uint64_t words = sc::memory_cycles(cfg_.memory, t) - t.row_misses * cfg_.memory.row_miss_cycles;
+      out_.approx.words += words;
+      out_.approx.port_words[port] += words;
       out_.approx.misses += t.row_misses;
       out_.approx.cycles += sc::memory_cycles(cfg_.memory, t);
     }

@@ -19,6 +19,7 @@ struct ApproxCharge {
   uint64_t words = 0;   // sum over batches and clients of ceil(bytes / bus_bytes)
   uint64_t misses = 0;  // DramPages row misses
   uint64_t cycles = 0;  // sum of memory_cycles(): words + row_miss_cycles * misses
+  uint64_t port_words[mem::kPortCount] = {};  // words by controller port (Z read, Z write, colour write)
 };
 
 struct CapturedTraffic {

@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include "rtl_model/mem/sdram_controller.h"
@@ -19,6 +20,8 @@
 #include "rtl_model/rtl/memctl_rtl.h"
 #include "rtl_model/sc/cost_model.h"
 #include "rtl_model/sc/dram_pages.h"
+#include "sim/scene/loader.h"
+#include "tests/rtl/memctl_calibration.h"
 
 namespace {
 
@@ -323,3 +326,49 @@ TEST(Rtl, MemCtlRefusesRowCrossingBurstsAndOtherParameters) {
 }
 
 }  // namespace
+
+namespace {
+
+// The demo at a quarter of its pixels: the Z and colour traffic the chip really issues.
+rg1::calib::CapturedTraffic demo_traffic(bool span_words) {
+  rg1::scene::Scene s = rg1::scene::load_scene(std::string(RG1_SOURCE_DIR) + "/scenes/demo.json");
+  s.viewport = {320, 240};
+  rg1::sc::TimingConfig cfg;
+  cfg.memory.span_words = span_words;
+  return rg1::calib::capture(s, cfg);
+}
+
+}  // namespace
+
+TEST(Rtl, MemCtlDemoTrafficInFunctionalOrderMissesWhereTheApproxPageModelDoes) {
+  // In the order the approx page model replays, the RTL opens exactly the rows DramPages counts,
+  // and with span_words approx charges exactly the RTL's busy cycles. The default per-batch
+  // charge rounds bytes, not bursts, to bus words, and counts only the written samples of a
+  // write, so it charges less.
+  const rg1::calib::CapturedTraffic t = demo_traffic(false);
+  const rg1::calib::ApproxCharge sw = demo_traffic(true).approx;
+  ASSERT_GT(t.bursts.size(), 5000u);
+  MemCtlRtl rtl;
+  SdramController ref;
+  Lockstep pair(rtl, ref);
+  const rg1::calib::PlayResult r = rg1::calib::play(pair, t.bursts, 1, 4u << 20);
+  EXPECT_EQ(r.st.row_misses, t.approx.misses);
+  EXPECT_EQ(r.st.busy, r.words + kMiss * r.st.row_misses);  // no dead cycle beyond the misses
+  EXPECT_LT(t.approx.words, r.words);
+  EXPECT_EQ(sw.misses, r.st.row_misses);
+  EXPECT_EQ(sw.words, r.words);
+  EXPECT_EQ(sw.cycles, r.st.busy);
+}
+
+TEST(Rtl, MemCtlDemoTrafficFromConcurrentClientsAgreesWithTheReference) {
+  // Z read, Z write and colour write each run up to 8 bursts ahead: arbitration interleaves them
+  // and opens more rows than the functional order does.
+  const rg1::calib::CapturedTraffic t = demo_traffic(false);
+  MemCtlRtl rtl;
+  SdramController ref;
+  Lockstep pair(rtl, ref);
+  const rg1::calib::PlayResult r = rg1::calib::play(pair, t.bursts, 8, 4u << 20);
+  EXPECT_GT(r.st.row_misses, t.approx.misses);
+  EXPECT_EQ(r.st.busy, r.words + kMiss * r.st.row_misses);
+  EXPECT_EQ(pair.compared(), r.st.cycles);
+}
