@@ -24,14 +24,18 @@ set(RG1_RTL_WAIVERS ${CMAKE_CURRENT_SOURCE_DIR}/lint_waivers.vlt)
 set(RG1_RTL_VERILATE_ARGS -O3 --x-assign fast --x-initial fast --assert ${RG1_RTL_WAIVERS})
 
 # One RTL unit: its verilated model, its hand-written wrapper and its lint gate.
-#   rg1_rtl_unit(NAME TOP top_module SV files... WRAPPER files... [LINT test_name])
+#   rg1_rtl_unit(NAME TOP top_module SV files... WRAPPER files... LINT test_name
+#                [LINKS what the wrapper's interface needs; default rg1_core])
 # The verilated model is generated code, so it is a library of its own with no project warning
 # flags and SYSTEM include folders for whoever links it (Verilator's headers are not
 # warning-clean). The wrapper is ours, so -Werror applies. The lint test runs
 # `verilator --lint-only -Wall` with only the checked-in waivers and fails on any warning.
 # SV lists packages first: Verilator reads files in order.
 function(rg1_rtl_unit name)
-  cmake_parse_arguments(U "" "TOP;LINT" "SV;WRAPPER" ${ARGN})
+  cmake_parse_arguments(U "" "TOP;LINT" "SV;WRAPPER;LINKS" ${ARGN})
+  if(NOT U_LINKS)
+    set(U_LINKS rg1_core)
+  endif()
   add_library(rg1_rtl_${name}_model STATIC)
   string(REGEX REPLACE "^rg1_" "Vrg1_" prefix ${U_TOP})
   if(RG1_RTL_TRACE)
@@ -44,7 +48,7 @@ function(rg1_rtl_unit name)
   set_target_properties(rg1_rtl_${name}_model PROPERTIES SYSTEM ON)
 
   add_library(rg1_rtl_${name} STATIC ${U_WRAPPER})
-  target_link_libraries(rg1_rtl_${name} PUBLIC rg1_core PRIVATE rg1_rtl_${name}_model rg1_options)
+  target_link_libraries(rg1_rtl_${name} PUBLIC ${U_LINKS} PRIVATE rg1_rtl_${name}_model rg1_options)
   target_include_directories(rg1_rtl_${name} PUBLIC ${PROJECT_SOURCE_DIR})
   target_compile_definitions(rg1_rtl_${name} PRIVATE RG1_RTL_TRACE=$<BOOL:${RG1_RTL_TRACE}>)
 
@@ -72,3 +76,8 @@ rg1_rtl_unit(raster TOP rg1_raster LINT Rtl.LintRaster WRAPPER raster_rtl.cpp SV
   ${CMAKE_CURRENT_SOURCE_DIR}/rg1_raster_pkg.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rg1_raster_div.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rg1_raster.sv)
+
+# The SDRAM controller: arbitration, banks, open rows, bursts; cycle-exact with rtl_model/mem.
+rg1_rtl_unit(memctl TOP rg1_memctl LINT Rtl.LintMemCtl WRAPPER memctl_rtl.cpp LINKS rg1_mem SV
+  ${CMAKE_CURRENT_SOURCE_DIR}/rg1_memctl_pkg.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rg1_memctl.sv)
