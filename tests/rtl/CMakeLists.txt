@@ -23,3 +23,7 @@ add_executable(rg1_rtl_bench bench_zunit_rtl.cpp)
 target_link_libraries(rg1_rtl_bench PRIVATE rg1_options rg1_rtl_zunit)
 add_executable(rg1_rtl_raster_bench bench_raster_rtl.cpp)
 target_link_libraries(rg1_rtl_raster_bench PRIVATE rg1_options rg1_rtl_raster)
+
+# SDRAM controller model speed, RTL and C++ reference: run by hand, quoted in docs/rtl.md.
+add_executable(rg1_memctl_bench bench_memctl_rtl.cpp)
+target_link_libraries(rg1_memctl_bench PRIVATE rg1_options rg1_rtl_memctl rg1_mem)

@@ -372,3 +372,28 @@ TEST(Rtl, MemCtlDemoTrafficFromConcurrentClientsAgreesWithTheReference) {
   EXPECT_EQ(r.st.busy, r.words + kMiss * r.st.row_misses);
   EXPECT_EQ(pair.compared(), r.st.cycles);
 }
+
+TEST(Rtl, MemCtlBusWordsCountTheWordsABurstCovers) {
+  // sc::bus_words (the span_words charge) against the splitter the RTL traffic comes from.
+  const rg1::sc::MemoryParams mp;
+  const MemCtlConfig c;
+  std::mt19937_64 rng(11);
+  for (int i = 0; i < 5000; ++i) {
+    const uint32_t addr = static_cast<uint32_t>(rng() % 100000), len = static_cast<uint32_t>(rng() % 3000);
+    std::vector<Burst> v;
+    rg1::mem::split_bursts(1, false, addr, len, c, v);
+    uint64_t words = 0;
+    for (const Burst& b : v) words += b.words;
+    ASSERT_EQ(rg1::sc::bus_words(mp, addr, len), words) << addr << " + " << len;
+  }
+  EXPECT_EQ(rg1::sc::bus_words(mp, 6, 4), 2u);  // bytes 6..9: words 0 and 1
+  EXPECT_EQ(rg1::sc::bus_words(mp, 8, 8), 1u);
+  EXPECT_EQ(rg1::sc::bus_words(mp, 8, 0), 0u);
+  rg1::sc::MemTraffic t;
+  t.bytes = 4;
+  t.words = 2;
+  t.row_misses = 1;
+  EXPECT_EQ(rg1::sc::memory_cycles(mp, t), 2u + 6u);  // counted words win over bytes
+  t.words = 0;
+  EXPECT_EQ(rg1::sc::memory_cycles(mp, t), 1u + 6u);
+}
