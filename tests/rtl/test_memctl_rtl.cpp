@@ -397,3 +397,19 @@ TEST(Rtl, MemCtlBusWordsCountTheWordsABurstCovers) {
   t.words = 0;
   EXPECT_EQ(rg1::sc::memory_cycles(mp, t), 1u + 6u);
 }
+
+TEST(Rtl, MemCtlTraceWritesAnFstWhenBuiltWithIt) {
+  const std::string path = ::testing::TempDir() + "rg1_memctl_trace.fst";
+  std::remove(path.c_str());
+  {
+    MemCtlRtl rtl;
+    if (!rtl.trace_to(path)) GTEST_SKIP() << "built without RG1_RTL_TRACE";
+    WordArray a(16 * kRowWords);
+    rg1::mem::drive(rtl, {burst(3, true, at(1, 0), 16), burst(1, false, at(1, 0), 16)}, a);
+  }
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  ASSERT_NE(f, nullptr);
+  std::fseek(f, 0, SEEK_END);
+  EXPECT_GT(std::ftell(f), 0L);
+  std::fclose(f);
+}
