@@ -4,6 +4,7 @@
 #include <string>
 
 #include "Vrg1_raster.h"
+#include "rtl_model/rtl/sim_env.h"
 #include "verilated.h"
 #if RG1_RTL_TRACE
 #include "verilated_fst_c.h"
@@ -19,23 +20,6 @@ namespace {
 constexpr uint64_t kWatchdogCycles = 100000;
 
 constexpr uint32_t kTagMask = 0xFFFF;  // the RTL's TagW = 16
-
-// xorshift64*: cheap, and the same seed gives the same stall pattern on every platform.
-class Rng {
- public:
-  explicit Rng(uint64_t seed) : s_(seed ? seed : 0x9E3779B97F4A7C15ull) {}
-  uint64_t next() {
-    s_ ^= s_ >> 12;
-    s_ ^= s_ << 25;
-    s_ ^= s_ >> 27;
-    return s_ * 0x2545F4914F6CDD1Dull;
-  }
-  // True with probability p / 256; p = 0 costs no draw, so an unstalled run stays cheap.
-  bool chance(uint32_t p) { return p != 0 && (next() >> 56) < p; }
-
- private:
-  uint64_t s_;
-};
 
 void check_job(const core::RasterJob& j, size_t index) {
   const auto fail = [&](const char* what) {
@@ -221,7 +205,7 @@ struct RasterRtl::Impl {
   VerilatedContext ctx;
   std::unique_ptr<Vrg1_raster> top;
   RasterRtlEnv env;
-  Rng rng;
+  StallRng rng;
   uint64_t cycle = 0;
 #if RG1_RTL_TRACE
   std::unique_ptr<VerilatedFstC> fst;
@@ -234,7 +218,7 @@ RasterRtl::~RasterRtl() = default;
 
 void RasterRtl::set_env(const RasterRtlEnv& env) {
   impl_->env = env;
-  impl_->rng = Rng(env.seed);
+  impl_->rng = StallRng(env.seed);
 }
 const RasterRtlEnv& RasterRtl::env() const { return impl_->env; }
 uint64_t RasterRtl::cycles() const { return impl_->cycle; }
