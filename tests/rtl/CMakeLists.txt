@@ -9,3 +9,5 @@ gtest_discover_tests(rg1_rtl_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS rtl)
 # Model speed and cycles per sample: run by hand, quoted in docs/rtl.md.
 add_executable(rg1_rtl_bench bench_zunit_rtl.cpp)
 target_link_libraries(rg1_rtl_bench PRIVATE rg1_options rg1_rtl_zunit)
+add_executable(rg1_rtl_color_bench bench_color_rtl.cpp)
+target_link_libraries(rg1_rtl_color_bench PRIVATE rg1_options rg1_rtl_color)
