@@ -19,58 +19,65 @@ endif()
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
   ${RG1_RTL_SPEC} ${RG1_RTL_GEN_SCRIPT})
 
-# Packages first: Verilator reads files in order.
-set(RG1_RTL_ZUNIT_SV
-  ${RG1_RTL_GEN_DIR}/rg1_regs_pkg.sv
+set(RG1_RTL_WAIVERS ${CMAKE_CURRENT_SOURCE_DIR}/lint_waivers.vlt)
+# -O3 and fast X handling keep the models quick; --assert keeps the RTL's own checks live.
+set(RG1_RTL_VERILATE_ARGS -O3 --x-assign fast --x-initial fast --assert ${RG1_RTL_WAIVERS})
+
+# One RTL unit: its verilated model, its hand-written wrapper and its lint gate.
+#   rg1_rtl_unit(NAME TOP top_module SV files... WRAPPER files... LINT test_name
+#                [LINKS what the wrapper's interface needs; default rg1_core])
+# The verilated model is generated code, so it is a library of its own with no project warning
+# flags and SYSTEM include folders for whoever links it (Verilator's headers are not
+# warning-clean). The wrapper is ours, so -Werror applies. The lint test runs
+# `verilator --lint-only -Wall` with only the checked-in waivers and fails on any warning.
+# SV lists packages first: Verilator reads files in order.
+function(rg1_rtl_unit name)
+  cmake_parse_arguments(U "" "TOP;LINT" "SV;WRAPPER;LINKS" ${ARGN})
+  if(NOT U_LINKS)
+    set(U_LINKS rg1_core)
+  endif()
+  add_library(rg1_rtl_${name}_model STATIC)
+  string(REGEX REPLACE "^rg1_" "Vrg1_" prefix ${U_TOP})
+  if(RG1_RTL_TRACE)
+    verilate(rg1_rtl_${name}_model TRACE_FST PREFIX ${prefix} TOP_MODULE ${U_TOP}
+      SOURCES ${U_SV} VERILATOR_ARGS ${RG1_RTL_VERILATE_ARGS})
+  else()
+    verilate(rg1_rtl_${name}_model PREFIX ${prefix} TOP_MODULE ${U_TOP}
+      SOURCES ${U_SV} VERILATOR_ARGS ${RG1_RTL_VERILATE_ARGS})
+  endif()
+  set_target_properties(rg1_rtl_${name}_model PROPERTIES SYSTEM ON)
+
+  add_library(rg1_rtl_${name} STATIC ${U_WRAPPER})
+  target_link_libraries(rg1_rtl_${name} PUBLIC ${U_LINKS} PRIVATE rg1_rtl_${name}_model rg1_options)
+  target_include_directories(rg1_rtl_${name} PUBLIC ${PROJECT_SOURCE_DIR})
+  target_compile_definitions(rg1_rtl_${name} PRIVATE RG1_RTL_TRACE=$<BOOL:${RG1_RTL_TRACE}>)
+
+  add_test(NAME ${U_LINT}
+    COMMAND ${VERILATOR_BIN} --lint-only -Wall ${RG1_RTL_WAIVERS} ${U_SV} --top-module ${U_TOP})
+  set_tests_properties(${U_LINT} PROPERTIES LABELS rtl FAIL_REGULAR_EXPRESSION "%Warning|%Error")
+endfunction()
+
+set(RG1_RTL_REGS_PKG ${RG1_RTL_GEN_DIR}/rg1_regs_pkg.sv)
+
+# The Z unit: depth test and write (rg1_zunit).
+rg1_rtl_unit(zunit TOP rg1_zunit LINT Rtl.Lint WRAPPER zunit_rtl.cpp SV
+  ${RG1_RTL_REGS_PKG}
   ${CMAKE_CURRENT_SOURCE_DIR}/rg1_zunit_pkg.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rg1_zunit.sv)
-set(RG1_RTL_WAIVERS ${CMAKE_CURRENT_SOURCE_DIR}/lint_waivers.vlt)
 
-# The verilated model: generated code, so its own library, no project warning flags, and its
-# include folders marked SYSTEM for whoever links it (Verilator's headers are not warning-clean).
-# -O3 and fast X handling keep the model quick; --assert keeps the RTL's own checks live.
-add_library(rg1_rtl_zunit_model STATIC)
-set(RG1_RTL_VERILATE_ARGS -O3 --x-assign fast --x-initial fast --assert ${RG1_RTL_WAIVERS})
-if(RG1_RTL_TRACE)
-  verilate(rg1_rtl_zunit_model TRACE_FST PREFIX Vrg1_zunit TOP_MODULE rg1_zunit
-    SOURCES ${RG1_RTL_ZUNIT_SV} VERILATOR_ARGS ${RG1_RTL_VERILATE_ARGS})
-else()
-  verilate(rg1_rtl_zunit_model PREFIX Vrg1_zunit TOP_MODULE rg1_zunit
-    SOURCES ${RG1_RTL_ZUNIT_SV} VERILATOR_ARGS ${RG1_RTL_VERILATE_ARGS})
-endif()
-set_target_properties(rg1_rtl_zunit_model PROPERTIES SYSTEM ON)
-
-# The wrapper: hand-written, so the project's warnings-as-errors apply.
-add_library(rg1_rtl_zunit STATIC zunit_rtl.cpp)
-target_link_libraries(rg1_rtl_zunit PUBLIC rg1_core PRIVATE rg1_rtl_zunit_model rg1_options)
-target_include_directories(rg1_rtl_zunit PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(rg1_rtl_zunit PRIVATE RG1_RTL_TRACE=$<BOOL:${RG1_RTL_TRACE}>)
-
-# Colour write, the same way.
-set(RG1_RTL_COLOR_SV
-  ${RG1_RTL_GEN_DIR}/rg1_regs_pkg.sv
+# Colour write: fog blend, dither, packing (rg1_color).
+rg1_rtl_unit(color TOP rg1_color LINT Rtl.LintColor WRAPPER color_rtl.cpp SV
+  ${RG1_RTL_REGS_PKG}
   ${CMAKE_CURRENT_SOURCE_DIR}/rg1_color_pkg.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rg1_color.sv)
-add_library(rg1_rtl_color_model STATIC)
-if(RG1_RTL_TRACE)
-  verilate(rg1_rtl_color_model TRACE_FST PREFIX Vrg1_color TOP_MODULE rg1_color
-    SOURCES ${RG1_RTL_COLOR_SV} VERILATOR_ARGS ${RG1_RTL_VERILATE_ARGS})
-else()
-  verilate(rg1_rtl_color_model PREFIX Vrg1_color TOP_MODULE rg1_color
-    SOURCES ${RG1_RTL_COLOR_SV} VERILATOR_ARGS ${RG1_RTL_VERILATE_ARGS})
-endif()
-set_target_properties(rg1_rtl_color_model PROPERTIES SYSTEM ON)
-add_library(rg1_rtl_color STATIC color_rtl.cpp)
-target_link_libraries(rg1_rtl_color PUBLIC rg1_core PRIVATE rg1_rtl_color_model rg1_options)
-target_include_directories(rg1_rtl_color PUBLIC ${PROJECT_SOURCE_DIR})
-target_compile_definitions(rg1_rtl_color PRIVATE RG1_RTL_TRACE=$<BOOL:${RG1_RTL_TRACE}>)
 
-# Lint gate: -Wall, only the checked-in waivers; Verilator exits non-zero on any warning.
-add_test(NAME Rtl.Lint
-  COMMAND ${VERILATOR_BIN} --lint-only -Wall ${RG1_RTL_WAIVERS} ${RG1_RTL_ZUNIT_SV}
-          --top-module rg1_zunit)
-set_tests_properties(Rtl.Lint PROPERTIES LABELS rtl FAIL_REGULAR_EXPRESSION "%Warning|%Error")
-add_test(NAME Rtl.LintColor
-  COMMAND ${VERILATOR_BIN} --lint-only -Wall ${RG1_RTL_WAIVERS} ${RG1_RTL_COLOR_SV}
-          --top-module rg1_color)
-set_tests_properties(Rtl.LintColor PROPERTIES LABELS rtl FAIL_REGULAR_EXPRESSION "%Warning|%Error")
+# The interpolator: scan conversion and per-sample plane stepping, the twin of core::SpanWalker.
+rg1_rtl_unit(raster TOP rg1_raster LINT Rtl.LintRaster WRAPPER raster_rtl.cpp SV
+  ${CMAKE_CURRENT_SOURCE_DIR}/rg1_raster_pkg.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rg1_raster_div.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rg1_raster.sv)
+
+# The SDRAM controller: arbitration, banks, open rows, bursts; cycle-exact with rtl_model/mem.
+rg1_rtl_unit(memctl TOP rg1_memctl LINT Rtl.LintMemCtl WRAPPER memctl_rtl.cpp LINKS rg1_mem SV
+  ${CMAKE_CURRENT_SOURCE_DIR}/rg1_memctl_pkg.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rg1_memctl.sv)
