@@ -33,3 +33,10 @@ add_test(NAME Contract.NamedTestsExist
           ${PROJECT_SOURCE_DIR}/docs/arithmetic.md ${PROJECT_SOURCE_DIR}/docs/stability.md
           -- $<TARGET_FILE:rg1_unit_tests> $<TARGET_FILE:rg1_sc_tests> $<TARGET_FILE:rg1_rtl_tests>)
 set_tests_properties(Contract.NamedTestsExist PROPERTIES ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+
+# Exact timing baselines: every scene's cycles per unit in approx and rtl, checked in
+# (tests/baselines/timing.json); scripts/update-baselines.sh rewrites them after a reviewed change.
+add_test(NAME Baselines.TimingOfEveryScene
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/baselines/check_baselines.py
+          --rg1 $<TARGET_FILE:rg1>)
+set_tests_properties(Baselines.TimingOfEveryScene PROPERTIES LABELS sc)
