@@ -1,6 +1,7 @@
 #include "rtl_model/chip/command_processor.h"
 
 #include <cstring>
+#include <stdexcept>
 
 #include "rtl_model/core/clip.h"
 #include "rtl_model/core/color.h"
@@ -12,31 +13,6 @@ using namespace rg1::regs;
 using core::ClipVertex;
 
 namespace {
-
-// Post-T&L vertex cache: a small FIFO of recently shaded indices, as T&L chips of the period
-// kept, so shared vertices of an indexed mesh are transformed and lit once.
-class VertexCache {
- public:
-  static constexpr int kEntries = 16;
-  const ClipVertex* find(uint32_t index) const {
-    for (int i = 0; i < used_; ++i)
-      if (tag_[i] == index) return &data_[i];
-    return nullptr;
-  }
-  const ClipVertex& insert(uint32_t index, const ClipVertex& v) {
-    const int slot = next_;
-    tag_[slot] = index;
-    data_[slot] = v;
-    next_ = (next_ + 1) % kEntries;
-    if (used_ < kEntries) ++used_;
-    return data_[slot];
-  }
-
- private:
-  uint32_t tag_[kEntries] = {};
-  ClipVertex data_[kEntries];
-  int used_ = 0, next_ = 0;
-};
 
 // Reports an input triangle to the observer on every way out of the draw loop's body.
 class TriangleReport {
@@ -59,9 +35,28 @@ core::V3 v3(const CommandProcessor& cp, uint32_t addr) {
 
 }  // namespace
 
-CommandProcessor::CommandProcessor(uint32_t memory_bytes, int color_bias_lsb)
-    : state_(REGS_SIZE / 4, 0), mem_(memory_bytes), color_bias_lsb_(color_bias_lsb) {
+CommandProcessor::CommandProcessor(uint32_t memory_bytes, int color_bias_lsb, uint32_t vertex_cache_entries)
+    : state_(REGS_SIZE / 4, 0), mem_(memory_bytes), color_bias_lsb_(color_bias_lsb), vertex_cache_(vertex_cache_entries) {
   for (uint32_t i = 0; i < kRegTableSize; ++i) state_[kRegTable[i].addr / 4] = kRegTable[i].reset;
+}
+
+VertexCache::VertexCache(uint32_t entries) : tag_(entries), data_(entries) {
+  if (entries == 0) throw std::invalid_argument("vertex cache needs at least one entry");
+}
+
+const ClipVertex* VertexCache::find(uint32_t index) const {
+  for (size_t i = 0; i < used_; ++i)
+    if (tag_[i] == index) return &data_[i];
+  return nullptr;
+}
+
+const ClipVertex& VertexCache::insert(uint32_t index, const ClipVertex& v) {
+  const size_t slot = next_;
+  tag_[slot] = index;
+  data_[slot] = v;
+  next_ = (next_ + 1) % tag_.size();
+  if (used_ < tag_.size()) ++used_;
+  return data_[slot];
 }
 
 float CommandProcessor::reg_f(uint32_t addr) const { return core::u2f(state_[addr / 4]); }
@@ -193,7 +188,8 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
   const core::Clipper clipper(ds.setup.width, ds.setup.height);
   const bool u32 = ib_format::WIDTH.get(reg(IB_FORMAT)) == static_cast<uint32_t>(ib_format::Width::U32);
   const uint32_t ib = reg(IB_BASE), isize = u32 ? 4 : 2;
-  VertexCache cache;
+  VertexCache& cache = vertex_cache_;
+  cache.clear();  // a draw starts cold: the index buffer may have changed since the last one
   if (observer_) observer_->draw_begin(ds);
   for (uint32_t first = 0; first + 3 <= count; first += 3) {
     TriangleWork tw;

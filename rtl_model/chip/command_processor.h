@@ -37,9 +37,27 @@ struct DrawState {
   bool fog = false;
 };
 
+// Post-T&L vertex cache: a small FIFO of recently shaded indices, as T&L chips of the period
+// kept, so shared vertices of an indexed mesh are transformed and lit once. A hit returns the
+// very vertex a miss would compute, so the size changes work and time, never the image.
+class VertexCache {
+ public:
+  explicit VertexCache(uint32_t entries);  // entries >= 1
+  const core::ClipVertex* find(uint32_t index) const;
+  const core::ClipVertex& insert(uint32_t index, const core::ClipVertex& v);
+  void clear() { used_ = next_ = 0; }
+
+ private:
+  std::vector<uint32_t> tag_;
+  std::vector<core::ClipVertex> data_;
+  size_t used_ = 0, next_ = 0;
+};
+
 class CommandProcessor {
  public:
-  explicit CommandProcessor(uint32_t memory_bytes, int color_bias_lsb = 0);
+  static constexpr uint32_t kDefaultVertexCacheEntries = 16;
+  explicit CommandProcessor(uint32_t memory_bytes, int color_bias_lsb = 0,
+                            uint32_t vertex_cache_entries = kDefaultVertexCacheEntries);
 
   WorkItem execute(const regs::RegInfo* reg, const Command& c);
 
@@ -78,6 +96,7 @@ class CommandProcessor {
   int color_bias_lsb_ = 0;  // fault injection (core::PixelState::color_bias_lsb)
   core::ZUnit* zunit_ = nullptr;
   WorkObserver* observer_ = nullptr;
+  VertexCache vertex_cache_;
 };
 
 }  // namespace rg1::chip

@@ -8,7 +8,7 @@ namespace rg1::chip {
 
 using namespace rg1::regs;
 
-FunctionalChip::FunctionalChip(const ChipConfig& cfg) : cp_(cfg.memory_bytes, cfg.color_bias_lsb), host_(*this) {}
+FunctionalChip::FunctionalChip(const ChipConfig& cfg) : cp_(cfg.memory_bytes, cfg.color_bias_lsb, cfg.vertex_cache_entries), host_(*this) {}
 
 BusStatus FunctionalChip::write32(uint32_t addr, uint32_t data) {
   return host_.write(addr, data, [this](const Command& c) {

@@ -13,6 +13,7 @@ namespace rg1::chip {
 struct ChipConfig {
   uint32_t memory_bytes = 4u << 20;  // 4 MiB, the default board
   int color_bias_lsb = 0;            // fault injection for validation tests; 0 on a real board
+  uint32_t vertex_cache_entries = CommandProcessor::kDefaultVertexCacheEntries;
 };
 
 class FunctionalChip : private ImmediateSource {

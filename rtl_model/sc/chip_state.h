@@ -22,6 +22,8 @@
 namespace rg1::sc {
 
 uint64_t cycle_ps_of(const TimingConfig& cfg);
+// The SDRAM's clock period: its own clock, or the core's when memory_clock_hz is 0.
+uint64_t memory_cycle_ps_of(const TimingConfig& cfg);
 
 struct ChipState {
   ChipState(const TimingConfig& c, const chip::ChipConfig& chip_cfg, chip::ImmediateSource& src);

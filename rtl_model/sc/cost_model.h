@@ -27,9 +27,12 @@ inline uint64_t raster_span_cycles(const CostParams& p, uint32_t samples, uint32
   return p.raster_per_span + pipe_cycles(1, samples, pipes);
 }
 
-// Cycles the SDRAM is occupied by some traffic: bytes at the bus width plus row openings.
+// Cycles (of the memory clock) the SDRAM is occupied by some traffic: bytes at the bus width,
+// rounded up to whole bursts, plus row openings.
 inline uint64_t memory_cycles(const MemoryParams& m, const MemTraffic& t) {
-  return (t.bytes + m.bus_bytes - 1) / m.bus_bytes + t.row_misses * m.row_miss_cycles;
+  const uint64_t beats = (t.bytes + m.bus_bytes - 1) / m.bus_bytes;
+  const uint64_t burst = m.burst_length ? m.burst_length : 1;
+  return (beats + burst - 1) / burst * burst + t.row_misses * m.row_miss_cycles;
 }
 
 }  // namespace rg1::sc

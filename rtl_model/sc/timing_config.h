@@ -38,6 +38,7 @@ struct MemoryParams {
   uint32_t row_bytes = 2048;
   uint32_t banks = 4;
   uint32_t row_miss_cycles = 6;    // precharge (tRP 2) + activate (tRCD 2) + CAS bubble (2)
+  uint32_t burst_length = 1;       // bus beats per access: a transfer occupies whole bursts
 };
 
 // The host bus: 32-bit, 33 MHz, PCI-like.
@@ -57,6 +58,7 @@ struct ScanoutParams {
 
 struct TimingConfig {
   double core_clock_hz = 100.0e6;
+  double memory_clock_hz = 0;        // SDRAM clock; 0: the core clock (the default board)
   uint32_t pixel_pipes = 1;          // pixels owned by screen position, so the image is unchanged
   uint32_t cmd_fifo_entries = 512;
   uint32_t batch_triangles = 8;      // input triangles per unit of work between pipeline units

@@ -90,7 +90,7 @@ namespace {
 RenderResult render_functional(const scene::Scene& s, const RenderOptions& opt) {
   RenderResult r;
   const auto t0 = std::chrono::steady_clock::now();
-  chip::FunctionalChip chip({opt.memory_bytes, opt.fault_color_bias_lsb});
+  chip::FunctionalChip chip({opt.memory_bytes, opt.fault_color_bias_lsb, opt.vertex_cache_entries});
   FunctionalBus chip_bus(chip);
   capture::Capture cap;
   cap.memory_bytes = opt.memory_bytes;

@@ -27,6 +27,7 @@ const char* fidelity_name(Fidelity f);
 struct RenderOptions {
   Fidelity fidelity = Fidelity::Functional;
   uint32_t memory_bytes = 4u << 20;
+  uint32_t vertex_cache_entries = 16;  // post-T&L cache; changes work and time, not the image
   int fault_color_bias_lsb = 0;  // fault injection, for tests of the error bound
   std::string capture_path;      // non-empty: record every host access into this .rg1cap file
   std::optional<int> swap_interval;  // overrides the scene's (0: benchmarks measure busy time alone)

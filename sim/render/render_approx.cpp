@@ -39,7 +39,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   TimingResult t;
   const auto t0 = std::chrono::steady_clock::now();
   sc::fresh_kernel();
-  sc::ApproxChip chip("rg1", opt.timing, {memory_bytes, opt.fault_color_bias_lsb});
+  sc::ApproxChip chip("rg1", opt.timing, {memory_bytes, opt.fault_color_bias_lsb, opt.vertex_cache_entries});
   if (opt.zunit) chip.use_zunit(opt.zunit, opt.zunit_clocks);
   FrameGrabber grabber(chip, r.frames);
   chip.add_observer(&grabber);
