@@ -27,6 +27,24 @@ target_compile_definitions(rg1_sc_tests PRIVATE RG1_SOURCE_DIR="${PROJECT_SOURCE
 gtest_discover_tests(rg1_sc_tests DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS sc ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
 
+# A sweep table read back by Python's csv module: every field equal to its point's JSON result.
+add_test(NAME Sweep.CsvRoundTrip
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_csv_roundtrip.py $<TARGET_FILE:rg1>
+          ${PROJECT_SOURCE_DIR}/scenes/aa_edges.json ${CMAKE_CURRENT_BINARY_DIR}/sweep_csv_roundtrip)
+set_tests_properties(Sweep.CsvRoundTrip PROPERTIES ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+
+# Interrupted and resumed, and 4 shards, merge to the table of one uninterrupted process.
+add_test(NAME Sweep.ResumeAndShards
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_resume_shards.py $<TARGET_FILE:rg1>
+          ${CMAKE_CURRENT_BINARY_DIR}/sweep_resume_shards ${PROJECT_SOURCE_DIR}/scenes/aa_edges.json
+          ${PROJECT_SOURCE_DIR}/scenes/lights.json)
+set_tests_properties(Sweep.ResumeAndShards PROPERTIES ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+
+# The table of tunables in docs/exploration.md is the registry's (rg1 chip --markdown).
+add_test(NAME Tunables.DocsUpToDate
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_tunables_doc.py $<TARGET_FILE:rg1>
+          ${PROJECT_SOURCE_DIR}/docs/exploration.md)
+
 # The contract documents name the tests that hold each row; those tests must exist.
 add_test(NAME Contract.NamedTestsExist
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_contract.py

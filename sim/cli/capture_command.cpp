@@ -10,6 +10,7 @@
 
 #include "rtl_model/chip/functional_chip.h"
 #include "sim/capture/capture.h"
+#include "sim/cli/chip_options.h"
 #include "sim/cli/subcommand.h"
 #include "rtl_model/rtl/zunit_rtl.h"
 #include "sim/compare/png_io.h"
@@ -25,17 +26,20 @@ struct ReplayArgs {
   std::string file;
   std::string fidelity = "approx";
   std::optional<std::string> out, report;
+  ChipArgs chip;  // the chip to replay on; the board's memory size is the capture's
 };
 
 int run_replay(const ReplayArgs& a) {
   const capture::Capture cap = capture::read_capture(a.file);
   const render::Fidelity fid = render::parse_fidelity(a.fidelity);
+  render::RenderOptions opt = chip_options(a.chip);
+  opt.memory_bytes = cap.memory_bytes;  // the stream addresses the capture's board
   capture::ReplayStats st;
   Image img;
   std::optional<render::TimingResult> timing;
   try {
     if (fid == render::Fidelity::Functional) {
-      chip::FunctionalChip chip({cap.memory_bytes});
+      chip::FunctionalChip chip({cap.memory_bytes, 0, opt.vertex_cache_entries});
       render::FunctionalBus bus(chip);
       st = capture::replay(cap, bus);
       img.rgba = chip.capture_front(img.width, img.height);
@@ -44,7 +48,6 @@ int run_replay(const ReplayArgs& a) {
       // hit each one, which is what makes its cycle count the original's.
       const bool timed = !cap.records.empty() && cap.records.back().time_ps != 0;
       std::unique_ptr<rtl::ZUnitRtl> zunit;
-      render::RenderOptions opt;
       if (fid == render::Fidelity::Rtl) {
         zunit = std::make_unique<rtl::ZUnitRtl>();
         opt.zunit = zunit.get();
@@ -70,6 +73,7 @@ int run_replay(const ReplayArgs& a) {
   if (a.report) {
     nlohmann::json j = {{"capture", a.file}, {"fidelity", a.fidelity}, {"writes", st.writes}, {"reads", st.reads},
                         {"swaps", st.swaps}, {"width", img.width}, {"height", img.height}};
+    add_provenance(j, "capture", a.file, opt);
     if (timing) {
       j["total_cycles"] = timing->total_cycles;
     } else {
@@ -91,6 +95,7 @@ Subcommand add_replay(CLI::App& app) {
   c->add_option("--fidelity", a->fidelity, "functional | approx | rtl (a timed capture needs a timed fidelity to reproduce its cycles)")->default_val("approx");
   c->add_option("--out", a->out, "PNG of what scanout shows at the end");
   c->add_option("--report", a->report, "JSON report file");
+  add_chip_options(c, std::shared_ptr<ChipArgs>(a, &a->chip));
   return {c, [a] { return run_replay(*a); }};
 }
 

@@ -9,6 +9,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "sim/cli/chip_options.h"
+
 namespace rg1::cli {
 
 struct RenderArgs {
@@ -18,15 +20,12 @@ struct RenderArgs {
   bool all_frames = false;
   bool no_golden = false;
   bool check = false;
-  int memory_mib = 4;
+  ChipArgs chip;  // --chip, --set and one option per tunable (--clock-mhz, --pipes, --memory-mib, ...)
   // approx fidelity
   std::optional<std::string> trace;    // Chrome/Perfetto JSON
   std::optional<std::string> trace_csv;  // the same counter samples as CSV
   uint64_t trace_interval = 1000;      // cycles between counter samples
   std::optional<int> swap_interval;    // overrides the scene's
-  double clock_mhz = 100.0;
-  int pipes = 1;
-  int batch_triangles = 8;
 };
 
 struct GoldenArgs {
@@ -42,10 +41,40 @@ struct GoldenArgs {
 // what rg1 diff compares.
 void flatten_numbers(const nlohmann::json& j, const std::string& at, std::map<std::string, double>& out);
 
-// Merges the point_<i>.json files of sweep shards into one CSV; 2 when points are missing.
-int sweep_merge(const std::vector<std::string>& dirs, const std::string& csv);
+struct SweepArgs {
+  std::string scene;
+  std::vector<std::string> sets;
+  std::string shard = "1/1";
+  std::string out_dir;
+  bool no_golden = false;
+  bool keep_going = false;  // exit 0 even when points failed
+  int jobs = 1;             // points at once, each in its own process (-j)
+  std::optional<size_t> point;  // run this point alone (the child of a parallel sweep)
+  ChipArgs chip;            // the chip every point starts from (--chip, --clock-mhz, ...)
+};
+
+// Exit codes of sweep and sweep-merge beyond 0 and 1.
+constexpr int kExitPointsMissing = 2;  // the merge found gaps in the point numbering
+constexpr int kExitPointsFailed = 3;   // points ran and failed (without --keep-going)
+
+// Runs the points of one shard not yet in out_dir, one point_<i>.json each (written whole, so
+// an interrupted sweep resumes where it stopped); kExitPointsFailed when any point failed.
+int sweep_command(const SweepArgs& a, std::ostream& out);
+// Merges the point_<i>.json files of sweep shards into one RFC 4180 CSV with a status column
+// (ok, failed); kExitPointsMissing when points are missing, else kExitPointsFailed when some
+// failed and not keep_going.
+int sweep_merge(const std::vector<std::string>& dirs, const std::string& csv, bool keep_going, std::ostream& out);
+
+struct DiffArgs {
+  std::string a, b;
+  bool all = false;
+  std::string filter;
+};
 
 int render_command(const RenderArgs& a, std::ostream& out);
+// Two reports side by side: first the configuration values that differ (chip tunables,
+// version, input CRC-32), then every other number that differs, with its change.
+int diff_command(const DiffArgs& d, std::ostream& out);
 int golden_command(const GoldenArgs& a, std::ostream& out);
 
 }  // namespace rg1::cli

@@ -9,6 +9,7 @@
 #include <memory>
 #include <string>
 
+#include <fmt/printf.h>
 #include <nlohmann/json.hpp>
 
 #include "sim/cli/commands.h"
@@ -42,20 +43,44 @@ void flatten_numbers(const nlohmann::json& j, const std::string& at, std::map<st
 
 namespace {
 
-struct DiffArgs {
-  std::string a, b;
-  bool all = false;
-  std::string filter;
-};
+std::string value_text(const nlohmann::json& v) { return v.is_null() ? "-" : v.is_string() ? v.get<std::string>() : v.dump(); }
 
-int run_diff(const DiffArgs& d) {
+// What produced the two reports comes first: the chip configuration (every tunable), the
+// project version and the input's CRC-32. Returns how many of them differ.
+int diff_provenance(const nlohmann::json& ja, const nlohmann::json& jb, const DiffArgs& d, std::ostream& out) {
+  std::map<std::string, std::pair<nlohmann::json, nlohmann::json>> rows;
+  for (const char* key : {"version", "scene_crc32", "capture_crc32"})
+    if (ja.contains(key) || jb.contains(key)) rows[key] = {ja.value(key, nlohmann::json()), jb.value(key, nlohmann::json())};
+  const nlohmann::json ca = ja.value("config", nlohmann::json::object()), cb = jb.value("config", nlohmann::json::object());
+  for (auto it = ca.begin(); it != ca.end(); ++it) rows["config." + it.key()].first = it.value();
+  for (auto it = cb.begin(); it != cb.end(); ++it) rows["config." + it.key()].second = it.value();
+  if (ca.empty() != cb.empty()) out << fmt::sprintf("(only one report has a config section: made before rg1 recorded it)\n");
+  int differing = 0;
+  out << fmt::sprintf("%-48s %16s %16s\n", "configuration", d.a.c_str(), d.b.c_str());
+  for (const auto& [k, v] : rows) {
+    const bool same = v.first == v.second;
+    if (!same) ++differing;
+    if (same && !d.all) continue;
+    out << fmt::sprintf("%-48s %16s %16s\n", k.c_str(), value_text(v.first).c_str(), value_text(v.second).c_str());
+  }
+  out << fmt::sprintf("%d configuration values differ of %zu\n\n", differing, rows.size());
+  return differing;
+}
+
+}  // namespace
+
+int diff_command(const DiffArgs& d, std::ostream& out) {
+  const nlohmann::json ja = read_json(d.a), jb = read_json(d.b);
+  diff_provenance(ja, jb, d, out);
   std::map<std::string, double> a, b;
-  flatten_numbers(read_json(d.a), "", a);
-  flatten_numbers(read_json(d.b), "", b);
+  flatten_numbers(ja, "", a);
+  flatten_numbers(jb, "", b);
+  for (auto* m : {&a, &b})
+    for (auto it = m->begin(); it != m->end();) it = it->first.rfind("config.", 0) == 0 ? m->erase(it) : std::next(it);
   std::map<std::string, bool> keys;
   for (const auto& [k, v] : a) keys[k] = true;
   for (const auto& [k, v] : b) keys[k] = true;
-  std::printf("%-48s %16s %16s %12s %9s\n", "value", d.a.c_str(), d.b.c_str(), "change", "%");
+  out << fmt::sprintf("%-48s %16s %16s %12s %9s\n", "value", d.a.c_str(), d.b.c_str(), "change", "%");
   int differing = 0;
   for (const auto& [k, unused] : keys) {
     (void)unused;
@@ -65,15 +90,13 @@ int run_diff(const DiffArgs& d) {
     const bool same = in_a && in_b && va == vb;
     if (same && !d.all) continue;
     if (!same) ++differing;
-    char pct[32] = "";
-    if (in_a && in_b && va != 0) std::snprintf(pct, sizeof pct, "%+.2f", 100.0 * (vb - va) / std::fabs(va));
-    std::printf("%-48s %16.6g %16.6g %12.6g %9s\n", k.c_str(), va, vb, in_a && in_b ? vb - va : NAN, pct);
+    std::string pct;
+    if (in_a && in_b && va != 0) pct = fmt::sprintf("%+.2f", 100.0 * (vb - va) / std::fabs(va));
+    out << fmt::sprintf("%-48s %16.6g %16.6g %12.6g %9s\n", k.c_str(), va, vb, in_a && in_b ? vb - va : NAN, pct.c_str());
   }
-  std::printf("%d values differ of %zu\n", differing, keys.size());
+  out << fmt::sprintf("%d values differ of %zu\n", differing, keys.size());
   return 0;
 }
-
-}  // namespace
 
 Subcommand add_diff(CLI::App& app) {
   auto d = std::make_shared<DiffArgs>();
@@ -82,7 +105,7 @@ Subcommand add_diff(CLI::App& app) {
   c->add_option("b", d->b, "Second report")->required();
   c->add_flag("--all", d->all, "Also list the values that are equal");
   c->add_option("--filter", d->filter, "Only values whose path contains this text, e.g. timing or error");
-  return {c, [d] { return run_diff(*d); }};
+  return {c, [d] { return diff_command(*d, std::cout); }};
 }
 
 }  // namespace rg1::cli

@@ -12,6 +12,7 @@
 #include "sim/cli/subcommand.h"
 #include "sim/compare/report_json.h"
 #include "sim/render/quality.h"
+#include "sim/cli/chip_options.h"
 #include "sim/scene/loader.h"
 
 namespace rg1::cli {
@@ -23,6 +24,7 @@ struct QualityArgs {
   std::optional<std::string> report;
   int samples_per_axis = 8;
   bool no_chip = false;
+  ChipArgs chip;
 };
 
 std::string psnr(double db) {
@@ -52,6 +54,7 @@ int run_quality(const QualityArgs& a) {
   render::QualityOptions o;
   o.ideal_samples_per_axis = a.samples_per_axis;
   o.run_chip = !a.no_chip;
+  o.chip = chip_options(a.chip, o.chip);
   std::cout << "rg1 quality " << a.scene << ": error against the ideal (golden: per-pixel Phong, exact depth, "
             << a.samples_per_axis << "x" << a.samples_per_axis << " samples per pixel)\n"
             << "                       ---- golden spec mode vs ideal -----   ----------- chip (approx) vs ideal, swap interval 0 -----------\n"
@@ -74,8 +77,9 @@ int run_quality(const QualityArgs& a) {
       }
       rows.push_back(j);
     }
-    const nlohmann::json rep = {{"scene", a.scene}, {"ideal_samples_per_axis", t.ideal_samples_per_axis},
-                                {"ideal_wall_seconds", t.ideal_wall_seconds}, {"rows", rows}};
+    nlohmann::json rep = {{"scene", a.scene}, {"ideal_samples_per_axis", t.ideal_samples_per_axis},
+                          {"ideal_wall_seconds", t.ideal_wall_seconds}, {"rows", rows}};
+    add_provenance(rep, "scene", a.scene, o.chip);
     std::ofstream f(*a.report);
     f << rep.dump(2) << "\n";
     if (!f) throw std::runtime_error("cannot write " + *a.report);
@@ -92,6 +96,7 @@ Subcommand add_quality(CLI::App& app) {
   c->add_option("--report", a->report, "JSON report file");
   c->add_option("--samples-per-axis", a->samples_per_axis, "Samples per pixel axis of the ideal reference")->default_val(8);
   c->add_flag("--no-chip", a->no_chip, "Golden model only (no chip runs)");
+  add_chip_options(c, std::shared_ptr<ChipArgs>(a, &a->chip));
   return {c, [a] { return run_quality(*a); }};
 }
 

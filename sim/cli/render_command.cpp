@@ -47,18 +47,10 @@ uint64_t counter(const render::RenderResult& r, const char* name) {
 
 int render_command(const RenderArgs& a, std::ostream& out) {
   const scene::Scene s = scene::load_scene(a.scene);
-  render::RenderOptions opt;
+  render::RenderOptions opt = chip_options(a.chip);
   opt.fidelity = render::parse_fidelity(a.fidelity);
-  if (a.memory_mib < 1 || a.memory_mib > 16) throw std::invalid_argument("--memory-mib must be 1..16 (the aperture is 16 MiB)");
-  opt.memory_bytes = static_cast<uint32_t>(a.memory_mib) << 20;
   if (a.capture) opt.capture_path = *a.capture;
   opt.swap_interval = a.swap_interval;
-  if (!(a.clock_mhz >= 1.0 && a.clock_mhz <= 1000.0)) throw std::invalid_argument("--clock-mhz must be 1..1000");
-  if (a.pipes != 1 && a.pipes != 2 && a.pipes != 4) throw std::invalid_argument("--pipes must be 1, 2 or 4");
-  opt.timing.core_clock_hz = a.clock_mhz * 1e6;
-  opt.timing.pixel_pipes = static_cast<uint32_t>(a.pipes);
-  if (a.batch_triangles < 1 || a.batch_triangles > 4096) throw std::invalid_argument("--batch-triangles must be 1..4096");
-  opt.timing.batch_triangles = static_cast<uint32_t>(a.batch_triangles);
   opt.timing.trace_interval_cycles = a.trace_interval;
   if (a.trace || a.trace_csv) {
     if (opt.fidelity == render::Fidelity::Functional)
@@ -79,6 +71,7 @@ int render_command(const RenderArgs& a, std::ostream& out) {
 
   nlohmann::json rep;
   rep["scene"] = a.scene;
+  add_provenance(rep, "scene", a.scene, opt);
   rep["fidelity"] = render::fidelity_name(opt.fidelity);
   rep["width"] = s.viewport.width;
   rep["height"] = s.viewport.height;
@@ -202,17 +195,12 @@ Subcommand add_render(CLI::App& app) {
   r->add_option("--diff", a->diff, "Heat map of chip vs golden (PNG)");
   r->add_flag("--no-golden", a->no_golden, "Skip the golden model and the comparison");
   r->add_flag("--check", a->check, "Exit with 2 when the image breaks the error bound of docs/arithmetic.md");
-  r->add_option("--memory-mib", a->memory_mib, "Video memory of the board")->default_val(4);
   r->add_option("--capture", a->capture, "Record every host access into a .rg1cap file (rg1 replay, rg1 dump)");
   r->add_option("--trace", a->trace, "approx: write a Chrome/Perfetto JSON trace of the counters (docs/timing.md)");
   r->add_option("--trace-csv", a->trace_csv, "approx: write the counter samples as CSV, one row per sample, cumulative counters");
   r->add_option("--trace-interval", a->trace_interval, "approx: cycles between trace counter samples")->default_val(1000);
   r->add_option("--swap-interval", a->swap_interval, "Override the scene's swap interval (0: flip at once, for benchmarks)");
-  r->add_option("--clock-mhz", a->clock_mhz, "approx: core clock")->default_val(100.0);
-  r->add_option("--pipes", a->pipes, "approx: pixel pipes (1, 2, 4)")->default_val(1);
-  r->add_option("--batch-triangles", a->batch_triangles,
-                "approx: triangles per unit of work between pipeline units (1: finest timing, slowest)")
-      ->default_val(8);
+  add_chip_options(r, std::shared_ptr<ChipArgs>(a, &a->chip));
   return {r, [a] { return render_command(*a, std::cout); }};
 }
 

@@ -4,7 +4,10 @@
 add_library(rg1_player STATIC scene_player.cpp)
 target_link_libraries(rg1_player PUBLIC rg1_driver rg1_scene PkgConfig::GLM PRIVATE rg1_options)
 
-add_library(rg1_render STATIC render.cpp render_approx.cpp timing_report.cpp accuracy.cpp quality.cpp sweep.cpp)
+add_library(rg1_render STATIC render.cpp render_approx.cpp timing_report.cpp accuracy.cpp quality.cpp sweep.cpp
+  csv_writer.cpp tunables.cpp chip_file.cpp)
 target_link_libraries(rg1_render PUBLIC rg1_player rg1_driver rg1_scene rg1_compare rg1_golden PkgConfig::GLM
   nlohmann_json::nlohmann_json
-  PRIVATE rg1_core rg1_sc rg1_traces rg1_capture rg1_rtl_zunit rg1_options)
+  PRIVATE fmt::fmt rg1_core rg1_sc rg1_traces rg1_capture rg1_rtl_zunit rg1_options)
+# Named chip presets (rg1 render --chip NAME) are read from the project's chips/ folder.
+target_compile_definitions(rg1_render PRIVATE RG1_CHIPS_DIR="${PROJECT_SOURCE_DIR}/chips")

@@ -117,9 +117,8 @@ QualityTable quality_table(const scene::Scene& s, const QualityOptions& qo) {
     } else if (v.depth == scene::DepthFormat::Z32F) {
       row.chip_missing = "the chip has no Z32F unit";
     } else if (qo.run_chip) {
-      RenderOptions ro;
+      RenderOptions ro = qo.chip;
       ro.fidelity = Fidelity::Approx;
-      ro.memory_bytes = qo.chip_memory_bytes;
       ro.swap_interval = 0;
       try {
         const RenderResult r = render_scene(vs, ro);

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "sim/compare/metrics.h"
+#include "sim/render/render.h"
 #include "sim/scene/scene.h"
 
 namespace rg1::render {
@@ -36,7 +37,13 @@ struct QualityTable {
 struct QualityOptions {
   int ideal_samples_per_axis = 8;
   bool run_chip = true;
-  uint32_t chip_memory_bytes = 16u << 20;
+  // The chip the rows run on (its tunables; fidelity and swap interval are set per row). The
+  // board has 16 MiB so every AA mode fits.
+  RenderOptions chip = [] {
+    RenderOptions o;
+    o.memory_bytes = 16u << 20;
+    return o;
+  }();
   std::function<void(const QualityRow&)> on_row;  // progress, called after each row
 };
 

@@ -5,6 +5,7 @@
 #include "rtl_model/sc/work_batch.h"
 #include "sim/golden/golden.h"
 #include "sim/render/accuracy.h"
+#include "sim/render/tunables.h"
 
 namespace rg1::render {
 
@@ -43,21 +44,22 @@ bool to_bool(const std::string& name, const std::string& v) {
 }  // namespace
 
 const std::vector<std::pair<std::string, std::string>>& sweep_parameters() {
-  static const std::vector<std::pair<std::string, std::string>> p = {
-      {"pipes", "1, 2, 4"},
-      {"clock_mhz", "1..1000"},
-      {"memory_mib", "1..16"},
-      {"batch_triangles", "1..4096"},
-      {"swap_interval", "0..4"},
-      {"aa", "none, grid2x2, grid4x4, rotated4, random, quincunx"},
-      {"depth_format", "z16, z24"},
-      {"color_format", "rgba8888, rgb565"},
-      {"dither", "0, 1"},
-      {"shading", "flat, gouraud"},
-      {"fog_per_pixel", "0, 1"},
-      {"width", "1..2048"},
-      {"height", "1..2048"},
-  };
+  static const std::vector<std::pair<std::string, std::string>> p = [] {
+    // The scene's parameters, then every chip tunable from the registry.
+    std::vector<std::pair<std::string, std::string>> v = {
+        {"swap_interval", "0..4"},
+        {"aa", "none, grid2x2, grid4x4, rotated4, random, quincunx"},
+        {"depth_format", "z16, z24"},
+        {"color_format", "rgba8888, rgb565"},
+        {"dither", "0, 1"},
+        {"shading", "flat, gouraud"},
+        {"fog_per_pixel", "0, 1"},
+        {"width", "1..2048"},
+        {"height", "1..2048"},
+    };
+    for (const Tunable& t : tunables()) v.emplace_back(t.name, t.range_text());
+    return v;
+  }();
   return p;
 }
 
@@ -121,23 +123,8 @@ std::map<std::string, std::string> sweep_point(const std::vector<SweepAxis>& axe
 
 void apply_point(const std::map<std::string, std::string>& point, scene::Scene& s, RenderOptions& o) {
   for (const auto& [name, v] : point) {
-    if (name == "pipes") {
-      const long long p = to_int(name, v, 1, 4);
-      if (p == 3) throw std::invalid_argument("pipes=3: expected 1, 2 or 4");
-      o.timing.pixel_pipes = static_cast<uint32_t>(p);
-    } else if (name == "clock_mhz") {
-      double mhz = 0;
-      try {
-        mhz = std::stod(v);
-      } catch (const std::exception&) {
-        mhz = 0;
-      }
-      if (!(mhz >= 1.0 && mhz <= 1000.0)) throw std::invalid_argument("clock_mhz=" + v + ": expected 1..1000");
-      o.timing.core_clock_hz = mhz * 1e6;
-    } else if (name == "memory_mib") {
-      o.memory_bytes = static_cast<uint32_t>(to_int(name, v, 1, 16)) << 20;
-    } else if (name == "batch_triangles") {
-      o.timing.batch_triangles = static_cast<uint32_t>(to_int(name, v, 1, 4096));
+    if (find_tunable(name)) {
+      set_tunable(o, name, v);
     } else if (name == "swap_interval") {
       o.swap_interval = static_cast<int>(to_int(name, v, 0, 4));
     } else if (name == "aa") {
@@ -176,10 +163,10 @@ void apply_point(const std::map<std::string, std::string>& point, scene::Scene& 
   }
 }
 
-nlohmann::json run_point(const scene::Scene& base, const std::map<std::string, std::string>& point, size_t index,
-                         bool golden) {
+nlohmann::json run_point(const scene::Scene& base, const RenderOptions& chip, const std::map<std::string, std::string>& point,
+                         size_t index, bool golden) {
   scene::Scene s = base;
-  RenderOptions o;
+  RenderOptions o = chip;
   o.fidelity = Fidelity::Approx;
   o.swap_interval = 0;
   apply_point(point, s, o);
@@ -187,6 +174,8 @@ nlohmann::json run_point(const scene::Scene& base, const std::map<std::string, s
   j["index"] = index;
   j["params"] = point;
   try {
+    check_tunables(o);  // rules between parameters: a point that breaks one fails, with the rule
+    j["config"] = config_json(o);
     const RenderResult r = render_scene(s, o);
     const TimingResult& t = *r.timing;
     j["cycles"] = t.total_cycles;
@@ -208,6 +197,7 @@ nlohmann::json run_point(const scene::Scene& base, const std::map<std::string, s
   } catch (const std::exception& e) {
     j["error"] = e.what();  // e.g. the buffers do not fit the board: a result of the sweep, not a crash
   }
+  j["status"] = j.contains("error") ? "failed" : "ok";
   return j;
 }
 

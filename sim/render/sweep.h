@@ -32,11 +32,14 @@ std::map<std::string, std::string> sweep_point(const std::vector<SweepAxis>& axe
 // the parameter does not take.
 void apply_point(const std::map<std::string, std::string>& point, scene::Scene& s, RenderOptions& o);
 
-// Renders one point (approx fidelity, swap interval 0 unless the point sets it) and returns its
-// result: the parameters, cycles, simulated frame time, wall time, real-time factor, per-unit
-// busy share and, with `golden`, the error against the golden model's spec mode.
-nlohmann::json run_point(const scene::Scene& base, const std::map<std::string, std::string>& point, size_t index,
-                         bool golden);
+// Renders one point on the chip `chip` (its tunables; approx fidelity, swap interval 0 unless
+// the point sets it) and returns its result: the parameters, the effective configuration,
+// cycles, simulated frame time, wall time, real-time factor, per-unit busy share and, with
+// `golden`, the error against the golden model's spec mode. A point that cannot run (the
+// buffers do not fit the board, a rule between parameters broken) has "status": "failed" and
+// its "error".
+nlohmann::json run_point(const scene::Scene& base, const RenderOptions& chip, const std::map<std::string, std::string>& point,
+                         size_t index, bool golden);
 
 // "k/n" with 1 <= k <= n.
 std::pair<size_t, size_t> parse_shard(const std::string& spec);

@@ -768,4 +768,6 @@ Scene load_scene(const std::string& path) {
   return parse_scene(ss.str(), path, std::filesystem::path(path).parent_path().string());
 }
 
+std::string suggest_name(const std::string& word, const std::vector<std::string>& options) { return suggest(word, options); }
+
 }  // namespace rg1::scene

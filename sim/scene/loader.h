@@ -2,6 +2,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "sim/scene/error.h"
 #include "sim/scene/scene.h"
@@ -17,5 +18,9 @@ Scene load_scene(const std::string& path);
 // the line and column of the offending value, key or character.
 Scene parse_scene(const std::string& text, const std::string& path_for_messages,
                   const std::string& base_dir);
+
+// The option closest to `word` when it is close enough to be a likely typo, else "" (for
+// "did you mean" in messages about other files read the same way, e.g. chip configurations).
+std::string suggest_name(const std::string& word, const std::vector<std::string>& options);
 
 }  // namespace rg1::scene

@@ -2,6 +2,7 @@
 #include <filesystem>
 #include <fstream>
 #include <set>
+#include <sstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -38,7 +39,7 @@ TEST(Sweep, PointsRunAndTheMergeFindsMissingOnes) {
   const std::vector<render::SweepAxis> axes = {render::parse_axis("clock_mhz=50,100")};
   double chip_ms[2] = {};
   for (size_t i = 0; i < 2; ++i) {
-    nlohmann::json j = render::run_point(s, render::sweep_point(axes, i), i, true);
+    nlohmann::json j = render::run_point(s, {}, render::sweep_point(axes, i), i, true);
     j["points"] = 2;
     ASSERT_FALSE(j.contains("error")) << j.dump();
     EXPECT_TRUE(j["within_bound"].get<bool>());
@@ -47,17 +48,51 @@ TEST(Sweep, PointsRunAndTheMergeFindsMissingOnes) {
   }
   EXPECT_GT(chip_ms[0], 1.5 * chip_ms[1]);  // half the clock, about twice the frame time
   const std::string csv = (dir / "table.csv").string();
-  EXPECT_EQ(cli::sweep_merge({dir.string()}, csv), 0);
+  std::ostringstream log;
+  EXPECT_EQ(cli::sweep_merge({dir.string()}, csv, false, log), 0);
   std::ifstream f(csv);
   std::string header, row0, row1, extra;
   std::getline(f, header);
   std::getline(f, row0);
   std::getline(f, row1);
   EXPECT_FALSE(std::getline(f, extra));
-  EXPECT_EQ(header.rfind("index,clock_mhz,", 0), 0u) << header;
-  EXPECT_EQ(row1.rfind("1,100,", 0), 0u) << row1;
+  EXPECT_EQ(header.rfind("index,status,clock_mhz,", 0), 0u) << header;
+  EXPECT_EQ(row1.rfind("1,ok,100,", 0), 0u) << row1;
+  EXPECT_EQ(header.back(), '\r');  // RFC 4180 records end in CRLF
   fs::remove(dir / "point_1.json");
-  EXPECT_EQ(cli::sweep_merge({dir.string()}, csv), 2);  // point 1 of 2 is missing
+  EXPECT_EQ(cli::sweep_merge({dir.string()}, csv, false, log), cli::kExitPointsMissing);  // point 1 of 2 is missing
+  fs::remove_all(dir);
+}
+
+// The board of the default configuration has 4 MiB; rotated-grid 4x supersampling at 320x240
+// does not fit in 1 MiB. Such a point is a result (failed, with the driver's message), counted
+// and listed; the sweep fails unless --keep-going and the merge marks the row.
+TEST(Sweep, AFailedPointFailsTheSweepAndIsMarkedInTheMerge) {
+  const fs::path dir = fs::temp_directory_path() / "rg1_sweep_fail_test";
+  fs::remove_all(dir);
+  cli::SweepArgs a;
+  a.scene = std::string(RG1_SOURCE_DIR) + "/scenes/aa_edges.json";
+  a.sets = {"memory_mib=1,4"};
+  a.out_dir = dir.string();
+  a.no_golden = true;
+  std::ostringstream log;
+  EXPECT_EQ(cli::sweep_command(a, log), cli::kExitPointsFailed) << log.str();
+  EXPECT_NE(log.str().find("2 points, 1 ok, 1 failed"), std::string::npos) << log.str();
+  EXPECT_NE(log.str().find("out of video memory"), std::string::npos) << log.str();
+  a.keep_going = true;
+  EXPECT_EQ(cli::sweep_command(a, log), 0);
+
+  const std::string csv = (dir / "table.csv").string();
+  EXPECT_EQ(cli::sweep_merge({dir.string()}, csv, false, log), cli::kExitPointsFailed);
+  EXPECT_EQ(cli::sweep_merge({dir.string()}, csv, true, log), 0);
+  std::ifstream f(csv);
+  std::string header, row0, row1;
+  std::getline(f, header);
+  std::getline(f, row0);
+  std::getline(f, row1);
+  EXPECT_EQ(row0.rfind("0,failed,1,", 0), 0u) << row0;
+  EXPECT_NE(row0.find("out of video memory"), std::string::npos) << row0;
+  EXPECT_EQ(row1.rfind("1,ok,4,", 0), 0u) << row1;
   fs::remove_all(dir);
 }
 
