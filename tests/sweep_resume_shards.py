@@ -68,6 +68,7 @@ def main():
         except ProcessLookupError:
             pass
         p.wait()
+        time.sleep(0.5)  # the point processes got the signal too; let them go before counting
         before = {f: os.stat(f).st_mtime_ns for f in glob.glob(os.path.join(cut, "point_*.json"))}
         assert 3 <= len(before) < points, f"{len(before)} points before the interruption (it must stop part way)"
         out = run(base + ["--out-dir", cut, "-j", "2"])

@@ -49,6 +49,7 @@ struct SweepArgs {
   bool no_golden = false;
   bool keep_going = false;  // exit 0 even when points failed
   int jobs = 1;             // points at once, each in its own process (-j)
+  int ideal_samples = 0;    // > 0: also the error against the ideal, N x N samples per pixel
   std::optional<size_t> point;  // run this point alone (the child of a parallel sweep)
   ChipArgs chip;            // the chip every point starts from (--chip, --clock-mhz, ...)
 };
@@ -63,7 +64,10 @@ int sweep_command(const SweepArgs& a, std::ostream& out);
 // Merges the point_<i>.json files of sweep shards into one RFC 4180 CSV with a status column
 // (ok, failed); kExitPointsMissing when points are missing, else kExitPointsFailed when some
 // failed and not keep_going.
-int sweep_merge(const std::vector<std::string>& dirs, const std::string& csv, bool keep_going, std::ostream& out);
+// With `pareto` a prefix, also PREFIX.csv and PREFIX.svg: the Pareto front of the error against
+// the ideal versus simulated frame time (points of a sweep run with --ideal).
+int sweep_merge(const std::vector<std::string>& dirs, const std::string& csv, bool keep_going, std::ostream& out,
+                const std::string& pareto = "");
 
 struct DiffArgs {
   std::string a, b;

@@ -27,6 +27,7 @@
 #include "sim/cli/commands.h"
 #include "sim/cli/subcommand.h"
 #include "sim/render/csv_writer.h"
+#include "sim/render/pareto.h"
 #include "sim/render/sweep.h"
 #include "sim/render/tunables.h"
 #include "sim/scene/loader.h"
@@ -91,6 +92,7 @@ std::vector<std::string> point_command(const SweepArgs& a, size_t i) {
   std::vector<std::string> v = {"rg1", "sweep", a.scene, "--out-dir", a.out_dir, "--point", std::to_string(i)};
   for (const std::string& spec : a.sets) v.insert(v.end(), {"--set", spec});
   if (a.no_golden) v.emplace_back("--no-golden");
+  if (a.ideal_samples > 0) v.insert(v.end(), {"--ideal", std::to_string(a.ideal_samples)});
   if (a.chip.chip) v.insert(v.end(), {"--chip", *a.chip.chip});
   for (const auto& [name, value] : a.chip.options) v.insert(v.end(), {render::find_tunable(name)->option(), value});
   return v;
@@ -142,7 +144,7 @@ int sweep_command(const SweepArgs& a, std::ostream& out) {
     return key;
   };
   auto run_here = [&](size_t i) {
-    nlohmann::json j = render::run_point(s, chip, render::sweep_point(axes, i), i, !a.no_golden);
+    nlohmann::json j = render::run_point(s, chip, render::sweep_point(axes, i), i, !a.no_golden, a.ideal_samples);
     j["scene"] = a.scene;
     j["points"] = total;
     j["version"] = RG1_VERSION;
@@ -160,7 +162,8 @@ int sweep_command(const SweepArgs& a, std::ostream& out) {
   size_t in_shard = 0, done_before = 0;
   for (size_t i = k - 1; i < total; i += n) {
     ++in_shard;
-    if (const auto j = finished_point(path_of(i), key_of(i))) {
+    const auto j = finished_point(path_of(i), key_of(i));
+    if (j && (failed(*j) || a.ideal_samples == 0 || j->contains("ideal"))) {
       ++done_before;
       if (failed(*j)) failures.push_back(i);
     } else {
@@ -244,7 +247,60 @@ void flatten_scalars(const nlohmann::json& j, const std::string& at, std::map<st
 
 }  // namespace
 
-int sweep_merge(const std::vector<std::string>& dirs, const std::string& csv, bool keep_going, std::ostream& out) {
+namespace {
+
+std::string params_label(const nlohmann::json& params) {
+  std::string s;
+  for (auto it = params.begin(); it != params.end(); ++it) s += (s.empty() ? "" : " ") + it.key() + "=" + it.value().get<std::string>();
+  return s;
+}
+
+// The Pareto front of image error against the ideal versus simulated frame time (and versus
+// wall time): PREFIX.csv lists every measured point with both fronts marked, sorted by frame
+// time; PREFIX.svg plots the first.
+void write_pareto(const std::map<size_t, nlohmann::json>& points, const std::string& prefix, std::ostream& out) {
+  std::vector<render::ParetoPoint> by_frame, by_wall;
+  std::vector<const nlohmann::json*> rows;
+  for (const auto& [i, j] : points) {
+    if (failed(j) || !j.contains("ideal") || !j.contains("chip_ms")) continue;
+    const double err = j["ideal"]["mean_abs_error"].get<double>();
+    by_frame.push_back({i, j["chip_ms"].get<double>(), err, params_label(j["params"])});
+    by_wall.push_back({i, j["wall_seconds"].get<double>(), err, by_frame.back().label});
+    rows.push_back(&j);
+  }
+  if (rows.empty())
+    throw std::runtime_error("--pareto: no point was measured against the ideal; run the sweep with --ideal N");
+  const std::vector<bool> front = render::pareto_front(by_frame), front_wall = render::pareto_front(by_wall);
+  std::vector<size_t> order(rows.size());
+  for (size_t k = 0; k < order.size(); ++k) order[k] = k;
+  std::sort(order.begin(), order.end(), [&](size_t a, size_t b) { return by_frame[a].x < by_frame[b].x; });
+  std::ofstream f(prefix + ".csv", std::ios::binary);
+  render::CsvWriter w(f);
+  w.field("index").field("params").field("chip_ms").field("ideal_mean_abs_error").field("ideal_psnr_db").field("wall_seconds");
+  w.field("front_frame_time").field("front_wall_time");
+  w.end_row();
+  size_t on = 0;
+  for (const size_t k : order) {
+    const nlohmann::json& j = *rows[k];
+    w.field(nlohmann::json(by_frame[k].index)).field(by_frame[k].label).field(j["chip_ms"]).field(j["ideal"]["mean_abs_error"]);
+    w.field(j["ideal"]["psnr_db"]).field(j["wall_seconds"]).field(nlohmann::json(bool(front[k]))).field(nlohmann::json(bool(front_wall[k])));
+    w.end_row();
+    on += front[k];
+  }
+  f.close();
+  if (!f) throw std::runtime_error("cannot write " + prefix + ".csv");
+  std::ofstream svg(prefix + ".svg");
+  svg << render::pareto_svg(by_frame, front, "Pareto front: image error against the ideal vs simulated frame time",
+                            "simulated frame time (ms)", "mean absolute error vs ideal (LSB)");
+  if (!svg) throw std::runtime_error("cannot write " + prefix + ".svg");
+  out << "rg1 sweep-merge: Pareto front of " << on << " of " << rows.size() << " points -> " << prefix << ".csv, " << prefix
+      << ".svg\n";
+}
+
+}  // namespace
+
+int sweep_merge(const std::vector<std::string>& dirs, const std::string& csv, bool keep_going, std::ostream& out,
+                const std::string& pareto) {
   std::map<size_t, nlohmann::json> points;
   size_t total = 0;
   for (const std::string& d : dirs) {
@@ -304,6 +360,7 @@ int sweep_merge(const std::vector<std::string>& dirs, const std::string& csv, bo
   if (!f) throw std::runtime_error("cannot write " + csv);
   out << "rg1 sweep-merge: " << points.size() << " of " << total << " points (" << points.size() - failures.size() << " ok, "
       << failures.size() << " failed) -> " << csv << "\n";
+  if (!pareto.empty()) write_pareto(points, pareto, out);
   if (!failures.empty()) std::cerr << "rg1 sweep-merge: " << failures.size() << " points failed: " << first_few(failures) << "\n";
   if (!missing.empty()) {
     std::cerr << "rg1 sweep-merge: " << missing.size() << " points missing: " << first_few(missing) << "\n";
@@ -325,6 +382,9 @@ Subcommand add_sweep(CLI::App& app) {
   c->add_option("-j,--jobs", a->jobs, "Points run at once, each in its own rg1 process")->default_val(1);
   c->add_option("--point", a->point, "Run point I alone (what -j runs in each process)")->group("");
   c->add_flag("--no-golden", a->no_golden, "Skip the comparison with the golden model");
+  c->add_option("--ideal", a->ideal_samples,
+                "Also measure each point against the ideal image with N x N samples per pixel (0: off), for --pareto")
+      ->default_val(0);
   add_chip_options(c, std::shared_ptr<ChipArgs>(a, &a->chip), false);
   c->add_flag("--keep-going", a->keep_going, "Exit 0 even when points failed (they are still counted, listed and marked)");
   return {c, [a] { return sweep_command(*a, std::cout); }};
@@ -335,13 +395,16 @@ Subcommand add_sweep_merge(CLI::App& app) {
     std::vector<std::string> dirs;
     std::string csv;
     bool keep_going = false;
+    std::string pareto;
   };
   auto m = std::make_shared<MergeArgs>();
   CLI::App* c = app.add_subcommand("sweep-merge", "Merge the point files of one or more sweep shards into a CSV table");
   c->add_option("dirs", m->dirs, "Folders with point_<i>.json")->required();
   c->add_option("--csv", m->csv, "Output table")->required();
   c->add_flag("--keep-going", m->keep_going, "Exit 0 even when the table holds failed points");
-  return {c, [m] { return sweep_merge(m->dirs, m->csv, m->keep_going, std::cout); }};
+  c->add_option("--pareto", m->pareto,
+                "Write PREFIX.csv and PREFIX.svg: the Pareto front of error against the ideal vs frame time (sweep --ideal N)");
+  return {c, [m] { return sweep_merge(m->dirs, m->csv, m->keep_going, std::cout, m->pareto); }};
 }
 
 }  // namespace rg1::cli

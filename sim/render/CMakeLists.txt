@@ -5,7 +5,7 @@ add_library(rg1_player STATIC scene_player.cpp)
 target_link_libraries(rg1_player PUBLIC rg1_driver rg1_scene PkgConfig::GLM PRIVATE rg1_options)
 
 add_library(rg1_render STATIC render.cpp render_approx.cpp timing_report.cpp accuracy.cpp quality.cpp sweep.cpp
-  csv_writer.cpp tunables.cpp chip_file.cpp)
+  csv_writer.cpp tunables.cpp chip_file.cpp pareto.cpp)
 target_link_libraries(rg1_render PUBLIC rg1_player rg1_driver rg1_scene rg1_compare rg1_golden PkgConfig::GLM
   nlohmann_json::nlohmann_json
   PRIVATE fmt::fmt rg1_core rg1_sc rg1_traces rg1_capture rg1_rtl_zunit rg1_options)

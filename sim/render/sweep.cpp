@@ -1,8 +1,10 @@
 #include "sim/render/sweep.h"
 
+#include <cmath>
 #include <stdexcept>
 
 #include "rtl_model/sc/work_batch.h"
+#include "sim/compare/metrics.h"
 #include "sim/golden/golden.h"
 #include "sim/render/accuracy.h"
 #include "sim/render/tunables.h"
@@ -164,7 +166,7 @@ void apply_point(const std::map<std::string, std::string>& point, scene::Scene& 
 }
 
 nlohmann::json run_point(const scene::Scene& base, const RenderOptions& chip, const std::map<std::string, std::string>& point,
-                         size_t index, bool golden) {
+                         size_t index, bool golden, int ideal_samples_per_axis) {
   scene::Scene s = base;
   RenderOptions o = chip;
   o.fidelity = Fidelity::Approx;
@@ -193,6 +195,21 @@ nlohmann::json run_point(const scene::Scene& base, const RenderOptions& chip, co
       j["max_abs_error"] = a.cmp.max_abs_error;
       j["differing_pixels"] = a.cmp.differing_pixels;
       j["within_bound"] = a.within_bound;
+    }
+    if (ideal_samples_per_axis > 0) {
+      // The ideal image does not depend on AA, formats or fog mode, so every point of a sweep
+      // is measured against the same reference and they rank on one axis.
+      golden::Options io;
+      io.mode = golden::Mode::Ideal;
+      io.shading = scene::Shading::Phong;
+      io.ideal_samples_per_axis = ideal_samples_per_axis;
+      const golden::Result ref = golden::render(s, io, static_cast<int>(r.frames.size()) - 1);
+      const Comparison c = compare(ref.image, r.frames.back());
+      j["ideal"] = {{"psnr_db", std::isinf(c.psnr_db) ? nlohmann::json(nullptr) : nlohmann::json(c.psnr_db)},
+                    {"mean_abs_error", c.mean_abs_error},
+                    {"max_abs_error", c.max_abs_error},
+                    {"ssim", c.ssim},
+                    {"samples_per_axis", ideal_samples_per_axis}};
     }
   } catch (const std::exception& e) {
     j["error"] = e.what();  // e.g. the buffers do not fit the board: a result of the sweep, not a crash

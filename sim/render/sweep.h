@@ -37,9 +37,11 @@ void apply_point(const std::map<std::string, std::string>& point, scene::Scene& 
 // cycles, simulated frame time, wall time, real-time factor, per-unit busy share and, with
 // `golden`, the error against the golden model's spec mode. A point that cannot run (the
 // buffers do not fit the board, a rule between parameters broken) has "status": "failed" and
-// its "error".
+// its "error". With ideal_samples_per_axis > 0 it also holds "ideal": the error against the
+// golden model's ideal image (per-pixel Phong, exact depth, that many samples per pixel axis),
+// the same reference for every AA mode, format and fog mode (rg1 sweep-merge --pareto).
 nlohmann::json run_point(const scene::Scene& base, const RenderOptions& chip, const std::map<std::string, std::string>& point,
-                         size_t index, bool golden);
+                         size_t index, bool golden, int ideal_samples_per_axis = 0);
 
 // "k/n" with 1 <= k <= n.
 std::pair<size_t, size_t> parse_shard(const std::string& spec);

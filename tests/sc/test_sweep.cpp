@@ -4,6 +4,7 @@
 #include <set>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -93,6 +94,45 @@ TEST(Sweep, AFailedPointFailsTheSweepAndIsMarkedInTheMerge) {
   EXPECT_EQ(row0.rfind("0,failed,1,", 0), 0u) << row0;
   EXPECT_NE(row0.find("out of video memory"), std::string::npos) << row0;
   EXPECT_EQ(row1.rfind("1,ok,4,", 0), 0u) << row1;
+  fs::remove_all(dir);
+}
+
+// Against the ideal image every AA mode has one reference, so they rank: on the sliver scene
+// rotated-grid 4x is closer to the ideal than no AA, and slower; both are on the front, while a
+// slower clock with the same image is dominated.
+TEST(Sweep, IdealErrorRanksAaModesAndTheParetoFrontKeepsTheTradeOff) {
+  const fs::path dir = fs::temp_directory_path() / "rg1_sweep_pareto_test";
+  fs::remove_all(dir);
+  cli::SweepArgs a;
+  a.scene = std::string(RG1_SOURCE_DIR) + "/scenes/aa_edges.json";
+  a.sets = {"aa=none,rotated4", "clock_mhz=50,100", "width=80", "height=60"};
+  a.out_dir = dir.string();
+  a.no_golden = true;
+  a.ideal_samples = 4;
+  std::ostringstream log;
+  ASSERT_EQ(cli::sweep_command(a, log), 0) << log.str();
+  auto point = [&](size_t i) { return nlohmann::json::parse(std::ifstream(dir / ("point_" + std::to_string(i) + ".json"))); };
+  // Points: 0 none@50, 1 none@100, 2 rotated4@50, 3 rotated4@100.
+  const double none_err = point(1)["ideal"]["mean_abs_error"].get<double>();
+  const double aa_err = point(3)["ideal"]["mean_abs_error"].get<double>();
+  EXPECT_LT(aa_err, 0.8 * none_err);
+  EXPECT_EQ(point(0)["ideal"]["mean_abs_error"].get<double>(), none_err);  // the clock does not change the image
+  const std::string prefix = (dir / "front").string();
+  ASSERT_EQ(cli::sweep_merge({dir.string()}, (dir / "t.csv").string(), false, log, prefix), 0) << log.str();
+  std::ifstream f(prefix + ".csv");
+  std::string line;
+  std::map<std::string, std::string> front;  // index -> front_frame_time (no field here needs quoting)
+  std::getline(f, line);
+  EXPECT_EQ(line, "index,params,chip_ms,ideal_mean_abs_error,ideal_psnr_db,wall_seconds,front_frame_time,front_wall_time\r");
+  while (std::getline(f, line)) {
+    std::vector<std::string> fields;
+    std::stringstream ss(line.substr(0, line.size() - 1));
+    for (std::string x; std::getline(ss, x, ',');) fields.push_back(x);
+    ASSERT_EQ(fields.size(), 8u) << line;
+    front[fields[0]] = fields[6];
+  }
+  EXPECT_EQ(front, (std::map<std::string, std::string>{{"0", "false"}, {"1", "true"}, {"2", "false"}, {"3", "true"}}));
+  EXPECT_TRUE(fs::exists(prefix + ".svg"));
   fs::remove_all(dir);
 }
 
