@@ -249,9 +249,11 @@ void flatten_scalars(const nlohmann::json& j, const std::string& at, std::map<st
 
 namespace {
 
-std::string params_label(const nlohmann::json& params) {
+// "aa=rotated4 pipes=2": the parameters that vary in the sweep (the others say nothing here).
+std::string params_label(const nlohmann::json& params, const std::set<std::string>& varying) {
   std::string s;
-  for (auto it = params.begin(); it != params.end(); ++it) s += (s.empty() ? "" : " ") + it.key() + "=" + it.value().get<std::string>();
+  for (auto it = params.begin(); it != params.end(); ++it)
+    if (varying.count(it.key())) s += (s.empty() ? "" : " ") + it.key() + "=" + it.value().get<std::string>();
   return s;
 }
 
@@ -261,10 +263,14 @@ std::string params_label(const nlohmann::json& params) {
 void write_pareto(const std::map<size_t, nlohmann::json>& points, const std::string& prefix, std::ostream& out) {
   std::vector<render::ParetoPoint> by_frame, by_wall;
   std::vector<const nlohmann::json*> rows;
+  std::set<std::string> varying;
+  for (const auto& [i, j] : points)
+    for (auto it = j["params"].begin(); it != j["params"].end(); ++it)
+      if (it.value() != points.begin()->second["params"].value(it.key(), nlohmann::json())) varying.insert(it.key());
   for (const auto& [i, j] : points) {
     if (failed(j) || !j.contains("ideal") || !j.contains("chip_ms")) continue;
     const double err = j["ideal"]["mean_abs_error"].get<double>();
-    by_frame.push_back({i, j["chip_ms"].get<double>(), err, params_label(j["params"])});
+    by_frame.push_back({i, j["chip_ms"].get<double>(), err, params_label(j["params"], varying)});
     by_wall.push_back({i, j["wall_seconds"].get<double>(), err, by_frame.back().label});
     rows.push_back(&j);
   }
