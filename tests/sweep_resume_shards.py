@@ -71,7 +71,7 @@ def main():
         time.sleep(0.5)  # the point processes got the signal too; let them go before counting
         before = {f: os.stat(f).st_mtime_ns for f in glob.glob(os.path.join(cut, "point_*.json"))}
         assert 3 <= len(before) < points, f"{len(before)} points before the interruption (it must stop part way)"
-        out = run(base + ["--out-dir", cut, "-j", "2"])
+        out = run(base + ["--out-dir", cut])  # resumed in one process: the same files, fewer process starts
         assert f"{len(before)} already done" in out, out
         for f, t in before.items():
             assert os.stat(f).st_mtime_ns == t, f"{f} was run again"
@@ -79,8 +79,10 @@ def main():
         assert table(cut + ".csv") == want, "interrupted and resumed differs from one run"
 
         shards = os.path.join(work, f"shards_{n}")
-        for k in range(1, 5):
-            run(base + ["--out-dir", shards, "--shard", f"{k}/4"])
+        # The shards at once, as GNU Parallel or a job array would run them.
+        procs = [subprocess.Popen(base + ["--out-dir", shards, "--shard", f"{k}/4"], stdout=subprocess.DEVNULL)
+                 for k in range(1, 5)]
+        assert [p.wait() for p in procs] == [0, 0, 0, 0]
         run([rg1, "sweep-merge", shards, "--csv", shards + ".csv"])
         assert table(shards + ".csv") == want, "4 shards differ from one process"
         print(f"Sweep.ResumeAndShards: {scene}: {points} points; resumed after {len(before)}; 4 shards equal")
