@@ -48,7 +48,6 @@ int run_replay(const ReplayArgs& a) {
       // hit each one, which is what makes its cycle count the original's.
       const bool timed = !cap.records.empty() && cap.records.back().time_ps != 0;
       render::RtlUnitSet units;
-      render::RenderOptions opt;
       if (fid == render::Fidelity::Rtl) {
         units = render::make_rtl_units({});  // every RTL unit, as rg1 render's default
         opt.timed_units = units.pointers();
