@@ -10,17 +10,35 @@ Clipper::Clipper(int width, int height) {
   ky_hi = 2.0f * kGuardBandPixels / h - 1.0f;
 }
 
-float Clipper::distance(int p, const ClipVertex& v) const {
-  const float x = v.a[kX], y = v.a[kY], z = v.a[kZ], w = v.a[kW];
+double Clipper::distance(int p, const ClipVertex& v) const {
+  const double x = v.clip[0], y = v.clip[1], z = v.clip[2], w = v.clip[3];
   switch (p) {
-    case 0: return z;                  // near: z >= 0
-    case 1: return w - z;              // far: z <= w
-    case 2: return w - kMinW;          // w > 0
-    case 3: return x + kx_lo * w;      // left guard band
-    case 4: return kx_hi * w - x;      // right
-    case 5: return y + ky_hi * w;      // window y <= +4096 (NDC y points up)
-    default: return ky_lo * w - y;     // window y >= -4096
+    case 0: return z;                                    // near: z >= 0 (exact)
+    case 1: return w - z;                                // far: z <= w
+    case 2: return w - static_cast<double>(kMinW);       // w > 0
+    case 3: return x + static_cast<double>(kx_lo) * w;   // left guard band
+    case 4: return static_cast<double>(kx_hi) * w - x;   // right
+    case 5: return y + static_cast<double>(ky_hi) * w;   // window y <= +4096 (NDC y points up)
+    default: return static_cast<double>(ky_lo) * w - y;  // window y >= -4096
   }
+}
+
+ClipVertex intersect_edge(const ClipVertex& a, const ClipVertex& b, double da, double db) {
+  // A weighted mean of the two ends with weights |db| and |da| (da and db have opposite signs,
+  // so den does not cancel): unlike a + t*(b - a) no term is rounded at the scale of the ends,
+  // so a new w of 0.1 between ends at 10^7 keeps its relative precision. For the near plane
+  // (d = z) the new z is exactly 0.
+  const double den = db - da;
+  ClipVertex n;
+  for (int k = 0; k < 4; ++k) {
+    n.clip[k] = (db * a.clip[k] - da * b.clip[k]) / den;
+    n.a[kX + k] = round_to_binary32_sat(n.clip[k]);
+  }
+  for (int k = kR; k < kAttrCount; ++k) {
+    const double num = db * static_cast<double>(a.a[k]) - da * static_cast<double>(b.a[k]);
+    n.a[k] = static_cast<float>(num / den);
+  }
+  return n;
 }
 
 void Clipper::clamp_inside(ClipVertex& v) const {
@@ -38,14 +56,14 @@ ClipOutcome Clipper::clip(const ClipVertex& a, const ClipVertex& b, const ClipVe
                           ClipPolygon& out) const {
   const ClipVertex* tri[3] = {&a, &b, &c};
   for (const ClipVertex* v : tri) {
-    for (int k = kX; k <= kW; ++k) {
-      if (!is_finite(v->a[k])) return ClipOutcome::NonFinite;
+    for (double q : v->clip) {
+      if (!(q - q == 0.0)) return ClipOutcome::NonFinite;  // NaN or Inf
     }
   }
   uint32_t out_any = 0;
   for (int p = 0; p < kClipPlanes; ++p) {
     int outside = 0;
-    for (const ClipVertex* v : tri) outside += distance(p, *v) < 0.0f ? 1 : 0;
+    for (const ClipVertex* v : tri) outside += distance(p, *v) < 0.0 ? 1 : 0;
     if (outside == 3) return ClipOutcome::Rejected;
     if (outside) out_any |= 1u << p;
   }
@@ -62,25 +80,16 @@ ClipOutcome Clipper::clip(const ClipVertex& a, const ClipVertex& b, const ClipVe
     for (int i = 0; i < out.count; ++i) {
       const ClipVertex& v0 = out.v[i];
       const ClipVertex& v1 = out.v[(i + 1) % out.count];
-      const float d0 = distance(p, v0), d1 = distance(p, v1);
-      if (d0 >= 0.0f) tmp.v[tmp.count++] = v0;
-      if ((d0 >= 0.0f) != (d1 >= 0.0f)) {
-        // Always interpolate from the inside vertex so the new vertex does not depend on the
-        // direction the edge is walked: shared edges of neighbours clip identically.
-        const bool in0 = d0 >= 0.0f;
-        const ClipVertex& vi = in0 ? v0 : v1;
-        const ClipVertex& vo = in0 ? v1 : v0;
-        const float di = in0 ? d0 : d1, dout = in0 ? d1 : d0;
-        const float t = di / (di - dout);
-        ClipVertex& n = tmp.v[tmp.count++];
-        for (int k = 0; k < kAttrCount; ++k) n.a[k] = vi.a[k] + t * (vo.a[k] - vi.a[k]);
-      }
+      const double d0 = distance(p, v0), d1 = distance(p, v1);
+      if (d0 >= 0.0) tmp.v[tmp.count++] = v0;
+      if ((d0 >= 0.0) != (d1 >= 0.0)) tmp.v[tmp.count++] = intersect_edge(v0, v1, d0, d1);
     }
     out = tmp;
     if (out.count < 3) return ClipOutcome::Rejected;
   }
-  // An intersection computed from coordinates of 1e7 can land a few units of the last place
-  // outside the plane it was cut against; clamping restores the invariant setup relies on.
+  // A new vertex is rounded to binary32 and can land a unit of the last place outside the
+  // plane it was cut against (or one cut before it); clamping restores the invariant setup
+  // relies on.
   for (int i = 0; i < out.count; ++i) clamp_inside(out.v[i]);
   return ClipOutcome::Clipped;
 }

@@ -39,7 +39,28 @@ V3 light_term(const TnlState& s, const LightState& l, V3 p, V3 n, V3 v) {
   return term * scale;
 }
 
+// Row r of m times v in binary64, in the order of mul(M4, V4).
+double row_dot(const M4& m, int r, const double v[4]) {
+  const float* a = &m.m[4 * r];
+  return ((static_cast<double>(a[0]) * v[0] + static_cast<double>(a[1]) * v[1]) + static_cast<double>(a[2]) * v[2]) +
+         static_cast<double>(a[3]) * v[3];
+}
+
 }  // namespace
+
+float round_to_binary32_sat(double v) {
+  constexpr double kMax = 3.4028234663852886e38;  // FLT_MAX
+  if (v > kMax) return v == __builtin_inf() ? __builtin_inff() : 3.4028234663852886e38f;
+  if (v < -kMax) return v == -__builtin_inf() ? -__builtin_inff() : -3.4028234663852886e38f;
+  return static_cast<float>(v);
+}
+
+void clip_position(const M4& modelview, const M4& projection, V3 p, double out[4]) {
+  const double obj[4] = {p.x, p.y, p.z, 1.0};
+  double eye[4];
+  for (int r = 0; r < 4; ++r) eye[r] = row_dot(modelview, r, obj);
+  for (int r = 0; r < 4; ++r) out[r] = row_dot(projection, r, eye);
+}
 
 float fog_amount(FogKind kind, float start, float end, float density, float d) {
   // A negative density would make exp2 fog grow with distance after squaring: taken as 0.
@@ -79,12 +100,12 @@ V3 light_vertex(const TnlState& s, V3 p, V3 n) {
 ClipVertex transform_and_light(const TnlState& s, const VertexIn& in) {
   const V4 p4 = mul(s.modelview, V4{in.position.x, in.position.y, in.position.z, 1.0f});
   const V3 p{p4.x, p4.y, p4.z};
-  const V4 clip = mul(s.projection, p4);
   ClipVertex out;
-  out.a[kX] = clip.x;
-  out.a[kY] = clip.y;
-  out.a[kZ] = clip.z;
-  out.a[kW] = clip.w;
+  // Lighting keeps the binary32 eye position p; the clipper reads the 53-bit clip position and
+  // setup its binary32 rounding (saturated: only the clipper's output reaches setup, and that
+  // lies inside the frustum and the guard band).
+  clip_position(s.modelview, s.projection, in.position, out.clip);
+  for (int k = 0; k < 4; ++k) out.a[kX + k] = round_to_binary32_sat(out.clip[k]);
   V3 c = s.diffuse;
   if (s.lighting) {
     c = light_vertex(s, p, normalize(mul(s.normal_matrix, in.normal)));

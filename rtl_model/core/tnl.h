@@ -38,11 +38,23 @@ struct TnlState {
   float fog_start = 0, fog_end = 1, fog_density = 1;
 };
 
-// Attributes of a vertex after T&L, in the order the clipper interpolates them.
+// Attributes of a vertex after T&L, in the order the clipper interpolates them. a[kX..kW] is
+// the clip position rounded to binary32, which setup reads; `clip` is the same position as the
+// 53-bit position path computes it (docs/arithmetic.md, Transform: position path), which the
+// clipper reads, so that the near and far offsets of a vertex 10^7 away survive.
 enum Attr : int { kX, kY, kZ, kW, kR, kG, kB, kFog, kDist, kAttrCount };
 struct ClipVertex {
   float a[kAttrCount] = {};
+  double clip[4] = {};  // x, y, z, w
 };
+
+// The position path: clip = P * (MV * p) in binary64 from the binary32 registers and position
+// (every product of two binary32 values exact, each sum rounded once to binary64).
+// binary64 to binary32, round to nearest even, a finite value beyond the range saturating to
+// +-FLT_MAX (NaN and Inf stay).
+float round_to_binary32_sat(double v);
+
+void clip_position(const M4& modelview, const M4& projection, V3 p, double out[4]);
 
 struct VertexIn {
   V3 position;

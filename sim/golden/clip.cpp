@@ -14,14 +14,21 @@ bool finite4(const glm::dvec4& c) {
   return std::isfinite(c.x) && std::isfinite(c.y) && std::isfinite(c.z) && std::isfinite(c.w);
 }
 
-ClipVertex lerp(const ClipVertex& a, const ClipVertex& b, double t) {
+// The point of edge (a, b) on a plane, from the ends' distances da >= 0 > db: the weighted mean
+// (db*a - da*b) / (db - da) (contract, "intersection"). Unlike a + t*(b - a) it rounds nothing
+// at the scale of the ends, so a new w of 0.1 between ends at 10^7 keeps its relative precision.
+template <typename T>
+T weighted(const T& a, const T& b, double da, double db) {
+  return (db * a - da * b) / (db - da);
+}
+ClipVertex intersect(const ClipVertex& a, const ClipVertex& b, double da, double db) {
   ClipVertex r;
-  r.clip = a.clip + t * (b.clip - a.clip);
-  r.world = a.world + t * (b.world - a.world);
-  r.normal = a.normal + t * (b.normal - a.normal);
-  r.color = a.color + t * (b.color - a.color);
-  r.fog = a.fog + t * (b.fog - a.fog);
-  r.dist = a.dist + t * (b.dist - a.dist);
+  r.clip = weighted(a.clip, b.clip, da, db);
+  r.world = weighted(a.world, b.world, da, db);
+  r.normal = weighted(a.normal, b.normal, da, db);
+  r.color = weighted(a.color, b.color, da, db);
+  r.fog = weighted(a.fog, b.fog, da, db);
+  r.dist = weighted(a.dist, b.dist, da, db);
   return r;
 }
 
@@ -84,7 +91,7 @@ ClipOutcome clip_triangle(const ClipVertex& a, const ClipVertex& b, const ClipVe
       // Always interpolate from the inside vertex, so an edge shared by two triangles is cut
       // at the same point whichever way round they traverse it.
       if (in_cur != in_nxt) {
-        tmp.v[tmp.n++] = in_cur ? lerp(cur, nxt, dcur / (dcur - dnxt)) : lerp(nxt, cur, dnxt / (dnxt - dcur));
+        tmp.v[tmp.n++] = in_cur ? intersect(cur, nxt, dcur, dnxt) : intersect(nxt, cur, dnxt, dcur);
       }
     }
     out = tmp;

@@ -16,6 +16,7 @@ ClipVertex cv(float x, float y, float z, float w, float r = 0) {
   v.a[kZ] = z;
   v.a[kW] = w;
   v.a[kR] = r;
+  for (int k = 0; k < 4; ++k) v.clip[k] = v.a[kX + k];
   return v;
 }
 const Clipper kClip(640, 480);
