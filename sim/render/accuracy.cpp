@@ -38,4 +38,8 @@ Accuracy judge(const Image& chip, const Image& golden, int64_t golden_pixels_dra
   return a;
 }
 
+Accuracy judge(const Image& chip, const golden::Result& golden, bool rgb565) {
+  return judge(chip, golden.image, golden.counts.pixels_drawn, rgb565, golden.ambiguous);
+}
+
 }  // namespace rg1::render

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "sim/compare/metrics.h"
+#include "sim/golden/golden.h"
 
 namespace rg1::render {
 
@@ -32,5 +33,8 @@ struct Accuracy {
 // (docs/arithmetic.md, Error bounds).
 Accuracy judge(const Image& chip, const Image& golden, int64_t golden_pixels_drawn, bool rgb565,
                const std::vector<uint8_t>& ambiguous = {});
+
+// The same with everything the golden model marked (its image, pixels drawn and masks).
+Accuracy judge(const Image& chip, const golden::Result& golden, bool rgb565);
 
 }  // namespace rg1::render
