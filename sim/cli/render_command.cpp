@@ -117,11 +117,12 @@ int render_command(const RenderArgs& a, std::ostream& out) {
     for (size_t f = 0; f < r.frames.size(); ++f) {
       const golden::Result g = golden::render(s, golden::Options{}, static_cast<int>(f));
       golden_wall += g.wall_seconds;
-      const render::Accuracy acc = render::judge(r.frames[f], g.image, g.counts.pixels_drawn, s.state.color_format == scene::ColorFormat::RGB565, g.ambiguous);
+      const render::Accuracy acc = render::judge(r.frames[f], g, s.state.color_format == scene::ColorFormat::RGB565);
       nlohmann::json jf = to_json(acc.cmp);
       jf["within_bound"] = acc.within_bound;
       jf["golden_pixels_drawn"] = acc.reference_pixels;
       jf["masked_depth_ties"] = acc.masked_pixels;
+      jf["edge_pixels_left_out"] = acc.edge_pixels;
       frames.push_back(jf);
       if (!have_worst || acc.cmp.max_abs_error > worst.cmp.max_abs_error || !acc.within_bound) {
         worst = acc;

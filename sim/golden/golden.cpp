@@ -2,6 +2,7 @@
 // loops per sample layer, accumulated into the resolve.
 #include "sim/golden/golden.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -63,6 +64,12 @@ Effective effective_state(const scene::Scene& s, const Options& opt, int w, int 
   return e;
 }
 
+glm::dmat4 binary32_entries(glm::dmat4 m) {
+  for (int c = 0; c < 4; ++c)
+    for (int r = 0; r < 4; ++r) m[c][r] = static_cast<double>(static_cast<float>(m[c][r]));
+  return m;
+}
+
 // Transforms, lights and fogs the vertices of every object, clips and sets up its triangles.
 std::vector<SetupTriangle> geometry(const scene::Scene& s, const FrameMatrices& m, const Effective& e,
                                     const LightingSetup& lighting, const FogSetup& fog, int w, int h,
@@ -81,7 +88,12 @@ std::vector<SetupTriangle> geometry(const scene::Scene& s, const FrameMatrices& 
     if (obj.mesh >= s.meshes.size()) continue;
     const scene::Mesh& mesh = s.meshes[obj.mesh];
     const glm::dmat4 model = k < m.model.size() ? m.model[k] : glm::dmat4(1.0);
-    const glm::dmat4 pvm = m.projection * m.view * model;
+    // Spec mode positions vertices with the matrices the chip's registers hold: view * model and
+    // the projection, each entry rounded to binary32 (contract, "position path"). The rounding
+    // of the projection is not benign: with near/far = 1e-4..1e-5 it moves the far plane by
+    // a few tenths of a percent.
+    const glm::dmat4 mv = e.spec ? binary32_entries(m.view * model) : m.view * model;
+    const glm::dmat4 proj = e.spec ? binary32_entries(m.projection) : m.projection;
     const glm::dmat3 normal_matrix = glm::transpose(glm::inverse(glm::dmat3(model)));
 
     verts.assign(mesh.positions.size(), ClipVertex{});
@@ -89,7 +101,7 @@ std::vector<SetupTriangle> geometry(const scene::Scene& s, const FrameMatrices& 
       ClipVertex& v = verts[i];
       const glm::dvec4 p(mesh.positions[i], 1.0);
       v.world = glm::dvec3(model * p);
-      v.clip = pvm * p;
+      v.clip = proj * (mv * p);
       const glm::dvec3 n = i < mesh.normals.size() ? mesh.normals[i] : glm::dvec3(0.0);
       v.normal = normalize_or_zero(normal_matrix * n);
       if (e.shading != scene::Shading::Phong) v.color = shade(lighting, obj.material, v.world, v.normal);
@@ -137,6 +149,21 @@ std::vector<SetupTriangle> geometry(const scene::Scene& s, const FrameMatrices& 
   return tris;
 }
 
+// ORs a finished layer's uncertain samples into the pixels that read them (a quincunx corner
+// sample is read by its pixel and the left and upper neighbours).
+void collect_edges(const SampleLayer& layer, const LayerBuffers& buf, int w, int h, std::vector<uint8_t>& edge) {
+  if (buf.edge.empty()) return;
+  for (int j = 0; j < buf.ny; ++j) {
+    for (int i = 0; i < buf.nx; ++i) {
+      if (!buf.edge[static_cast<size_t>(j) * static_cast<size_t>(buf.nx) + static_cast<size_t>(i)]) continue;
+      const int reach = layer.corner_splat ? 1 : 0;
+      for (int y = std::max(0, j - reach); y <= j && y < h; ++y)
+        for (int x = std::max(0, i - reach); x <= i && x < w; ++x)
+          edge[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)] = 1;
+    }
+  }
+}
+
 }  // namespace
 
 Result render(const scene::Scene& s, const Options& opt, const FrameMatrices& m) {
@@ -175,10 +202,12 @@ Result render(const scene::Scene& s, const Options& opt, const FrameMatrices& m)
   Accumulator acc;
   accumulator_init(acc, w, h);
   LayerBuffers buf;
+  if (e.spec) r.edge.assign(static_cast<size_t>(w) * static_cast<size_t>(h), 0);
   for (const SampleLayer& layer : e.pattern.layers) {
     clear_layer(layer, fs, s.state.clear_color, s.state.clear_depth, buf);
     for (const SetupTriangle& t : tris) rasterize(t, layer, fs, buf, r.counts);
     accumulate(layer, buf, acc);
+    collect_edges(layer, buf, w, h, r.edge);
     if (e.pattern.layers.size() == 1) {
       r.depth = buf.surface_z;
       r.ambiguous = buf.ambiguous;

@@ -69,6 +69,11 @@ struct Result {
   // 1 per pixel where two surfaces were within the visibility tolerance of each other (spec
   // mode, Z16 and Z24, one-sample patterns; empty otherwise): the chip may show either.
   std::vector<uint8_t> ambiguous;
+  // 1 per pixel where the geometry leaves coverage open (spec mode, every sample pattern; empty
+  // in ideal mode): one of the pixel's samples lies within the snap error of a triangle edge
+  // (the edge's ends moved by one 1/16-pixel step could move it across the sample) and that
+  // triangle's fragment could be visible there. The chip may draw such a pixel either way.
+  std::vector<uint8_t> edge;
   // RGB per pixel in [0, 1] before the final 8-bit rounding and the output colour format
   // (Spec mode: the resolved 8-bit sample values / 255), when Options::want_linear_rgb.
   std::vector<float> linear_rgb;

@@ -140,11 +140,46 @@ void ideal_color(const SetupTriangle& t, const double l[3], const FragmentState&
   for (int ch = 0; ch < 3; ++ch) out[ch] = clamp01(c[ch]);
 }
 
+// Marks the sample uncertain, keeping in edge_z the candidate depth hardest to beat.
+void mark_edge(size_t idx, double z, const FragmentState& fs, LayerBuffers& buf) {
+  if (!buf.edge[idx]) {
+    buf.edge[idx] = 1;
+    buf.edge_z[idx] = z;
+    return;
+  }
+  switch (fs.depth_func) {
+    case scene::DepthFunc::Less:
+    case scene::DepthFunc::LessEqual: buf.edge_z[idx] = std::min(buf.edge_z[idx], z); break;
+    case scene::DepthFunc::Greater:
+    case scene::DepthFunc::GreaterEqual: buf.edge_z[idx] = std::max(buf.edge_z[idx], z); break;
+    default: buf.edge_z[idx] = std::numeric_limits<double>::quiet_NaN(); break;  // nothing beats it
+  }
+}
+
+// Whether the chip may have stored a fragment of depth z at a sample where the golden's depth
+// buffer holds `stored` (it drew the fragment only if it passes there).
+bool could_be_drawn(const FragmentState& fs, double z, double stored) {
+  return !fs.depth_test || depth_passes(fs.depth_func, z, stored);
+}
+
+// A fragment written at the sample: a certain one settles an earlier uncertain edge when it
+// would have won against that edge's fragment too (with depth writes on; otherwise the edge
+// left no depth behind and the write settles it anyway); an uncertain one marks the sample.
+void settle_edge(size_t idx, double z, const FragmentState& fs, LayerBuffers& buf, bool uncertain) {
+  if (buf.edge.empty()) return;
+  if (uncertain) {
+    mark_edge(idx, z, fs, buf);
+    return;
+  }
+  if (buf.edge[idx] && (!fs.depth_test || !fs.depth_write || depth_passes(fs.depth_func, z, buf.edge_z[idx]))) buf.edge[idx] = 0;
+}
+
 // The depth test and the writes shared by both modes; `color` computes the colour only for a
-// fragment that passes.
+// fragment that passes. `uncertain`: the sample is within the snap error of one of the
+// triangle's edges (spec mode), so the chip may or may not draw it.
 template <typename ColorFn>
 void fragment(size_t idx, double z, const FragmentState& fs, LayerBuffers& buf, Counts& counts,
-              ColorFn color) {
+              bool uncertain, ColorFn color) {
   ++counts.samples_covered;
   const bool tie = fs.z_tolerance > 0 && !std::isnan(buf.surface_z[idx]) && std::fabs(z - buf.depth[idx]) <= fs.z_tolerance;
   if (fs.depth_test) {
@@ -152,21 +187,31 @@ void fragment(size_t idx, double z, const FragmentState& fs, LayerBuffers& buf, 
       if (tie) buf.ambiguous[idx] = 1;  // the stored surface won by rounding
       return;
     }
-    if (fs.depth_write) buf.depth[idx] = z;
   }
+  settle_edge(idx, z, fs, buf, uncertain);
+  if (fs.depth_test && fs.depth_write) buf.depth[idx] = z;
   buf.ambiguous[idx] = tie ? 1 : 0;  // a clear winner settles the pixel, whatever came before
   color(&buf.color[idx * 3]);
   buf.surface_z[idx] = z / depth_full_scale(fs.depth);
   ++counts.pixels_drawn;
 }
 
+// The snap error of an edge (a, b) at sample p, in units of E: moving a and b by up to one
+// 1/16-pixel step in x and y each changes E_ab(p) = u.x*r.y - u.y*r.x (u = b - a, r = p - a) by
+// at most |u|_1 + 2|r|_1 + 4, with r taken from the nearer end (E is the same from either).
+int64_t snap_slack(int64_t ux, int64_t uy, int64_t rax, int64_t ray, int64_t rbx, int64_t rby) {
+  const int64_t ra = std::llabs(rax) + std::llabs(ray), rb = std::llabs(rbx) + std::llabs(rby);
+  return std::llabs(ux) + std::llabs(uy) + 2 * std::min(ra, rb) + 4;
+}
+
 void raster_spec(const SetupTriangle& t, const SampleLayer& layer, const FragmentState& fs,
                  LayerBuffers& buf, Counts& counts) {
   const int64_t ox = layer.ox16, oy = layer.oy16;
-  const int64_t i_lo = std::max<int64_t>(0, ceil_div(t.min_xs - ox, 16));
-  const int64_t i_hi = std::min<int64_t>(layer.nx - 1, floor_div(t.max_xs - ox, 16));
-  const int64_t j_lo = std::max<int64_t>(0, ceil_div(t.min_ys - oy, 16));
-  const int64_t j_hi = std::min<int64_t>(layer.ny - 1, floor_div(t.max_ys - oy, 16));
+  // One snap step around the box: a sample there is outside but within the snap error.
+  const int64_t i_lo = std::max<int64_t>(0, ceil_div(t.min_xs - 1 - ox, 16));
+  const int64_t i_hi = std::min<int64_t>(layer.nx - 1, floor_div(t.max_xs + 1 - ox, 16));
+  const int64_t j_lo = std::max<int64_t>(0, ceil_div(t.min_ys - 1 - oy, 16));
+  const int64_t j_hi = std::min<int64_t>(layer.ny - 1, floor_div(t.max_ys + 1 - oy, 16));
   if (i_lo > i_hi || j_lo > j_hi) return;
 
   int64_t ea[3], eb[3], bias[3], xa[3], ya[3];
@@ -178,20 +223,40 @@ void raster_spec(const SetupTriangle& t, const SampleLayer& layer, const Fragmen
     eb[k] = t.xs[n] - t.xs[k];
     bias[k] = top_left(static_cast<double>(eb[k]), static_cast<double>(-ea[k])) ? 0 : -1;
   }
+  const bool mark = !buf.edge.empty();
   for (int64_t j = j_lo; j <= j_hi; ++j) {
     const int64_t py = 16 * j + oy;
-    const int64_t px0 = 16 * i_lo + ox;
-    int64_t e[3];
-    for (int k = 0; k < 3; ++k) e[k] = ea[k] * (px0 - xa[k]) + eb[k] * (py - ya[k]);
     for (int64_t i = i_lo; i <= i_hi; ++i) {
-      if (e[0] + bias[0] >= 0 && e[1] + bias[1] >= 0 && e[2] + bias[2] >= 0) {
-        const int64_t w[3] = {e[1], e[2], e[0]};  // each vertex weighs by the edge opposite it
-        const size_t idx = static_cast<size_t>(j * layer.nx + i);
-        fragment(idx, spec_depth(t, w, fs), fs, buf, counts, [&](double* out) {
-          spec_color(t, w, fs, static_cast<int>(i), static_cast<int>(j), out);
-        });
+      const int64_t px = 16 * i + ox;
+      int64_t e[3];
+      bool inside = true;
+      for (int k = 0; k < 3; ++k) {
+        e[k] = ea[k] * (px - xa[k]) + eb[k] * (py - ya[k]);
+        inside = inside && e[k] + bias[k] >= 0;
       }
-      for (int k = 0; k < 3; ++k) e[k] += 16 * ea[k];
+      bool uncertain = false;
+      if (mark) {
+        bool near_all = true, near_one = false;
+        for (int k = 0; k < 3; ++k) {
+          const int n = (k + 1) % 3;
+          const int64_t slack = snap_slack(eb[k], -ea[k], px - xa[k], py - ya[k], px - xa[n], py - ya[n]);
+          near_all = near_all && e[k] >= -slack;
+          near_one = near_one || std::llabs(e[k]) <= slack;
+        }
+        uncertain = near_all && near_one;
+      }
+      if (!inside && !uncertain) continue;
+      const int64_t w[3] = {e[1], e[2], e[0]};  // each vertex weighs by the edge opposite it
+      const size_t idx = static_cast<size_t>(j * layer.nx + i);
+      const double z = spec_depth(t, w, fs);
+      if (!inside) {
+        // Outside here, inside on the chip if a vertex snapped one step the other way.
+        if (could_be_drawn(fs, z, buf.depth[idx])) mark_edge(idx, z, fs, buf);
+        continue;
+      }
+      fragment(idx, z, fs, buf, counts, uncertain, [&](double* out) {
+        spec_color(t, w, fs, static_cast<int>(i), static_cast<int>(j), out);
+      });
     }
   }
 }
@@ -240,7 +305,7 @@ void raster_ideal(const SetupTriangle& t, const SampleLayer& layer, const Fragme
       const double zw = l[0] * t.zw[0] + l[1] * t.zw[1] + l[2] * t.zw[2];
       const double z = fs.depth == DepthStore::Exact ? zw : depth_quantise(fs.depth, zw);
       const size_t idx = static_cast<size_t>(j * layer.nx + i);
-      fragment(idx, z, fs, buf, counts, [&](double* out) { ideal_color(t, l, fs, out); });
+      fragment(idx, z, fs, buf, counts, false, [&](double* out) { ideal_color(t, l, fs, out); });
     }
   }
 }
@@ -256,6 +321,8 @@ void clear_layer(const SampleLayer& layer, const FragmentState& fs, const glm::d
   buf.depth.assign(n, depth_clear_value(fs.depth, clear_depth));
   buf.surface_z.assign(n, std::numeric_limits<double>::quiet_NaN());
   buf.ambiguous.assign(n, 0);
+  buf.edge.assign(fs.spec ? n : 0, 0);
+  buf.edge_z.assign(fs.spec ? n : 0, 0.0);
   if (!fs.spec) {
     for (size_t s = 0; s < n; ++s)
       for (int ch = 0; ch < 3; ++ch) buf.color[s * 3 + ch] = clamp01(clear_color[ch]);

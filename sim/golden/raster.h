@@ -23,6 +23,13 @@ struct LayerBuffers {
   // 1 where a fragment met an earlier one within the visibility tolerance (FragmentState::
   // z_tolerance): which of the two wins is decided by rounding, not by the scene.
   std::vector<uint8_t> ambiguous;
+  // Spec mode: 1 where the geometry leaves coverage open: a triangle has an edge within the
+  // snap error of the sample (its ends moved by one 1/16-pixel step each could move the edge
+  // across it) and its fragment would pass the depth test there. `edge_z` is the depth such a
+  // fragment would have stored; a later fragment that beats it and is itself certain settles
+  // the sample.
+  std::vector<uint8_t> edge;
+  std::vector<double> edge_z;
 };
 
 struct FragmentState {

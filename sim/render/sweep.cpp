@@ -198,8 +198,7 @@ nlohmann::json run_point(const scene::Scene& base, const std::map<std::string, s
     j["busy_pct"]["memory"] = 100.0 * static_cast<double>(t.end.mem_busy_cycles) / cycles;
     if (golden) {
       const golden::Result g = golden::render(s, golden::Options{});
-      const Accuracy a = judge(r.frames.back(), g.image, g.counts.pixels_drawn, s.state.color_format == scene::ColorFormat::RGB565,
-                               g.ambiguous);
+      const Accuracy a = judge(r.frames.back(), g, s.state.color_format == scene::ColorFormat::RGB565);
       j["psnr_db"] = std::isinf(a.cmp.psnr_db) ? nlohmann::json(nullptr) : nlohmann::json(a.cmp.psnr_db);
       j["max_abs_error"] = a.cmp.max_abs_error;
       j["differing_pixels"] = a.cmp.differing_pixels;

@@ -25,7 +25,7 @@ render::Accuracy fogged_floor(const std::string& fog, int near_z = 0) {
   const scene::Scene s = scene::parse_scene(text, "fog.json", "");
   const render::RenderResult r = render::render_scene(s, {});
   const golden::Result g = golden::render(s, golden::Options{});
-  return render::judge(r.frames.back(), g.image, g.counts.pixels_drawn, false);
+  return render::judge(r.frames.back(), g, false);
 }
 
 }  // namespace

@@ -34,7 +34,7 @@ Outcome run(const std::string& mesh, const std::string& extra = "", const std::s
   r.scene = scene::parse_scene(text, "stability.json", "");
   r.chip = render::render_scene(r.scene, {});
   r.golden = golden::render(r.scene, golden::Options{});
-  r.acc = render::judge(r.chip.frames.back(), r.golden.image, r.golden.counts.pixels_drawn, false);
+  r.acc = render::judge(r.chip.frames.back(), r.golden, false);
   return r;
 }
 
@@ -137,13 +137,13 @@ TEST(ChipStability, DepthTiesAreLeftOutOfTheVisibilityCheckAndOnlyThey) {
   for (uint8_t t : g.ambiguous) ties += t;
   EXPECT_GT(ties, 0u);
   EXPECT_LT(ties, g.ambiguous.size() / 4);  // a band along the shallow crossing (about 14 %), not the image
-  const render::Accuracy masked = render::judge(chip.frames.back(), g.image, g.counts.pixels_drawn, false, g.ambiguous);
+  const render::Accuracy masked = render::judge(chip.frames.back(), g, false);
   EXPECT_TRUE(masked.within_bound) << masked.verdict;
   EXPECT_GT(masked.masked_pixels, 0);
   // Away from the ties the walls are decided, and a Z core that is off shows there.
   render::RenderOptions off;
   off.fault_color_bias_lsb = 2;
   const render::Accuracy broken =
-      render::judge(render::render_scene(s, off).frames.back(), g.image, g.counts.pixels_drawn, false, g.ambiguous);
+      render::judge(render::render_scene(s, off).frames.back(), g, false);
   EXPECT_FALSE(broken.within_bound);
 }

@@ -27,7 +27,7 @@ TEST(Demo, MatchesGolden) {
   const scene::Scene s = demo();
   const render::RenderResult r = render::render_scene(s, {});
   const golden::Result g = golden::render(s, golden::Options{});
-  const render::Accuracy a = render::judge(r.frames.back(), g.image, g.counts.pixels_drawn, false);
+  const render::Accuracy a = render::judge(r.frames.back(), g, false);
   EXPECT_TRUE(a.within_bound) << a.verdict;
   EXPECT_LE(a.cmp.max_abs_error, 255);
   EXPECT_GT(g.counts.pixels_drawn, 100000);  // the demo fills a good part of the frame
@@ -67,7 +67,7 @@ TEST(Demo, PerturbedCoreFails) {
   o.fault_color_bias_lsb = 1;  // the colour write core off by one LSB
   const render::RenderResult r = render::render_scene(s, o);
   const golden::Result g = golden::render(s, golden::Options{});
-  const render::Accuracy a = render::judge(r.frames.back(), g.image, g.counts.pixels_drawn, false);
+  const render::Accuracy a = render::judge(r.frames.back(), g, false);
   EXPECT_FALSE(a.within_bound) << a.verdict;
 }
 
