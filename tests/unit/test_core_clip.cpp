@@ -109,3 +109,32 @@ TEST(Clip, Fan) {
   EXPECT_GE(p.count, 4);
   EXPECT_LE(p.count, kMaxClipVertices);
 }
+
+TEST(Clip, HugeEdgeKeepsTheNearPointsW) {
+  // An edge from eye depth 1e7 in front to 1e7 behind (near 0.1, far 100, D3D depth): it
+  // crosses z_clip = 0 at eye depth 0.1, so the new vertex has w = 0.1 and z = 0 exactly. The
+  // old a + t*(b - a) in binary32 gave w = 0 here.
+  const double n = 0.1, f = 100, A = -f / (f - n), B = -f * n / (f - n);
+  auto at = [&](double x_eye, double z_eye) {
+    ClipVertex v;
+    v.clip[0] = 1.7320508 * x_eye;
+    v.clip[1] = 0;
+    v.clip[2] = A * z_eye + B;
+    v.clip[3] = -z_eye;
+    for (int k = 0; k < 4; ++k) v.a[kX + k] = static_cast<float>(v.clip[k]);
+    return v;
+  };
+  const ClipVertex front = at(0.05, -1e7), behind = at(0.05, 1e7);
+  for (int order = 0; order < 2; ++order) {
+    const ClipVertex& a = order ? behind : front;
+    const ClipVertex& b = order ? front : behind;
+    const ClipVertex p = intersect_edge(a, b, kClip.distance(0, a), kClip.distance(0, b));
+    EXPECT_EQ(p.clip[2], 0.0);
+    EXPECT_NEAR(p.clip[3], 0.1, 1e-8);
+    EXPECT_NEAR(p.clip[0] / p.clip[3], 1.7320508 * 0.05 / 0.1, 1e-6);  // the point's own x/w
+  }
+  // The whole triangle (a third vertex in front) is clipped, not rejected, and stays finite.
+  ClipPolygon poly;
+  EXPECT_EQ(kClip.clip(front, behind, at(-0.05, -1e7), poly), ClipOutcome::Clipped);
+  for (int i = 0; i < poly.count; ++i) EXPECT_GT(poly.v[i].a[kW], 0.0f);
+}

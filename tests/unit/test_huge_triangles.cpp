@@ -135,8 +135,12 @@ TEST(HugeTriangles, TheIssueCaseFromAnObliqueEyeCoversTheScreen) {
   // docs/stability.md: the +-1e7 triangle seen from (0, 3, 5); near-plane points used to come
   // out with w = 0 and the far line at window y 240 instead of 916.
   for (const char* eye : {"[0, 3, 5]", "[0, 0, 5]", "[4, -3, 5]", "[0, 3, 0.2]"}) {
-    const std::string text = std::string(R"({ "viewport": {"width": 640, "height": 480},
-      "camera": {"eye": )") + eye + R"(, "target": [0, 0, 0], "fov_y_deg": 60, "near": 0.1, "far": 100},
+    // 640x480 as reported for the first eye; the others at 320x240 to keep the test quick.
+    const bool first = std::string(eye) == "[0, 3, 5]";
+    const int width = first ? 640 : 320, height = first ? 480 : 240;
+    const std::string text = std::string(R"({ "viewport": {"width": )") + std::to_string(width) + R"(, "height": )" +
+                             std::to_string(height) + R"(},
+      "camera": {"eye": )" + eye + R"(, "target": [0, 0, 0], "fov_y_deg": 60, "near": 0.1, "far": 100},
       "state": {"cull": "none"},
       "objects": [{"mesh": {"positions": [[-1e7, -1e7, 0], [1e7, -1e7, 0], [0, 1e7, 0]], "indices": [0, 1, 2]}}] })";
     const scene::Scene s = scene::parse_scene(text, "huge.json", "");
@@ -144,7 +148,7 @@ TEST(HugeTriangles, TheIssueCaseFromAnObliqueEyeCoversTheScreen) {
     const golden::Result g = golden::render(s, golden::Options{});
     // Seen from 5 units the plane fills the view and its far line (eye depth 100) lies below it.
     if (std::string(eye) == "[0, 3, 5]" || std::string(eye) == "[0, 0, 5]") {
-      EXPECT_EQ(g.counts.pixels_drawn, 640 * 480) << eye;
+      EXPECT_EQ(g.counts.pixels_drawn, width * height) << eye;
     }
     EXPECT_EQ(chip.counters.at("tri_clip_rejected"), 0u) << eye;
     EXPECT_EQ(chip.counters.at("samples_written"), static_cast<uint64_t>(g.counts.pixels_drawn)) << eye;
