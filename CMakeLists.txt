@@ -47,6 +47,7 @@ include(GoogleTest)
 
 add_subdirectory(rtl_model)
 add_subdirectory(driver)
+add_subdirectory(platform)  # boards: each chip with the bus the driver talks through
 add_subdirectory(sim)
 add_subdirectory(traces)
 add_subdirectory(tests)

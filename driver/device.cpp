@@ -1,5 +1,6 @@
 #include "driver/device.h"
 
+#include <cmath>
 #include <cstring>
 
 namespace rg1::driver {
@@ -12,8 +13,8 @@ uint32_t bits(float f) {
   std::memcpy(&u, &f, 4);
   return u;
 }
-uint32_t align_up(uint64_t v, uint32_t a) { return static_cast<uint32_t>((v + a - 1) / a * a); }
-constexpr uint32_t kFifoEntries = 512;
+uint64_t align_up(uint64_t v, uint64_t a) { return (v + a - 1) / a * a; }
+std::string str(uint64_t v) { return std::to_string(v); }
 }  // namespace
 
 void to_row_major(const double* cm, int n, float* out) {
@@ -21,83 +22,102 @@ void to_row_major(const double* cm, int n, float* out) {
     for (int c = 0; c < n; ++c) out[r * n + c] = static_cast<float>(cm[c * n + r]);
 }
 
-Device::Device(Mmio& bus, uint32_t memory_bytes)
-    : bus_(bus), memory_bytes_(memory_bytes), shadow_(REGS_SIZE / 4, 0), shadow_valid_(REGS_SIZE / 4, false) {
-  const uint32_t id = bus_.read32(ID);
-  ++stats_.reads;
-  if (id::MAGIC.get(id) != 0x5247) throw DriverError("no RG-1 on the bus (ID register reads " + std::to_string(id) + ")");
+Device::Device(Mmio& bus, uint32_t memory_bytes, const DeviceOptions& options)
+    : regs_(bus, options.watchdog_ps), opt_(options), memory_bytes_(memory_bytes), shadow_(REGS_SIZE / 4, 0),
+      shadow_valid_(REGS_SIZE / 4, false) {
+  if (memory_bytes == 0 || memory_bytes > MEMORY_SIZE)
+    throw DriverError("memory_bytes " + str(memory_bytes) + " is outside 1.." + str(MEMORY_SIZE) + " (the aperture)");
 }
 
-void Device::fifo_write(uint32_t addr, uint32_t value) {
-  // Voodoo-style flow control: spend known free entries, and only when they run out pay for a
-  // STATUS read to learn how many the chip has drained since.
-  while (fifo_credits_ == 0) {
-    fifo_credits_ = status::FIFO_FREE.get(bus_.read32(STATUS));
-    ++stats_.reads;
-    ++stats_.fifo_polls;
-  }
-  --fifo_credits_;
-  bus_.write32(addr, value);
-  ++stats_.writes;
+DriverStats Device::stats() const {
+  const RegisterStats& r = regs_.stats();
+  DriverStats s;
+  s.writes = r.writes;
+  s.reads = r.reads;
+  s.fifo_polls = r.fifo_polls;
+  s.writes_skipped = skipped_;
+  s.state_writes = state_writes_;
+  return s;
 }
 
 void Device::state(uint32_t addr, uint32_t value) {
   const uint32_t i = addr / 4;
   if (shadow_valid_[i] && shadow_[i] == value) {
-    ++stats_.writes_skipped;
+    ++skipped_;
     return;
   }
+  regs_.write(addr, value);
   shadow_[i] = value;
   shadow_valid_[i] = true;
-  fifo_write(addr, value);
+  ++state_writes_;
 }
 
 void Device::state_f(uint32_t addr, float value) { state(addr, bits(value)); }
 
-void Device::command(uint32_t addr, uint32_t value) { fifo_write(addr, value); }
+void Device::command(uint32_t addr, uint32_t value) { regs_.write(addr, value); }
 
-uint32_t Device::alloc(uint32_t bytes, const char* what) {
-  const uint32_t at = align_up(next_free_, 64);
-  if (uint64_t{at} + bytes > memory_bytes_) {
-    throw DriverError(std::string("out of video memory: ") + what + " needs " + std::to_string(bytes) +
-                      " bytes at offset " + std::to_string(at) + ", the board has " +
-                      std::to_string(memory_bytes_));
-  }
-  next_free_ = at + bytes;
-  return at;
+void Device::require_configured(const char* call) const {
+  if (!configured_) throw DriverError(std::string(call) + " before configure(): the chip has no render target yet");
+}
+
+void Device::check_finite(const char* what, const float* v, int n) const {
+  if (opt_.allow_nonfinite) return;
+  for (int i = 0; i < n; ++i)
+    if (!std::isfinite(v[i]))
+      throw DriverError(std::string(what) + "[" + std::to_string(i) + "] is " + (std::isnan(v[i]) ? "NaN" : "infinite") +
+                        "; only finite values are sent unless DeviceOptions::allow_nonfinite is set");
 }
 
 void Device::configure(const FramebufferConfig& fb) {
   if (fb.width < 1 || fb.width > 2048 || fb.height < 1 || fb.height > 2048)
     throw DriverError("framebuffer size " + std::to_string(fb.width) + "x" + std::to_string(fb.height) +
-                      " is outside 1..2048");
-  if (fb.buffers < 2 || fb.buffers > 3) throw DriverError("buffers must be 2 or 3");
+                      " is outside 1..2048 (FB_SIZE)");
+  if (fb.buffers < 2 || fb.buffers > 3)
+    throw DriverError("buffers " + std::to_string(fb.buffers) + " is outside 2..3 (BUFFER_COUNT)");
+  if (static_cast<uint32_t>(fb.color) > 1) throw DriverError("color format " + str(static_cast<uint32_t>(fb.color)) + " is not RGBA8888 (0) or RGB565 (1)");
+  if (static_cast<uint32_t>(fb.depth) > 2) throw DriverError("depth format " + str(static_cast<uint32_t>(fb.depth)) + " is not Z16, Z24 or Z32F");
   if (fb.depth == Depth::Z32F) throw DriverError("the chip has no Z32F depth unit yet (Z16 and Z24 only)");
+  if (static_cast<uint32_t>(fb.aa) > 5) throw DriverError("aa " + str(static_cast<uint32_t>(fb.aa)) + " is not a FB_FORMAT.AA pattern (0..5)");
   if (fb.aa == Aa::RANDOM && (fb.jitter.empty() || fb.jitter.size() > 16))
-    throw DriverError("RANDOM anti-aliasing needs 1..16 jitter offsets");
-  fb_ = fb;
-  next_free_ = 0;
-  const uint32_t w = static_cast<uint32_t>(fb.width), h = static_cast<uint32_t>(fb.height);
-  const uint32_t cb = fb.color == Color::RGB565 ? 2 : 4, zb = fb.depth == Depth::Z16 ? 2 : 4;
-  uint32_t samples = 1;
+    throw DriverError("RANDOM anti-aliasing needs 1..16 jitter offsets, " + str(fb.jitter.size()) + " given");
+  for (size_t i = 0; i < fb.jitter.size() && fb.aa == Aa::RANDOM; ++i)
+    if (fb.jitter[i].first > 15 || fb.jitter[i].second > 15)
+      throw DriverError("jitter[" + str(i) + "] is outside 0..15 sixteenths of a pixel");
+  const uint64_t w = static_cast<uint64_t>(fb.width), h = static_cast<uint64_t>(fb.height);
+  const uint64_t cb = fb.color == Color::RGB565 ? 2 : 4, zb = fb.depth == Depth::Z16 ? 2 : 4;
+  uint64_t samples = 1;
   switch (fb.aa) {
     case Aa::NONE: samples = 1; break;
     case Aa::GRID2X2: case Aa::ROTATED4: samples = 4; break;
     case Aa::GRID4X4: samples = 16; break;
     case Aa::QUINCUNX: samples = 2; break;
-    case Aa::RANDOM: samples = static_cast<uint32_t>(fb.jitter.size()); break;
+    case Aa::RANDOM: samples = fb.jitter.size(); break;
   }
-  const uint32_t stride = w * cb;
-  for (int b = 0; b < fb.buffers; ++b) color_base_[b] = alloc(stride * h, "a display colour buffer");
-  const uint32_t depth = alloc(w * h * zb * samples, "the depth buffer");
-  const uint32_t sample = fb.aa == Aa::NONE ? 0 : alloc(w * h * cb * samples, "the sample colour buffer");
-  heap_start_ = next_free_;
+  // Lay everything out first: a configuration that does not fit changes nothing.
+  const uint64_t stride = w * cb;
+  uint64_t at = 0;
+  auto place = [&](uint64_t bytes, const char* what) {
+    const uint64_t base = align_up(at, 64);
+    if (base + bytes > memory_bytes_)
+      throw DriverError(std::string("out of video memory: ") + what + " needs " + str(bytes) + " bytes at offset " +
+                        str(base) + ", the board has " + str(memory_bytes_));
+    at = base + bytes;
+    return static_cast<uint32_t>(base);
+  };
+  uint32_t color[3] = {0, 0, 0};
+  for (int b = 0; b < fb.buffers; ++b) color[b] = place(stride * h, "a display colour buffer");
+  const uint32_t depth = place(w * h * zb * samples, "the depth buffer");
+  const uint32_t sample = fb.aa == Aa::NONE ? 0 : place(w * h * cb * samples, "the sample colour buffer");
 
-  state(FB_SIZE, fb_size::WIDTH.put(w) | fb_size::HEIGHT.put(h));
+  fb_ = fb;
+  next_free_ = static_cast<uint32_t>(at);
+  for (int b = 0; b < 3; ++b) color_base_[b] = color[b];
+  const uint32_t uw = static_cast<uint32_t>(w), uh = static_cast<uint32_t>(h);
+  state(FB_SIZE, fb_size::WIDTH.put(uw) | fb_size::HEIGHT.put(uh));
   state(FB_FORMAT, fb_format::COLOR.put(static_cast<uint32_t>(fb.color)) | fb_format::DEPTH.put(static_cast<uint32_t>(fb.depth)) |
                        fb_format::AA.put(static_cast<uint32_t>(fb.aa)) | fb_format::DITHER.put(fb.dither ? 1 : 0));
   for (int b = 0; b < fb.buffers; ++b) state(COLOR_BASE + 4 * static_cast<uint32_t>(b), color_base_[b]);
-  state(COLOR_STRIDE, stride);
+  state(COLOR_STRIDE, static_cast<uint32_t>(stride));
   state(DEPTH_BASE, depth);
   state(SAMPLE_BASE, sample);
   state(BUFFER_COUNT, static_cast<uint32_t>(fb.buffers));
@@ -106,38 +126,61 @@ void Device::configure(const FramebufferConfig& fb) {
       state(JITTER + 4 * static_cast<uint32_t>(i), jitter::X.put(fb.jitter[i].first) | jitter::Y.put(fb.jitter[i].second));
     state(JITTER_SAMPLES, static_cast<uint32_t>(fb.jitter.size()));
   }
+  configured_ = true;
   set_scissor(0, 0, fb.width, fb.height);
 }
 
 MeshBuffer Device::upload_mesh(const std::vector<float>& vertices, const std::vector<uint32_t>& indices) {
-  if (vertices.size() % 6 != 0) throw DriverError("vertex data must hold 6 floats per vertex");
-  const uint32_t vcount = static_cast<uint32_t>(vertices.size() / 6);
-  for (uint32_t i : indices)
-    if (i >= vcount) throw DriverError("index " + std::to_string(i) + " out of range for " + std::to_string(vcount) + " vertices");
+  require_configured("upload_mesh()");
+  if (vertices.size() % 6 != 0)
+    throw DriverError("vertices: " + str(vertices.size()) + " floats is not 6 per vertex (position xyz, normal xyz)");
+  if (indices.size() % 3 != 0) throw DriverError("indices: " + str(indices.size()) + " is not a multiple of 3 (a triangle list)");
+  if (indices.size() > cmd_draw::COUNT.mask())
+    throw DriverError("indices: " + str(indices.size()) + " is more than one CMD_DRAW takes (" + str(cmd_draw::COUNT.mask()) + ")");
+  const uint64_t vcount = vertices.size() / 6;
+  for (size_t i = 0; i < indices.size(); ++i)
+    if (indices[i] >= vcount)
+      throw DriverError("indices[" + str(i) + "] = " + str(indices[i]) + " is past the vertex buffer (" + str(vcount) + " vertices)");
+  check_finite("vertices", vertices.data(), static_cast<int>(vertices.size()));
   MeshBuffer m;
   m.u32 = vcount > 0xFFFF;
   m.index_count = static_cast<uint32_t>(indices.size());
-  m.vb = alloc(vcount * 24, "a vertex buffer");
-  m.ib = alloc(static_cast<uint32_t>(indices.size()) * (m.u32 ? 4 : 2) + 4, "an index buffer");
-  for (size_t i = 0; i < vertices.size(); ++i) command(MEMORY_BASE + m.vb + 4 * static_cast<uint32_t>(i), bits(vertices[i]));
+  const uint64_t vb = align_up(next_free_, 64), vb_bytes = vcount * 24;
+  const uint64_t ib = align_up(vb + vb_bytes, 64), ib_bytes = indices.size() * (m.u32 ? 4 : 2) + 4;
+  if (ib + ib_bytes > memory_bytes_)
+    throw DriverError("out of video memory: a mesh of " + str(vcount) + " vertices and " + str(indices.size()) + " indices needs " +
+                      str(vb_bytes + ib_bytes) + " bytes at offset " + str(vb) + ", the board has " + str(memory_bytes_));
+  m.vb = static_cast<uint32_t>(vb);
+  m.ib = static_cast<uint32_t>(ib);
+  m.vertex_count = static_cast<uint32_t>(vcount);
+  next_free_ = static_cast<uint32_t>(ib + ib_bytes);
+  for (size_t i = 0; i < vertices.size(); ++i) regs_.write_memory(m.vb + 4 * static_cast<uint32_t>(i), bits(vertices[i]));
   if (m.u32) {
-    for (size_t i = 0; i < indices.size(); ++i) command(MEMORY_BASE + m.ib + 4 * static_cast<uint32_t>(i), indices[i]);
+    for (size_t i = 0; i < indices.size(); ++i) regs_.write_memory(m.ib + 4 * static_cast<uint32_t>(i), indices[i]);
   } else {
     for (size_t i = 0; i < indices.size(); i += 2) {
       const uint32_t lo = indices[i], hi = i + 1 < indices.size() ? indices[i + 1] : 0;
-      command(MEMORY_BASE + m.ib + 2 * static_cast<uint32_t>(i), lo | (hi << 16));
+      regs_.write_memory(m.ib + 2 * static_cast<uint32_t>(i), lo | (hi << 16));
     }
   }
   return m;
 }
 
 void Device::set_matrices(const float mv[16], const float proj[16], const float nrm[9]) {
+  check_finite("modelview", mv, 16);
+  check_finite("projection", proj, 16);
+  check_finite("normal", nrm, 9);
   for (uint32_t i = 0; i < 16; ++i) state_f(MODELVIEW + 4 * i, mv[i]);
   for (uint32_t i = 0; i < 16; ++i) state_f(PROJECTION + 4 * i, proj[i]);
   for (uint32_t i = 0; i < 9; ++i) state_f(NORMAL_MATRIX + 4 * i, nrm[i]);
 }
 
 void Device::set_material(const Material& m) {
+  check_finite("material.emissive", m.emissive, 3);
+  check_finite("material.ambient", m.ambient, 3);
+  check_finite("material.diffuse", m.diffuse, 3);
+  check_finite("material.specular", m.specular, 3);
+  check_finite("material.shininess", &m.shininess, 1);
   for (uint32_t i = 0; i < 3; ++i) {
     state_f(MAT_EMISSIVE + 4 * i, m.emissive[i]);
     state_f(MAT_AMBIENT + 4 * i, m.ambient[i]);
@@ -148,11 +191,26 @@ void Device::set_material(const Material& m) {
 }
 
 void Device::set_global_ambient(const float rgb[3]) {
+  check_finite("global ambient", rgb, 3);
   for (uint32_t i = 0; i < 3; ++i) state_f(GLOBAL_AMBIENT + 4 * i, rgb[i]);
 }
 
 void Device::set_lights(const std::vector<Light>& lights) {
-  if (lights.size() > LIGHT_COUNT) throw DriverError("at most 8 lights");
+  if (lights.size() > LIGHT_COUNT)
+    throw DriverError("lights: " + str(lights.size()) + " given, the chip has " + str(LIGHT_COUNT) + " (LIGHT_COUNT)");
+  for (size_t n = 0; n < lights.size(); ++n) {
+    const Light& l = lights[n];
+    const std::string at = "lights[" + str(n) + "].";
+    if (static_cast<uint32_t>(l.type) > 2)
+      throw DriverError(at + "type " + str(static_cast<uint32_t>(l.type)) + " is not DIRECTIONAL, POINT or SPOT");
+    check_finite((at + "position").c_str(), l.position, 3);
+    check_finite((at + "direction").c_str(), l.direction, 3);
+    check_finite((at + "diffuse").c_str(), l.diffuse, 3);
+    check_finite((at + "specular").c_str(), l.specular, 3);
+    check_finite((at + "atten").c_str(), l.atten, 3);
+    check_finite((at + "range").c_str(), &l.range, 1);
+    check_finite((at + "falloff").c_str(), &l.falloff, 1);
+  }
   uint32_t mask = 0;
   for (uint32_t n = 0; n < lights.size(); ++n) {
     const Light& l = lights[n];
@@ -181,12 +239,20 @@ void Device::set_tnl(const TnlFlags& f) {
 }
 
 void Device::set_raster(const RasterState& r) {
+  if (static_cast<uint32_t>(r.cull) > 2) throw DriverError("cull " + str(static_cast<uint32_t>(r.cull)) + " is not NONE, BACK or FRONT");
+  if (static_cast<uint32_t>(r.depth_func) > 7)
+    throw DriverError("depth_func " + str(static_cast<uint32_t>(r.depth_func)) + " is outside NEVER..ALWAYS (0..7)");
   state(RENDER_CTRL, render_ctrl::CULL.put(static_cast<uint32_t>(r.cull)) | render_ctrl::FLAT.put(r.flat) |
                          render_ctrl::DEPTH_TEST.put(r.depth_test) | render_ctrl::DEPTH_WRITE.put(r.depth_write) |
                          render_ctrl::DEPTH_FUNC.put(static_cast<uint32_t>(r.depth_func)));
 }
 
 void Device::set_fog(const FogState& f) {
+  if (static_cast<uint32_t>(f.mode) > 3) throw DriverError("fog mode " + str(static_cast<uint32_t>(f.mode)) + " is not OFF, LINEAR, EXP or EXP2");
+  if (f.mode != fog_ctrl::Mode::OFF) {
+    check_finite(f.mode == fog_ctrl::Mode::LINEAR ? "fog start" : "fog density", f.mode == fog_ctrl::Mode::LINEAR ? &f.start : &f.density, 1);
+    if (f.mode == fog_ctrl::Mode::LINEAR) check_finite("fog end", &f.end, 1);
+  }
   state(FOG_CTRL, fog_ctrl::MODE.put(static_cast<uint32_t>(f.mode)) | fog_ctrl::PER_PIXEL.put(f.per_pixel) |
                       fog_ctrl::RADIAL.put(f.radial));
   if (f.mode == fog_ctrl::Mode::OFF) return;  // the fog unit is bypassed: its parameters do not matter
@@ -200,42 +266,104 @@ void Device::set_fog(const FogState& f) {
 }
 
 void Device::set_scissor(int x0, int y0, int x1, int y1) {
+  require_configured("set_scissor()");
+  if (x0 < 0 || x0 > x1 || x1 > fb_.width)
+    throw DriverError("scissor x " + std::to_string(x0) + ".." + std::to_string(x1) + " is outside 0 <= x0 <= x1 <= width " +
+                      std::to_string(fb_.width));
+  if (y0 < 0 || y0 > y1 || y1 > fb_.height)
+    throw DriverError("scissor y " + std::to_string(y0) + ".." + std::to_string(y1) + " is outside 0 <= y0 <= y1 <= height " +
+                      std::to_string(fb_.height));
   state(SCISSOR_MIN, scissor_min::X.put(static_cast<uint32_t>(x0)) | scissor_min::Y.put(static_cast<uint32_t>(y0)));
   state(SCISSOR_MAX, scissor_max::X.put(static_cast<uint32_t>(x1)) | scissor_max::Y.put(static_cast<uint32_t>(y1)));
 }
 
 void Device::clear(bool color, bool depth, uint32_t rgba, uint32_t depth_value) {
+  require_configured("clear()");
+  const uint32_t depth_max = fb_.depth == Depth::Z16 ? 0xFFFFu : 0xFFFFFFu;
+  if (depth && depth_value > depth_max)
+    throw DriverError("clear depth value " + str(depth_value) + " does not fit the depth format (at most " + str(depth_max) + ")");
   if (color) state(CLEAR_COLOR, rgba);
   if (depth) state(CLEAR_DEPTH, depth_value);
   command(CMD_CLEAR, cmd_clear::COLOR.put(color) | cmd_clear::DEPTH.put(depth));
 }
 
-void Device::draw(const MeshBuffer& m) {
-  if (m.index_count == 0) return;
+void Device::check_mesh(const MeshBuffer& m) const {
+  const uint64_t vb_end = uint64_t{m.vb} + uint64_t{m.vertex_count} * 24;
+  const uint64_t ib_end = uint64_t{m.ib} + uint64_t{m.index_count} * (m.u32 ? 4 : 2);
+  if (m.vb % 4 != 0 || m.ib % 4 != 0 || vb_end > memory_bytes_ || ib_end > memory_bytes_)
+    throw DriverError("mesh: vertex buffer at " + str(m.vb) + " or index buffer at " + str(m.ib) +
+                      " is unaligned or past the board's " + str(memory_bytes_) + " bytes (not a mesh upload_mesh returned)");
+}
+
+void Device::draw(const MeshBuffer& m) { draw(m, 0, m.index_count); }
+
+void Device::draw(const MeshBuffer& m, uint32_t first, uint32_t count) {
+  require_configured("draw()");
+  check_mesh(m);
+  if (count % 3 != 0) throw DriverError("draw count " + str(count) + " is not a multiple of 3 (a triangle list)");
+  if (uint64_t{first} + count > m.index_count)
+    throw DriverError("draw indices " + str(first) + ".." + str(uint64_t{first} + count) + " are past the index buffer (" +
+                      str(m.index_count) + " indices)");
+  if (!m.u32 && first % 2 != 0) throw DriverError("draw first " + str(first) + " must be even for 16-bit indices (IB_BASE is 4-byte aligned)");
+  if (count == 0) return;
   state(VB_BASE, m.vb);
   state(VB_STRIDE, 24);
-  state(IB_BASE, m.ib);
+  state(IB_BASE, m.ib + first * (m.u32 ? 4 : 2));
   state(IB_FORMAT, ib_format::WIDTH.put(m.u32 ? 1 : 0));
-  command(CMD_DRAW, cmd_draw::COUNT.put(m.index_count));
+  command(CMD_DRAW, cmd_draw::COUNT.put(count));
 }
 
 void Device::swap(int interval) {
+  require_configured("swap()");
+  const int max = static_cast<int>(cmd_swap::INTERVAL.mask() >> cmd_swap::INTERVAL.shift);
+  if (interval < 0 || interval > max)
+    throw DriverError("swap interval " + std::to_string(interval) + " is outside 0.." + std::to_string(max) + " (CMD_SWAP.INTERVAL)");
   command(CMD_SWAP, cmd_swap::INTERVAL.put(static_cast<uint32_t>(interval)));
-  front_ = (front_ + 1) % static_cast<uint32_t>(fb_.buffers);
 }
 
-void Device::fence(uint32_t value) { command(CMD_FENCE, value); }
+uint32_t Device::fence() {
+  command(CMD_FENCE, ++fences_issued_);
+  return fences_issued_;
+}
+
+bool Device::fence_reached(uint32_t f) {
+  // Fence numbers count up and wrap: f is reached when FENCE_DONE is not behind it.
+  return static_cast<int32_t>(regs_.read(FENCE_DONE) - f) >= 0;
+}
+
+void Device::wait_fence(uint32_t f) {
+  if (f == 0 || static_cast<int32_t>(fences_issued_ - f) < 0)
+    throw DriverError("wait_fence(" + str(f) + "): that fence was never issued (the last is " + str(fences_issued_) + ")");
+  regs_.wait_until(int_status::FENCE.mask(), "wait_fence(" + str(f) + ")", [&] { return fence_reached(f); });
+}
+
+void Device::wait_vsync() {
+  const uint32_t start = regs_.read(VSYNC_COUNT);
+  regs_.wait_until(int_status::VSYNC.mask(), "wait_vsync()", [&] { return regs_.read(VSYNC_COUNT) != start; });
+}
+
+void Device::wait_swap() {
+  regs_.wait_until(int_status::FLIP.mask(), "wait_swap() (a SWAP waits for vblanks; is scanout running?)",
+                   [&] { return regs_.read(STATUS, status::SWAPS_PENDING) == 0; });
+}
+
+void Device::finish() {
+  wait_fence(fence());
+  wait_swap();
+}
 
 std::vector<uint8_t> Device::read_front_buffer() {
+  require_configured("read_front_buffer()");
+  // The buffer shown is the one the last SWAP flipped to: wait for it, then read STATUS.FRONT.
+  wait_swap();
   const uint32_t w = static_cast<uint32_t>(fb_.width), h = static_cast<uint32_t>(fb_.height);
   const bool rgb565 = fb_.color == Color::RGB565;
   const uint32_t stride = w * (rgb565 ? 2 : 4);
-  const uint32_t base = color_base_[status::FRONT.get(read_status())];
+  const uint32_t base = color_base_[regs_.read(STATUS, status::FRONT)];
   std::vector<uint8_t> out(size_t{w} * h * 4);
   for (uint32_t y = 0; y < h; ++y) {
     for (uint32_t x = 0; x < w; x += rgb565 ? 2 : 1) {
-      const uint32_t word = bus_.read32(MEMORY_BASE + base + y * stride + x * (rgb565 ? 2 : 4));
-      ++stats_.reads;
+      const uint32_t word = regs_.read_memory(base + y * stride + x * (rgb565 ? 2 : 4));
       uint8_t* px = &out[(size_t{y} * w + x) * 4];
       if (!rgb565) {
         std::memcpy(px, &word, 4);
@@ -254,19 +382,10 @@ std::vector<uint8_t> Device::read_front_buffer() {
   return out;
 }
 
-uint32_t Device::read_counter(Counter c) {
-  ++stats_.reads;
-  return bus_.read32(counter(c));
-}
+uint32_t Device::read_counter(Counter c) { return regs_.read(counter(c)); }
 
-void Device::reset_counters() {
-  bus_.write32(COUNTER_RESET, 1);
-  ++stats_.writes;
-}
+void Device::reset_counters() { regs_.write(COUNTER_RESET, 1); }
 
-uint32_t Device::read_status() {
-  ++stats_.reads;
-  return bus_.read32(STATUS);
-}
+uint32_t Device::read_status() { return regs_.read(STATUS); }
 
 }  // namespace rg1::driver

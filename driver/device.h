@@ -1,6 +1,10 @@
-// The register-level driver: typed state and commands over MMIO, with a shadow of every state
-// register so that unchanged state is not written again, FIFO flow control by polling the
-// free-entry count, and a video-memory allocator that refuses what does not fit.
+// The driver's high level: the fixed-function context. Typed state and commands on the
+// low-level layer (registers.h), with a shadow of every state register so that unchanged state
+// is not written again (and counted), a video-memory allocator that refuses what does not fit,
+// and the sync the chip offers: fences, vsync, swap completion, finish().
+//
+// Errors at the call, nothing half-written: every call checks all its arguments before it
+// writes a register, and throws DriverError naming the argument and the limit.
 #pragma once
 
 #include <cstdint>
@@ -9,13 +13,10 @@
 #include <vector>
 
 #include "driver/mmio.h"
+#include "driver/registers.h"
 #include "rg1/regs.h"
 
 namespace rg1::driver {
-
-struct DriverError : std::runtime_error {
-  using std::runtime_error::runtime_error;
-};
 
 using regs::fb_format::Aa;
 using regs::fb_format::Color;
@@ -34,7 +35,7 @@ struct FramebufferConfig {
 // Where a mesh lives in video memory.
 struct MeshBuffer {
   uint32_t vb = 0, ib = 0;
-  uint32_t index_count = 0;
+  uint32_t index_count = 0, vertex_count = 0;
   bool u32 = false;
 };
 
@@ -78,14 +79,23 @@ struct FogState {
 
 struct DriverStats {
   uint64_t writes = 0;          // MMIO writes issued
+  uint64_t state_writes = 0;    // state register writes issued (after elision)
   uint64_t writes_skipped = 0;  // state writes dropped because the register already held it
   uint64_t reads = 0;
   uint64_t fifo_polls = 0;      // STATUS reads made to wait for FIFO space
 };
 
+struct DeviceOptions {
+  // NaN and Inf in matrices, lights, material, fog and vertices are refused unless this is set
+  // (stability tests send them on purpose; docs/stability.md says what the chip makes of them).
+  bool allow_nonfinite = false;
+  // How much simulated time a wait may take before it is reported as one that cannot end.
+  uint64_t watchdog_ps = Registers::kDefaultWatchdogPs;
+};
+
 class Device {
  public:
-  Device(Mmio& bus, uint32_t memory_bytes);
+  Device(Mmio& bus, uint32_t memory_bytes, const DeviceOptions& options = {});
 
   // Lays out the display, depth and sample buffers; throws DriverError if they do not fit.
   void configure(const FramebufferConfig& fb);
@@ -97,45 +107,71 @@ class Device {
   void set_matrices(const float modelview[16], const float projection[16], const float normal[9]);
   void set_material(const Material& m);
   void set_global_ambient(const float rgb[3]);
-  void set_lights(const std::vector<Light>& lights);  // at most 8, the rest disabled
+  void set_lights(const std::vector<Light>& lights);  // at most 8 (LIGHT_COUNT), the rest disabled
   void set_tnl(const TnlFlags& f);
   void set_raster(const RasterState& r);
   void set_fog(const FogState& f);
+  // 0 <= x0 <= x1 <= width, 0 <= y0 <= y1 <= height (exclusive corner).
   void set_scissor(int x0, int y0, int x1, int y1);
+  void set_allow_nonfinite(bool allow) { opt_.allow_nonfinite = allow; }
 
+  // depth_value must fit the depth format (Z16: 0..0xFFFF, Z24: 0..0xFFFFFF).
   void clear(bool color, bool depth, uint32_t rgba8888, uint32_t depth_value);
   void draw(const MeshBuffer& mesh);
+  // Indices first .. first + count - 1 of the mesh: count a multiple of 3, the range inside the
+  // index buffer, first even for 16-bit indices (IB_BASE is 4-byte aligned).
+  void draw(const MeshBuffer& mesh, uint32_t first, uint32_t count);
+  // Flips after `interval` vblanks (0..15, CMD_SWAP.INTERVAL; 0 flips at once and may tear).
+  // Returns at once; wait_swap() waits for the flip.
   void swap(int interval);
-  void fence(uint32_t value);
+
+  // Sync. A fence returns its number; wait_fence returns when the chip has drawn everything
+  // before it. wait_vsync returns at the next vertical blank, wait_swap when every SWAP written
+  // has flipped, finish when all work is done and shown. A wait that cannot end throws
+  // DriverError after the watchdog's simulated time, never hangs.
+  uint32_t fence();
+  bool fence_reached(uint32_t fence);
+  void wait_fence(uint32_t fence);
+  void wait_vsync();
+  void wait_swap();
+  void finish();
+  // INT_STATUS and acknowledging causes (write 1 to clear). The waits above use the VSYNC,
+  // FENCE and FLIP causes and acknowledge them.
+  uint32_t interrupt_status() { return regs_.interrupt_status(); }
+  void acknowledge_interrupts(uint32_t causes) { regs_.acknowledge(causes); }
 
   // Reads the displayed buffer back through the memory aperture (RGBA8 bytes, row 0 on top).
+  // Waits for every SWAP written to flip first, so it returns the image the last swap showed.
   std::vector<uint8_t> read_front_buffer();
   uint32_t read_counter(regs::Counter c);
   void reset_counters();
   uint32_t read_status();
 
-  const DriverStats& stats() const { return stats_; }
+  Registers& registers() { return regs_; }
+  DriverStats stats() const;
   uint32_t memory_used() const { return next_free_; }
 
  private:
   void state(uint32_t addr, uint32_t value);  // shadowed FIFO state write
   void state_f(uint32_t addr, float value);
   void command(uint32_t addr, uint32_t value);  // always written
-  void fifo_write(uint32_t addr, uint32_t value);
-  uint32_t alloc(uint32_t bytes, const char* what);
+  void require_configured(const char* call) const;
+  void check_finite(const char* what, const float* v, int n) const;
+  void check_mesh(const MeshBuffer& m) const;
 
-  Mmio& bus_;
+  Registers regs_;
+  DeviceOptions opt_;
   uint32_t memory_bytes_;
   uint32_t next_free_ = 0;
-  uint32_t heap_start_ = 0;
+  bool configured_ = false;
   FramebufferConfig fb_;
   uint32_t color_base_[3] = {0, 0, 0};
-  uint32_t front_ = 0;
-  uint32_t fifo_credits_ = 0;  // FIFO entries known to be free
   std::vector<uint32_t> shadow_;
   std::vector<bool> shadow_valid_;
   uint32_t tnl_ctrl_ = 0;
-  DriverStats stats_;
+  uint32_t fences_issued_ = 0;
+  uint64_t skipped_ = 0, state_writes_ = 0;
+
 };
 
 // Row-major float32 copy of a column-major double matrix (GLM's layout), rounded to nearest.

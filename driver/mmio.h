@@ -1,16 +1,53 @@
-// The bus the driver talks through: 32-bit MMIO reads and writes. Backends are the functional
-// chip, the SystemC model's TLM-2.0 socket, and the capture recorder, which wraps another.
+// The bus the driver talks through: 32-bit MMIO reads and writes that report how the access
+// ended, the host's simulated time, and a wait on the chip's interrupt line. Backends live
+// beside the chips they reach (platform/: the functional chip, the approx chip's host bus) and
+// in the capture library (the recorder, which wraps another bus); none of them is the driver's.
 #pragma once
 
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 
 namespace rg1::driver {
+
+// How a bus access ended. kBusError: unmapped address, wrong access type or unaligned (the
+// chip counts it in BUS_ERROR_COUNT; a read returns 0xFFFFFFFF, a PCI master abort).
+// kBadValue: the write reached a register and was dropped for breaking its rules
+// (BAD_VALUE_COUNT).
+enum class BusResult : uint8_t { kOk, kBusError, kBadValue };
+
+// Every error the driver reports: the message names the argument or register and the limit.
+struct DriverError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+// What write32/read32 throw for an access that did not end kOk.
+struct BusFault : DriverError {
+  BusFault(BusResult result, bool write, uint32_t addr, uint32_t data);
+  BusResult result;
+  bool write;
+  uint32_t addr, data;
+};
 
 class Mmio {
  public:
   virtual ~Mmio() = default;
-  virtual void write32(uint32_t addr, uint32_t data) = 0;
-  virtual uint32_t read32(uint32_t addr) = 0;
+  virtual BusResult write(uint32_t addr, uint32_t data) = 0;
+  virtual BusResult read(uint32_t addr, uint32_t& data) = 0;
+
+  // The host's simulated time in ps; a backend without time (the functional chip) stays at 0.
+  virtual uint64_t now_ps() { return 0; }
+  // Sleeps until the chip's interrupt line (INT_STATUS & INT_ENABLE) is asserted or
+  // `timeout_ps` of simulated time has passed, and tells whether the line is asserted. A
+  // backend without time answers at once: there, nothing the host does not cause can happen.
+  virtual bool wait_interrupt(uint64_t timeout_ps) = 0;
+
+  // The same accesses, throwing BusFault unless they end kOk.
+  void write32(uint32_t addr, uint32_t data);
+  uint32_t read32(uint32_t addr);
 };
+
+// "MODELVIEW[3] (0x0000110C)", "MEM[0x00001000]" or "unmapped 0x7FFFFFF0".
+std::string describe_address(uint32_t addr);
 
 }  // namespace rg1::driver

@@ -3,7 +3,7 @@
 file(GLOB RG1_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(rg1_unit_tests ${RG1_UNIT_TEST_SOURCES})
 target_link_libraries(rg1_unit_tests PRIVATE rg1_options GTest::gtest GTest::gtest_main
-  rg1_scene rg1_compare rg1_golden rg1_render rg1_driver rg1_core rg1_capture rg1_cli)
+  rg1_scene rg1_compare rg1_golden rg1_render rg1_driver rg1_functional rg1_core rg1_capture rg1_cli)
 target_include_directories(rg1_unit_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rg1_unit_tests PRIVATE
   RG1_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -20,7 +20,7 @@ add_subdirectory(rtl)
 # and calls sc_main (sc/sc_main.cpp runs the tests from there). Each test is its own process.
 file(GLOB RG1_SC_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/sc/*.cpp)
 add_executable(rg1_sc_tests ${RG1_SC_TEST_SOURCES})
-target_link_libraries(rg1_sc_tests PRIVATE rg1_options GTest::gtest rg1_render rg1_cli rg1_sc rg1_driver rg1_scene
+target_link_libraries(rg1_sc_tests PRIVATE rg1_options GTest::gtest rg1_render rg1_cli rg1_sc rg1_approx rg1_functional rg1_rtl_zunit rg1_driver rg1_scene
   nlohmann_json::nlohmann_json)
 target_include_directories(rg1_sc_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rg1_sc_tests PRIVATE RG1_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -14,11 +14,17 @@ BusStatus FunctionalChip::write32(uint32_t addr, uint32_t data) {
   return host_.write(addr, data, [this](const Command& c) {
     const WorkItem w = cp_.execute(host_.decode(c.addr), c);
     if (w.kind == WorkItem::kSwap) {
-      vsyncs_ += w.swap_interval;  // no time here: a swap simply consumes its vblanks
-      host_.raise(0);
+      // No time here: a swap consumes its vblanks at once and flips.
+      vsyncs_ += w.swap_interval;
+      host_.raise(int_status::FLIP.mask() | (w.swap_interval > 0 ? int_status::VSYNC.mask() : 0u));
     }
     if (w.kind == WorkItem::kFence) host_.raise(int_status::FENCE.mask());
   });
+}
+
+void FunctionalChip::vblank() {
+  ++vsyncs_;
+  host_.raise(int_status::VSYNC.mask());
 }
 
 BusStatus FunctionalChip::read32(uint32_t addr, uint32_t& data) { return host_.read(addr, data); }

@@ -1,5 +1,5 @@
 // The `functional` fidelity: the cores back to back, no kernel, no time. Every FIFO write is
-// executed at once, so the FIFO never fills and status always reads idle.
+// executed at once, so the FIFO never fills and status always reads idle; a swap flips at once.
 #pragma once
 
 #include <cstdint>
@@ -21,6 +21,12 @@ class FunctionalChip : private ImmediateSource {
 
   BusStatus write32(uint32_t addr, uint32_t data);
   BusStatus read32(uint32_t addr, uint32_t& data);
+
+  // The next vertical blank, now: without time, a host that waits for a vsync is what brings
+  // it (VSYNC_COUNT + 1, INT_STATUS.VSYNC).
+  void vblank();
+  // The interrupt line: INT_STATUS & INT_ENABLE.
+  bool irq() const { return host_.irq(); }
 
   // What scanout shows now, as RGBA8 rows top to bottom (a debug port, no bus cost).
   std::vector<uint8_t> capture_front(int& width, int& height) const;

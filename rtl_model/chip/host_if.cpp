@@ -35,7 +35,7 @@ BusStatus HostInterface::write(uint32_t addr, uint32_t data,
     ++bad_value_count_;
     bad_value_addr_ = addr;
     int_status_ |= int_status::BAD_VALUE.mask();
-    return BusStatus::Ok;  // the bus transfer itself succeeded; the write is dropped
+    return BusStatus::BadValue;  // the transfer reached the register, which dropped the write
   }
   if (r->path == Path::kFifo) {
     push({addr, data & r->defined_mask});
@@ -54,7 +54,10 @@ BusStatus HostInterface::read(uint32_t addr, uint32_t& data) {
   data = 0xFFFFFFFFu;  // what a PCI master abort returns
   if (addr % 4 != 0) return bus_error(addr);
   if (addr >= MEMORY_BASE && addr - MEMORY_BASE < MEMORY_SIZE) {
-    if (!src_.read_memory(addr - MEMORY_BASE, data)) return bus_error(addr);
+    if (!src_.read_memory(addr - MEMORY_BASE, data)) {
+      data = 0xFFFFFFFFu;  // past the board's memory: a master abort, as anywhere unmapped
+      return bus_error(addr);
+    }
     return BusStatus::Ok;
   }
   const RegInfo* r = decode(addr);

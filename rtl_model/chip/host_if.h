@@ -12,7 +12,9 @@
 
 namespace rg1::chip {
 
-enum class BusStatus : uint8_t { Ok, Error };
+// Error: unmapped, wrong access type or unaligned (BUS_ERROR_COUNT). BadValue: the transfer
+// reached a register, whose rules refused the value; the write was dropped (BAD_VALUE_COUNT).
+enum class BusStatus : uint8_t { Ok, Error, BadValue };
 
 // One entry of the command FIFO: a register write or a video-memory write.
 struct Command {
@@ -45,6 +47,7 @@ class HostInterface {
 
   void raise(uint32_t int_status_bits) { int_status_ |= int_status_bits; }
   uint32_t int_status() const { return int_status_; }
+  uint32_t int_enable() const { return int_enable_; }
   bool irq() const { return (int_status_ & int_enable_) != 0; }
   uint32_t bus_errors() const { return bus_error_count_; }
   uint32_t bad_values() const { return bad_value_count_; }

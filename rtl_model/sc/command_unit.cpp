@@ -142,6 +142,7 @@ void CommandUnit::complete_flip(FlipRecord f) {
   f.vsync = st_.vsyncs;
   st_.flips.push_back(f);
   for (TimingObserver* o : st_.observers) o->on_flip(f);
+  st_.raise(int_status::FLIP.mask());
 }
 
 void CommandUnit::flipper() {

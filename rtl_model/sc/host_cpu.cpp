@@ -25,7 +25,7 @@ HostBus::HostBus(tlm_utils::simple_initiator_socket<HostCpu>& socket, const BusP
 
 uint64_t HostBus::now_ps() const { return (sc_core::sc_time_stamp() + qk_.get_local_time()).value(); }
 
-void HostBus::access(tlm::tlm_command cmd, uint32_t addr, uint32_t& data) {
+tlm::tlm_response_status HostBus::access(tlm::tlm_command cmd, uint32_t addr, uint32_t& data) {
   trans_.set_command(cmd);
   trans_.set_address(addr);
   trans_.set_data_ptr(reinterpret_cast<unsigned char*>(&data));
@@ -37,24 +37,36 @@ void HostBus::access(tlm::tlm_command cmd, uint32_t addr, uint32_t& data) {
   bus_ps_ += cost.value();
   qk_.set(delay);
   if (qk_.need_sync()) qk_.sync();
+  return trans_.get_response_status();
 }
 
-void HostBus::write32(uint32_t addr, uint32_t data) {
+tlm::tlm_response_status HostBus::write(uint32_t addr, uint32_t data) {
   ++writes_;
-  access(tlm::TLM_WRITE_COMMAND, addr, data);
+  return access(tlm::TLM_WRITE_COMMAND, addr, data);
 }
 
-uint32_t HostBus::read32(uint32_t addr) {
+tlm::tlm_response_status HostBus::read(uint32_t addr, uint32_t& data) {
   ++reads_;
-  uint32_t data = 0;
-  access(tlm::TLM_READ_COMMAND, addr, data);
-  // A master abort reads as all ones on PCI.
-  return trans_.is_response_ok() ? data : 0xFFFFFFFFu;
+  data = 0;
+  const tlm::tlm_response_status s = access(tlm::TLM_READ_COMMAND, addr, data);
+  if (s != tlm::TLM_OK_RESPONSE) data = 0xFFFFFFFFu;  // a master abort reads as all ones on PCI
+  return s;
 }
 
 void HostBus::wait_until(const sc_core::sc_event& e, const std::function<bool()>& ready) {
   qk_.sync();
   while (!ready()) sc_core::wait(e);
+}
+
+bool HostBus::wait_until(const sc_core::sc_event& e, const std::function<bool()>& ready, uint64_t timeout_ps) {
+  qk_.sync();
+  const uint64_t deadline = sc_core::sc_time_stamp().value() + timeout_ps;
+  for (;;) {
+    if (ready()) return true;
+    const uint64_t now = sc_core::sc_time_stamp().value();
+    if (now >= deadline) return false;
+    sc_core::wait(sc_time::from_value(deadline - now), e);
+  }
 }
 
 HostCpu::HostCpu(sc_core::sc_module_name name, const BusParams& p, Program program)

@@ -1,6 +1,8 @@
 // The host CPU: a thread that runs a program (the driver and its client) against the chip over
 // a PCI-like bus. Posted writes cost a little bus time and run ahead of the chip within a
 // quantum (tlm_quantumkeeper), so the host does not wait() per write; reads wait for the answer.
+// This is the bus master only: it knows TLM, not the driver (platform/approx_board.h makes it
+// the driver's Mmio).
 #pragma once
 
 #include <cstdint>
@@ -12,33 +14,43 @@
 #include <tlm_utils/simple_initiator_socket.h>
 #include <tlm_utils/tlm_quantumkeeper.h>
 
-#include "driver/mmio.h"
 #include "rtl_model/sc/timing_config.h"
 
 namespace rg1::sc {
 
 class HostCpu;
 
-// The driver's Mmio backend in the approx fidelity.
-class HostBus final : public driver::Mmio {
+// The host's bus port: single 32-bit accesses with their TLM response (TLM_OK_RESPONSE,
+// TLM_ADDRESS_ERROR_RESPONSE for a bus error, TLM_GENERIC_ERROR_RESPONSE for a write the
+// register dropped as a bad value; see host_target.h).
+class HostBus {
  public:
   HostBus(tlm_utils::simple_initiator_socket<HostCpu>& socket, const BusParams& p);
 
-  void write32(uint32_t addr, uint32_t data) override;
-  uint32_t read32(uint32_t addr) override;
+  tlm::tlm_response_status write(uint32_t addr, uint32_t data);
+  tlm::tlm_response_status read(uint32_t addr, uint32_t& data);  // data is 0xFFFFFFFF unless OK
+  // The same, ignoring the response (a read that failed returns 0xFFFFFFFF, a master abort).
+  void write32(uint32_t addr, uint32_t data) { write(addr, data); }
+  uint32_t read32(uint32_t addr) {
+    uint32_t v = 0;
+    read(addr, v);
+    return v;
+  }
 
   // The host's own time: the kernel's plus how far it has run ahead.
   uint64_t now_ps() const;
   void sync() { qk_.sync(); }
   // Sleeps until `e` fires unless `ready` already holds (an interrupt-driven wait: no polling).
   void wait_until(const sc_core::sc_event& e, const std::function<bool()>& ready);
+  // The same with a bound: gives up after `timeout_ps` of simulated time; returns ready().
+  bool wait_until(const sc_core::sc_event& e, const std::function<bool()>& ready, uint64_t timeout_ps);
 
   uint64_t writes() const { return writes_; }
   uint64_t reads() const { return reads_; }
   uint64_t bus_ps() const { return bus_ps_; }
 
  private:
-  void access(tlm::tlm_command cmd, uint32_t addr, uint32_t& data);
+  tlm::tlm_response_status access(tlm::tlm_command cmd, uint32_t addr, uint32_t& data);
 
   tlm_utils::simple_initiator_socket<HostCpu>& socket_;
   tlm_utils::tlm_quantumkeeper qk_;

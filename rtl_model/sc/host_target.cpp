@@ -54,7 +54,13 @@ void HostTarget::b_transport(tlm::tlm_generic_payload& t, sc_time& delay) {
     s = st_.host.read(addr, data);
     std::memcpy(t.get_data_ptr(), &data, 4);
   }
-  t.set_response_status(s == chip::BusStatus::Ok ? tlm::TLM_OK_RESPONSE : tlm::TLM_ADDRESS_ERROR_RESPONSE);
+  switch (s) {
+    case chip::BusStatus::Ok: t.set_response_status(tlm::TLM_OK_RESPONSE); break;
+    case chip::BusStatus::Error: t.set_response_status(tlm::TLM_ADDRESS_ERROR_RESPONSE); break;
+    // The transfer reached a register that refused the value: the initiator must learn it was
+    // dropped, so it is not answered OK.
+    case chip::BusStatus::BadValue: t.set_response_status(tlm::TLM_GENERIC_ERROR_RESPONSE); break;
+  }
 }
 
 }  // namespace rg1::sc

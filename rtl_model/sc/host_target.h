@@ -1,6 +1,7 @@
 // The chip's end of the host bus: a TLM-2.0 target that decodes each access with the register
 // table. FIFO writes enter the command FIFO (a full FIFO stalls the bus, counted); reads answer
-// with the chip's state at the host's own time, so they synchronise first.
+// with the chip's state at the host's own time, so they synchronise first. The response says
+// how the access ended: OK, ADDRESS_ERROR (a bus error) or GENERIC_ERROR (a bad value, dropped).
 #pragma once
 
 #include <systemc>

@@ -33,6 +33,7 @@ void Scanout::fetch_line(uint32_t line) {
 }
 
 void Scanout::run() {
+  if (!st_.cfg.scanout.enabled) return;  // no display: no line fetches, no vblank
   const uint32_t active = st_.cfg.scanout.v_active;
   for (uint64_t frame = 0;; ++frame) {
     const double start = static_cast<double>(frame) * frame_ps_;

@@ -53,6 +53,7 @@ struct ScanoutParams {
   double pixel_clock_hz = 25.2e6;
   uint32_t h_total = 800, v_total = 525;
   uint32_t v_active = 480;         // vertical blank starts after this many lines
+  bool enabled = true;             // off: no display, no vblank; a SWAP with an interval never flips
 };
 
 struct TimingConfig {

@@ -10,7 +10,7 @@ target_link_libraries(rg1_gl_reference PUBLIC rg1_scene rg1_compare PRIVATE rg1_
 
 add_executable(rg1_bench rg1_bench.cpp prototypes.cpp)
 target_compile_definitions(rg1_bench PRIVATE RG1_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(rg1_bench PRIVATE rg1_gl_reference rg1_render rg1_core benchmark::benchmark rg1_options)
+target_link_libraries(rg1_bench PRIVATE rg1_gl_reference rg1_render rg1_functional rg1_core benchmark::benchmark rg1_options)
 
 # A short run of every benchmark, so that a broken OSMesa setup, a prototype that no longer
 # matches the chip or a crash shows in the test suite; the figures themselves are not judged.

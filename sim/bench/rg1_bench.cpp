@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "platform/functional_board.h"
 #include "rtl_model/chip/functional_chip.h"
 #include "rtl_model/core/clip.h"
 #include "rtl_model/core/pixel_pipe.h"
@@ -59,16 +60,13 @@ struct DrawCapture {
 // in, and the depth planes as they are when the first draw starts (just cleared).
 class BenchBus final : public driver::Mmio {
  public:
-  explicit BenchBus(chip::FunctionalChip& c) : chip_(c) {}
-  void write32(uint32_t addr, uint32_t data) override {
+  explicit BenchBus(chip::FunctionalChip& c) : chip_(c), inner_(c) {}
+  driver::BusResult write(uint32_t addr, uint32_t data) override {
     if (draws && addr == regs::CMD_DRAW) record(regs::cmd_draw::COUNT.get(data));
-    chip_.write32(addr, data);
+    return inner_.write(addr, data);
   }
-  uint32_t read32(uint32_t addr) override {
-    uint32_t v = 0;
-    chip_.read32(addr, v);
-    return v;
-  }
+  driver::BusResult read(uint32_t addr, uint32_t& data) override { return inner_.read(addr, data); }
+  bool wait_interrupt(uint64_t timeout_ps) override { return inner_.wait_interrupt(timeout_ps); }
   std::vector<DrawCapture>* draws = nullptr;
   std::vector<uint8_t> cleared_depth;
 
@@ -106,6 +104,7 @@ class BenchBus final : public driver::Mmio {
     draws->push_back(std::move(d));
   }
   chip::FunctionalChip& chip_;
+  platform::FunctionalMmio inner_;
 };
 
 // Driver and chip with the meshes uploaded, ready to draw frames.

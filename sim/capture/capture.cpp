@@ -99,16 +99,16 @@ Capture read_capture(const std::string& path) {
 Recorder::Recorder(driver::Mmio& inner, Capture& out, std::function<uint64_t()> now_ps)
     : inner_(inner), out_(out), now_(std::move(now_ps)) {}
 
-void Recorder::write32(uint32_t addr, uint32_t data) {
+driver::BusResult Recorder::write(uint32_t addr, uint32_t data) {
   out_.records.push_back({Op::Write, addr, data, now_ ? now_() : 0});
-  inner_.write32(addr, data);
+  return inner_.write(addr, data);
 }
 
-uint32_t Recorder::read32(uint32_t addr) {
+driver::BusResult Recorder::read(uint32_t addr, uint32_t& data) {
   const uint64_t t = now_ ? now_() : 0;
-  const uint32_t v = inner_.read32(addr);
-  out_.records.push_back({Op::Read, addr, v, t});
-  return v;
+  const driver::BusResult s = inner_.read(addr, data);
+  out_.records.push_back({Op::Read, addr, data, t});
+  return s;
 }
 
 ReplayMismatch::ReplayMismatch(size_t i, const Record& r, uint64_t g, bool time_mismatch)
@@ -127,14 +127,17 @@ ReplayStats replay(const Capture& c, driver::Mmio& bus, const std::function<void
       if (t != r.time_ps) throw ReplayMismatch(i, r, t, true);
     }
     if (r.op == Op::Write) {
-      bus.write32(r.addr, r.data);
+      // The recorded stream may hold refused accesses (a fuzzed or faulty client): they are
+      // replayed as they were, and a refused read is compared like any other.
+      (void)bus.write(r.addr, r.data);
       ++st.writes;
       if (r.addr == regs::CMD_SWAP) {
         ++st.swaps;
         if (on_swap) on_swap();
       }
     } else {
-      const uint32_t v = bus.read32(r.addr);
+      uint32_t v = 0;
+      (void)bus.read(r.addr, v);
       ++st.reads;
       if (v != r.data) throw ReplayMismatch(i, r, v);
     }

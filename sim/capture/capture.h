@@ -44,8 +44,10 @@ Capture read_capture(const std::string& path);                  // throws Captur
 class Recorder final : public driver::Mmio {
  public:
   Recorder(driver::Mmio& inner, Capture& out, std::function<uint64_t()> now_ps = {});
-  void write32(uint32_t addr, uint32_t data) override;
-  uint32_t read32(uint32_t addr) override;
+  driver::BusResult write(uint32_t addr, uint32_t data) override;
+  driver::BusResult read(uint32_t addr, uint32_t& data) override;
+  uint64_t now_ps() override { return inner_.now_ps(); }
+  bool wait_interrupt(uint64_t timeout_ps) override { return inner_.wait_interrupt(timeout_ps); }
 
  private:
   driver::Mmio& inner_;

@@ -85,7 +85,7 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   rep["frames"] = r.frames.size();
   rep["wall_seconds"] = r.wall_seconds;
   rep["counters"] = r.counters;
-  rep["driver"] = {{"writes", r.driver.writes}, {"writes_skipped", r.driver.writes_skipped},
+  rep["driver"] = {{"writes", r.driver.writes}, {"state_writes", r.driver.state_writes}, {"writes_skipped", r.driver.writes_skipped},
                    {"reads", r.driver.reads}, {"fifo_polls", r.driver.fifo_polls}};
   rep["bus_errors"] = r.bus_errors;
   rep["memory_used_bytes"] = r.memory_used;
@@ -162,8 +162,9 @@ int render_command(const RenderArgs& a, std::ostream& out) {
                 (unsigned long long)counter(r, "z_failed"), (unsigned long long)counter(r, "samples_written"),
                 (unsigned long long)counter(r, "spans"));
   out << line;
-  std::snprintf(line, sizeof line, "  driver     %llu MMIO writes, %llu state writes skipped (unchanged), %llu reads\n",
-                (unsigned long long)r.driver.writes, (unsigned long long)r.driver.writes_skipped,
+  std::snprintf(line, sizeof line, "  driver     %llu MMIO writes, %llu state writes, %llu skipped (unchanged), %llu reads\n",
+                (unsigned long long)r.driver.writes, (unsigned long long)r.driver.state_writes,
+                (unsigned long long)r.driver.writes_skipped,
                 (unsigned long long)r.driver.reads);
   out << line;
   if (r.timing) {

@@ -2,9 +2,9 @@
 # The scene player alone (scene to driver calls) needs no SystemC, so RTL and unit tests that
 # drive a chip directly can link it without the kernel.
 add_library(rg1_player STATIC scene_player.cpp)
-target_link_libraries(rg1_player PUBLIC rg1_driver rg1_scene PkgConfig::GLM PRIVATE rg1_options)
+target_link_libraries(rg1_player PUBLIC rg1_driver rg1_functional rg1_scene PkgConfig::GLM PRIVATE rg1_options)
 
 add_library(rg1_render STATIC render.cpp render_approx.cpp timing_report.cpp accuracy.cpp quality.cpp sweep.cpp)
 target_link_libraries(rg1_render PUBLIC rg1_player rg1_driver rg1_scene rg1_compare rg1_golden PkgConfig::GLM
   nlohmann_json::nlohmann_json
-  PRIVATE rg1_core rg1_sc rg1_traces rg1_capture rg1_rtl_zunit rg1_options)
+  PRIVATE rg1_core rg1_sc rg1_approx rg1_traces rg1_capture rg1_rtl_zunit rg1_options)

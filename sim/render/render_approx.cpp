@@ -3,6 +3,7 @@
 #include <chrono>
 #include <memory>
 
+#include "platform/approx_board.h"
 #include "rtl_model/sc/approx_chip.h"
 #include "rtl_model/sc/host_cpu.h"
 #include "rtl_model/sc/kernel.h"
@@ -58,8 +59,9 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   size_t run_records = 0;
 
   sc::HostCpu host("host", opt.timing.bus, [&](sc::HostBus& hb) {
-    capture::Recorder recorder(hb, cap, [&hb] { return hb.now_ps(); });
-    driver::Mmio& bus = opt.capture_path.empty() ? static_cast<driver::Mmio&>(hb) : recorder;
+    platform::ApproxMmio chip_bus(hb, chip);
+    capture::Recorder recorder(chip_bus, cap, [&hb] { return hb.now_ps(); });
+    driver::Mmio& bus = opt.capture_path.empty() ? static_cast<driver::Mmio&>(chip_bus) : recorder;
     program(bus, [&hb] { return hb.now_ps(); }, r);
     // The run ends when the chip has nothing left to do. The tool watches for that without a
     // bus access, so any host program issuing the same accesses (a replay) ends at the same
@@ -68,7 +70,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
     t.end = chip.snapshot();
     run_records = cap.records.size();
     t.host_bus_ps = hb.bus_ps();
-    read_counters(hb, r);
+    read_counters(chip_bus, r);
   });
   host.socket.bind(chip.socket());
   sc_core::sc_start();

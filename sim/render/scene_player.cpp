@@ -85,7 +85,10 @@ uint32_t clear_depth_value(const scene::Scene& s) {
   return static_cast<uint32_t>(std::lround(d * scale));
 }
 
-ScenePlayer::ScenePlayer(const scene::Scene& s, driver::Device& dev) : s_(s), dev_(dev) {}
+ScenePlayer::ScenePlayer(const scene::Scene& s, driver::Device& dev) : s_(s), dev_(dev) {
+  // A scene that opted in to NaN and Inf (a stability test) gets them to the chip.
+  if (s.allow_nonfinite) dev_.set_allow_nonfinite(true);
+}
 
 std::vector<float> interleave_vertices(const scene::Mesh& m) {
   std::vector<float> v;

@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 #include <systemc>
 
+#include "platform/approx_board.h"
 #include "rtl_model/sc/approx_chip.h"
 #include "rtl_model/sc/host_cpu.h"
 #include "rtl_model/sc/kernel.h"

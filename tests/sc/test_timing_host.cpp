@@ -18,7 +18,8 @@ TEST(Timing, WritesIntoAFullFifoStallTheHostAndAreCounted) {
   test::BareChip b;
   uint32_t stalls = 0, stall_cycles = 0, free_after = 0;
   b.run([&](sc::HostBus& bus) {
-    driver::Device dev(bus, 4u << 20);
+    platform::ApproxMmio mmio(bus, b.chip());
+    driver::Device dev(mmio, 4u << 20);
     dev.configure({});
     // Each 640x480 clear keeps memory busy for milliseconds; the host writes one every 60 ns
     // and, without the driver's flow control, runs into the full FIFO.
@@ -39,7 +40,8 @@ TEST(Timing, TheDriversFlowControlPollsInsteadOfStalling) {
   driver::DriverStats stats;
   uint64_t host_ps = 0, writes = 0;
   b.run([&](sc::HostBus& bus) {
-    driver::Device dev(bus, 4u << 20);
+    platform::ApproxMmio mmio(bus, b.chip());
+    driver::Device dev(mmio, 4u << 20);
     dev.configure({});
     for (int i = 0; i < 700; ++i) dev.clear(true, true, 0xFF000000u, 0xFFFF);
     stalls = bus.read32(FIFO_STALLS);
@@ -79,7 +81,8 @@ TEST(Timing, StatusShowsTheRealFifoLevelAndBusyBits) {
   test::BareChip b;
   uint32_t busy_status = 0, idle_status = 0;
   b.run([&](sc::HostBus& bus) {
-    driver::Device dev(bus, 4u << 20);
+    platform::ApproxMmio mmio(bus, b.chip());
+    driver::Device dev(mmio, 4u << 20);
     dev.configure({});
     for (int i = 0; i < 40; ++i) bus.write32(CMD_CLEAR, kClearAll);
     busy_status = bus.read32(STATUS);
@@ -112,7 +115,8 @@ TEST(Timing, CounterResetZeroesTheTimingCounters) {
   test::BareChip b;
   uint32_t before = 0, after = 0, busy_after = 1;
   b.run([&](sc::HostBus& bus) {
-    driver::Device dev(bus, 4u << 20);
+    platform::ApproxMmio mmio(bus, b.chip());
+    driver::Device dev(mmio, 4u << 20);
     dev.configure({});
     for (int i = 0; i < 4; ++i) bus.write32(CMD_CLEAR, kClearAll);
     bus.sync();

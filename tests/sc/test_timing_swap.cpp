@@ -65,7 +65,8 @@ TEST(Timing, SwapsPendingCountsAtTheHostWriteAndVsyncsAreCounted) {
   test::BareChip b;
   uint32_t pending_at_write = 0, pending_later = 0, vsyncs = 0, int_status_bits = 0, wait_cycles = 0;
   b.run([&](sc::HostBus& bus) {
-    driver::Device dev(bus, 4u << 20);
+    platform::ApproxMmio mmio(bus, b.chip());
+    driver::Device dev(mmio, 4u << 20);
     dev.configure({});
     for (int i = 0; i < 3; ++i) dev.swap(1);
     pending_at_write = status::SWAPS_PENDING.get(bus.read32(STATUS));

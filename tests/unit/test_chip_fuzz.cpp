@@ -23,7 +23,7 @@ TEST(HostIf, RandomRegisterStreams) {
   for (uint32_t seed = 1; seed <= 8; ++seed) {
     std::mt19937 rng(seed);
     chip::FunctionalChip c({1u << 20});
-    uint32_t refused = 0;
+    uint32_t refused = 0, dropped = 0;
     auto pick = [&](uint32_t n) { return static_cast<uint32_t>(rng() % n); };
     for (int i = 0; i < 4000; ++i) {
       uint32_t addr, data = static_cast<uint32_t>(rng());
@@ -53,8 +53,10 @@ TEST(HostIf, RandomRegisterStreams) {
       if (pick(5) == 0) {
         uint32_t v = 0;
         if (c.read32(addr, v) == chip::BusStatus::Error) ++refused;
-      } else if (c.write32(addr, data) == chip::BusStatus::Error) {
-        ++refused;
+      } else {
+        const chip::BusStatus st = c.write32(addr, data);
+        refused += st == chip::BusStatus::Error;
+        dropped += st == chip::BusStatus::BadValue;
       }
     }
     uint32_t errors = 0, bad = 0;
@@ -63,6 +65,7 @@ TEST(HostIf, RandomRegisterStreams) {
     EXPECT_EQ(errors, refused) << "seed " << seed;  // every refused access is counted, once
     EXPECT_GT(errors, 0u);
     EXPECT_GT(bad, 0u);
+    EXPECT_EQ(bad, dropped) << "seed " << seed;  // every dropped write was reported as such
     int w = 0, h = 0;
     const auto img = c.capture_front(w, h);  // whatever the registers say, scanout can be read
     EXPECT_EQ(img.size(), static_cast<size_t>(w) * static_cast<size_t>(h) * 4);

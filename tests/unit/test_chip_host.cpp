@@ -40,12 +40,12 @@ TEST(HostIf, UnmappedAndWrongAccessAreCountedBusErrors) {
 TEST(HostIf, UndefinedEnumAndBrokenRulesAreDroppedAndCounted) {
   chip::FunctionalChip c;
   uint32_t v = 0;
-  EXPECT_EQ(c.write32(RENDER_CTRL, render_ctrl::CULL.put(3)), BusStatus::Ok);  // CULL has 0..2
+  EXPECT_EQ(c.write32(RENDER_CTRL, render_ctrl::CULL.put(3)), BusStatus::BadValue);  // CULL has 0..2
   EXPECT_EQ(c.processor().reg(RENDER_CTRL), RENDER_CTRL_RESET);
-  EXPECT_EQ(c.write32(COLOR_BASE, 100), BusStatus::Ok);  // align:64
+  EXPECT_EQ(c.write32(COLOR_BASE, 100), BusStatus::BadValue);  // align:64
   EXPECT_EQ(c.processor().reg(COLOR_BASE), 0u);
-  EXPECT_EQ(c.write32(FB_SIZE, 0), BusStatus::Ok);       // nonzero width
-  EXPECT_EQ(c.write32(FB_SIZE, fb_size::WIDTH.put(4000) | fb_size::HEIGHT.put(10)), BusStatus::Ok);  // max 2048
+  EXPECT_EQ(c.write32(FB_SIZE, 0), BusStatus::BadValue);       // nonzero width
+  EXPECT_EQ(c.write32(FB_SIZE, fb_size::WIDTH.put(4000) | fb_size::HEIGHT.put(10)), BusStatus::BadValue);  // max 2048
   ASSERT_EQ(c.read32(BAD_VALUE_COUNT, v), BusStatus::Ok);
   EXPECT_EQ(v, 4u);
   EXPECT_EQ(c.write32(FB_SIZE, fb_size::WIDTH.put(320) | fb_size::HEIGHT.put(200)), BusStatus::Ok);

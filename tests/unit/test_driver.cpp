@@ -22,16 +22,21 @@ class FakeBus final : public driver::Mmio {
   std::vector<std::pair<uint32_t, uint32_t>> writes;
   std::vector<uint32_t> free_answers;  // consumed by STATUS reads; 512 once exhausted
   int status_reads = 0;
-  void write32(uint32_t a, uint32_t d) override { writes.emplace_back(a, d); }
-  uint32_t read32(uint32_t a) override {
-    if (a == ID) return ID_RESET;
+  driver::BusResult write(uint32_t a, uint32_t d) override {
+    writes.emplace_back(a, d);
+    return driver::BusResult::kOk;
+  }
+  driver::BusResult read(uint32_t a, uint32_t& v) override {
+    v = 0;
+    if (a == ID) v = ID_RESET;
     if (a == STATUS) {
       const uint32_t f = status_reads < static_cast<int>(free_answers.size()) ? free_answers[static_cast<size_t>(status_reads)] : 512;
       ++status_reads;
-      return status::FIFO_FREE.put(f);
+      v = status::FIFO_FREE.put(f);
     }
-    return 0;
+    return driver::BusResult::kOk;
   }
+  bool wait_interrupt(uint64_t) override { return false; }
   int count(uint32_t addr) const {
     int n = 0;
     for (const auto& w : writes) n += w.first == addr;
@@ -43,8 +48,12 @@ class FakeBus final : public driver::Mmio {
 
 TEST(Driver, RefusesAnEmptyBus) {
   class Nothing final : public driver::Mmio {
-    void write32(uint32_t, uint32_t) override {}
-    uint32_t read32(uint32_t) override { return 0xFFFFFFFFu; }
+    driver::BusResult write(uint32_t, uint32_t) override { return driver::BusResult::kBusError; }
+    driver::BusResult read(uint32_t, uint32_t& v) override {
+      v = 0xFFFFFFFFu;
+      return driver::BusResult::kBusError;
+    }
+    bool wait_interrupt(uint64_t) override { return false; }
   } nothing;
   EXPECT_THROW(driver::Device(nothing, 1u << 20), driver::DriverError);
 }
@@ -63,8 +72,8 @@ TEST(Driver, UnchangedStateIsNotWrittenTwice) {
   EXPECT_EQ(bus.writes.size(), after_first + 1);
   EXPECT_EQ(bus.writes.back().first, MAT_DIFFUSE + 4);
   // Commands are never shadowed.
-  dev.fence(1);
-  dev.fence(1);
+  dev.fence();
+  dev.fence();
   EXPECT_EQ(bus.count(CMD_FENCE), 2);
 }
 
@@ -82,7 +91,7 @@ TEST(Driver, FifoFlowControlPollsOnlyWhenCreditsRunOut) {
   FakeBus bus;
   bus.free_answers = {3, 0, 0, 500};  // the chip drains slowly at first
   driver::Device dev(bus, 4u << 20);
-  for (uint32_t i = 0; i < 10; ++i) dev.fence(i);
+  for (uint32_t i = 0; i < 10; ++i) dev.fence();
   // 3 credits, then two polls that find the FIFO full, then 500: four polls in all.
   EXPECT_EQ(bus.status_reads, 4);
   EXPECT_EQ(dev.stats().fifo_polls, 4u);

@@ -1,0 +1,53 @@
+#include "driver/mmio.h"
+
+#include <cstdio>
+
+#include "rg1/regs.h"
+#include "rtl_model/regs/reg_info.h"
+
+namespace rg1::driver {
+
+namespace {
+
+std::string hex(uint32_t v) {
+  char b[16];
+  std::snprintf(b, sizeof b, "0x%08X", v);
+  return b;
+}
+
+std::string fault_text(BusResult result, bool write, uint32_t addr, uint32_t data) {
+  const std::string where = describe_address(addr);
+  if (result == BusResult::kBadValue) {
+    std::string why;
+    if (const regs::RegInfo* r = regs::find_register(addr))
+      if (const char* c = regs::check_value(*r, data)) why = std::string(" (") + c + ")";
+    return "bad value: the chip dropped the write of " + hex(data) + " to " + where + why;
+  }
+  return std::string("bus error: ") + (write ? "write of " + hex(data) + " to " : "read of ") + where;
+}
+
+}  // namespace
+
+BusFault::BusFault(BusResult r, bool w, uint32_t a, uint32_t d)
+    : DriverError(fault_text(r, w, a, d)), result(r), write(w), addr(a), data(d) {}
+
+void Mmio::write32(uint32_t addr, uint32_t data) {
+  const BusResult r = write(addr, data);
+  if (r != BusResult::kOk) throw BusFault(r, true, addr, data);
+}
+
+uint32_t Mmio::read32(uint32_t addr) {
+  uint32_t v = 0xFFFFFFFFu;
+  const BusResult r = read(addr, v);
+  if (r != BusResult::kOk) throw BusFault(r, false, addr, 0);
+  return v;
+}
+
+std::string describe_address(uint32_t addr) {
+  if (addr >= regs::MEMORY_BASE && addr - regs::MEMORY_BASE < regs::MEMORY_SIZE)
+    return "MEM[" + hex(addr - regs::MEMORY_BASE) + "]";
+  if (const regs::RegInfo* r = regs::find_register(addr)) return std::string(r->name) + " (" + hex(addr) + ")";
+  return "unmapped " + hex(addr);
+}
+
+}  // namespace rg1::driver
