@@ -51,3 +51,4 @@ add_subdirectory(platform)  # boards: each chip with the bus the driver talks th
 add_subdirectory(sim)
 add_subdirectory(traces)
 add_subdirectory(tests)
+include(cmake/install.cmake)  # the driver kit: cmake --install (docs/driver.md)
