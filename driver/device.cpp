@@ -93,8 +93,9 @@ void Device::configure(const FramebufferConfig& fb) {
     case Aa::QUINCUNX: samples = 2; break;
     case Aa::RANDOM: samples = fb.jitter.size(); break;
   }
-  // Lay everything out first: a configuration that does not fit changes nothing.
-  const uint64_t stride = w * cb;
+  // Lay everything out first: a configuration that does not fit changes nothing. Rows start
+  // on a word (COLOR_STRIDE align:4), which pads odd RGB565 widths by two bytes.
+  const uint64_t stride = align_up(w * cb, 4);
   uint64_t at = 0;
   auto place = [&](uint64_t bytes, const char* what) {
     const uint64_t base = align_up(at, 64);
@@ -109,23 +110,26 @@ void Device::configure(const FramebufferConfig& fb) {
   const uint32_t depth = place(w * h * zb * samples, "the depth buffer");
   const uint32_t sample = fb.aa == Aa::NONE ? 0 : place(w * h * cb * samples, "the sample colour buffer");
 
-  fb_ = fb;
-  next_free_ = static_cast<uint32_t>(at);
-  for (int b = 0; b < 3; ++b) color_base_[b] = color[b];
   const uint32_t uw = static_cast<uint32_t>(w), uh = static_cast<uint32_t>(h);
-  state(FB_SIZE, fb_size::WIDTH.put(uw) | fb_size::HEIGHT.put(uh));
-  state(FB_FORMAT, fb_format::COLOR.put(static_cast<uint32_t>(fb.color)) | fb_format::DEPTH.put(static_cast<uint32_t>(fb.depth)) |
-                       fb_format::AA.put(static_cast<uint32_t>(fb.aa)) | fb_format::DITHER.put(fb.dither ? 1 : 0));
-  for (int b = 0; b < fb.buffers; ++b) state(COLOR_BASE + 4 * static_cast<uint32_t>(b), color_base_[b]);
-  state(COLOR_STRIDE, static_cast<uint32_t>(stride));
-  state(DEPTH_BASE, depth);
-  state(SAMPLE_BASE, sample);
-  state(BUFFER_COUNT, static_cast<uint32_t>(fb.buffers));
+  std::vector<std::pair<uint32_t, uint32_t>> writes = {
+      {FB_SIZE, fb_size::WIDTH.put(uw) | fb_size::HEIGHT.put(uh)},
+      {FB_FORMAT, fb_format::COLOR.put(static_cast<uint32_t>(fb.color)) | fb_format::DEPTH.put(static_cast<uint32_t>(fb.depth)) |
+                      fb_format::AA.put(static_cast<uint32_t>(fb.aa)) | fb_format::DITHER.put(fb.dither ? 1 : 0)}};
+  for (int b = 0; b < fb.buffers; ++b) writes.emplace_back(COLOR_BASE + 4 * static_cast<uint32_t>(b), color[b]);
+  writes.insert(writes.end(), {{COLOR_STRIDE, static_cast<uint32_t>(stride)}, {DEPTH_BASE, depth}, {SAMPLE_BASE, sample},
+                               {BUFFER_COUNT, static_cast<uint32_t>(fb.buffers)}});
   if (fb.aa == Aa::RANDOM) {
     for (size_t i = 0; i < fb.jitter.size(); ++i)
-      state(JITTER + 4 * static_cast<uint32_t>(i), jitter::X.put(fb.jitter[i].first) | jitter::Y.put(fb.jitter[i].second));
-    state(JITTER_SAMPLES, static_cast<uint32_t>(fb.jitter.size()));
+      writes.emplace_back(JITTER + 4 * static_cast<uint32_t>(i), jitter::X.put(fb.jitter[i].first) | jitter::Y.put(fb.jitter[i].second));
+    writes.emplace_back(JITTER_SAMPLES, static_cast<uint32_t>(fb.jitter.size()));
   }
+  for (const auto& wr : writes) regs_.check(wr.first, wr.second);  // every rule holds before the first write
+
+  fb_ = fb;
+  stride_ = static_cast<uint32_t>(stride);
+  next_free_ = static_cast<uint32_t>(at);
+  for (int b = 0; b < 3; ++b) color_base_[b] = color[b];
+  for (const auto& wr : writes) state(wr.first, wr.second);
   configured_ = true;
   set_scissor(0, 0, fb.width, fb.height);
 }
@@ -358,7 +362,7 @@ std::vector<uint8_t> Device::read_front_buffer() {
   wait_swap();
   const uint32_t w = static_cast<uint32_t>(fb_.width), h = static_cast<uint32_t>(fb_.height);
   const bool rgb565 = fb_.color == Color::RGB565;
-  const uint32_t stride = w * (rgb565 ? 2 : 4);
+  const uint32_t stride = stride_;
   const uint32_t base = color_base_[regs_.read(STATUS, status::FRONT)];
   std::vector<uint8_t> out(size_t{w} * h * 4);
   for (uint32_t y = 0; y < h; ++y) {

@@ -166,6 +166,7 @@ class Device {
   bool configured_ = false;
   FramebufferConfig fb_;
   uint32_t color_base_[3] = {0, 0, 0};
+  uint32_t stride_ = 0;  // bytes per display row
   std::vector<uint32_t> shadow_;
   std::vector<bool> shadow_valid_;
   uint32_t tnl_ctrl_ = 0;

@@ -62,6 +62,19 @@ void Registers::write(uint32_t addr, uint32_t value) {
     write_memory(addr - MEMORY_BASE, value);
     return;
   }
+  check(addr, value);
+  const RegInfo* r = find_register(addr);
+  if (r->path == Path::kFifo) {
+    fifo_write(addr, value);
+    return;
+  }
+  if (addr == INT_ENABLE) int_enable_ = value;
+  ++stats_.writes;
+  bus_.write32(addr, value);
+}
+
+void Registers::check(uint32_t addr, uint32_t value) const {
+  if (in_memory(addr)) return;
   const RegInfo* r = find_register(addr);
   if (!r) throw DriverError("write to " + hex(addr) + ": no register there");
   if (r->access == Access::kRO) throw DriverError(std::string("write to ") + r->name + ": the register is read-only");
@@ -70,13 +83,6 @@ void Registers::write(uint32_t addr, uint32_t value) {
                       hex(value & ~r->defined_mask) + " are reserved");
   if (const char* why = check_value(*r, value))
     throw DriverError(std::string("write of ") + hex(value) + " to " + r->name + ": " + rule_text(*r, why));
-  if (r->path == Path::kFifo) {
-    fifo_write(addr, value);
-    return;
-  }
-  if (addr == INT_ENABLE) int_enable_ = value;
-  ++stats_.writes;
-  bus_.write32(addr, value);
 }
 
 void Registers::write_f(uint32_t addr, float value) {

@@ -44,6 +44,8 @@ class Registers {
   // reserved bits, nonzero/min/max/align): otherwise DriverError names register, field and value,
   // and nothing is written. Immediate registers act at once; FIFO registers take a credit.
   void write(uint32_t addr, uint32_t value);
+  // The checks of write() alone: throws what write() would, writes nothing.
+  void check(uint32_t addr, uint32_t value) const;
   void write_f(uint32_t addr, float value);
   // Any readable register by address; a field of it.
   uint32_t read(uint32_t addr);

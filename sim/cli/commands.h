@@ -16,6 +16,7 @@ struct RenderArgs {
   std::string fidelity = "approx";
   std::optional<std::string> out, report, diff, capture;
   bool all_frames = false;
+  bool validate = false;
   bool no_golden = false;
   bool check = false;
   int memory_mib = 4;

@@ -52,6 +52,7 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   if (a.memory_mib < 1 || a.memory_mib > 16) throw std::invalid_argument("--memory-mib must be 1..16 (the aperture is 16 MiB)");
   opt.memory_bytes = static_cast<uint32_t>(a.memory_mib) << 20;
   if (a.capture) opt.capture_path = *a.capture;
+  opt.validate = a.validate;
   opt.swap_interval = a.swap_interval;
   if (!(a.clock_mhz >= 1.0 && a.clock_mhz <= 1000.0)) throw std::invalid_argument("--clock-mhz must be 1..1000");
   if (a.pipes != 1 && a.pipes != 2 && a.pipes != 4) throw std::invalid_argument("--pipes must be 1, 2 or 4");
@@ -199,6 +200,7 @@ Subcommand add_render(CLI::App& app) {
   r->add_option("--fidelity", a->fidelity, "functional | approx | rtl")->default_val("approx");
   r->add_option("--out", a->out, "PNG of the last frame (frame-numbered files with --all-frames)");
   r->add_flag("--all-frames", a->all_frames, "Write every frame: OUT becomes NAME_0000.png, ...");
+  r->add_flag("--validate", a->validate, "Check every bus access against rg1_regs.json; stop at the first violation (docs/driver.md)");
   r->add_option("--report", a->report, "JSON report file");
   r->add_option("--diff", a->diff, "Heat map of chip vs golden (PNG)");
   r->add_flag("--no-golden", a->no_golden, "Skip the golden model and the comparison");

@@ -3,6 +3,7 @@
 #include <chrono>
 
 #include "rtl_model/chip/functional_chip.h"
+#include "driver/validator.h"
 #include "sim/capture/capture.h"
 #include "sim/render/render_approx.h"
 #include "rtl_model/rtl/zunit_rtl.h"
@@ -95,7 +96,9 @@ RenderResult render_functional(const scene::Scene& s, const RenderOptions& opt) 
   capture::Capture cap;
   cap.memory_bytes = opt.memory_bytes;
   capture::Recorder recorder(chip_bus, cap);
-  driver::Mmio& bus = opt.capture_path.empty() ? static_cast<driver::Mmio&>(chip_bus) : recorder;
+  driver::Mmio& recorded = opt.capture_path.empty() ? static_cast<driver::Mmio&>(chip_bus) : recorder;
+  driver::ValidatingMmio validator(recorded);
+  driver::Mmio& bus = opt.validate ? static_cast<driver::Mmio&>(validator) : recorded;
   driver::Device dev(bus, opt.memory_bytes);
   ScenePlayer player(s, dev);
   player.upload();

@@ -29,6 +29,7 @@ struct RenderOptions {
   uint32_t memory_bytes = 4u << 20;
   int fault_color_bias_lsb = 0;  // fault injection, for tests of the error bound
   std::string capture_path;      // non-empty: record every host access into this .rg1cap file
+  bool validate = false;         // a driver::ValidatingMmio between driver and chip (rg1 render --validate)
   std::optional<int> swap_interval;  // overrides the scene's (0: benchmarks measure busy time alone)
   sc::TimingConfig timing;       // approx: clock, FIFOs, cost models, memory, bus, display
   std::string trace_path;        // approx: non-empty: write a Chrome/Perfetto JSON trace here

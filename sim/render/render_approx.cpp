@@ -7,6 +7,7 @@
 #include "rtl_model/sc/approx_chip.h"
 #include "rtl_model/sc/host_cpu.h"
 #include "rtl_model/sc/kernel.h"
+#include "driver/validator.h"
 #include "sim/capture/capture.h"
 #include "sim/render/scene_player.h"
 #include "traces/chrome_trace.h"
@@ -61,7 +62,9 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   sc::HostCpu host("host", opt.timing.bus, [&](sc::HostBus& hb) {
     platform::ApproxMmio chip_bus(hb, chip);
     capture::Recorder recorder(chip_bus, cap, [&hb] { return hb.now_ps(); });
-    driver::Mmio& bus = opt.capture_path.empty() ? static_cast<driver::Mmio&>(chip_bus) : recorder;
+    driver::Mmio& recorded = opt.capture_path.empty() ? static_cast<driver::Mmio&>(chip_bus) : recorder;
+    driver::ValidatingMmio validator(recorded);
+    driver::Mmio& bus = opt.validate ? static_cast<driver::Mmio&>(validator) : recorded;
     program(bus, [&hb] { return hb.now_ps(); }, r);
     // The run ends when the chip has nothing left to do. The tool watches for that without a
     // bus access, so any host program issuing the same accesses (a replay) ends at the same
