@@ -49,6 +49,8 @@ include(GoogleTest)
 
 add_subdirectory(rtl_model)
 add_subdirectory(driver)
+add_subdirectory(platform)  # boards: each chip with the bus the driver talks through
 add_subdirectory(sim)
 add_subdirectory(traces)
 add_subdirectory(tests)
+include(cmake/install.cmake)  # the driver kit: cmake --install (docs/driver.md)

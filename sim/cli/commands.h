@@ -18,6 +18,7 @@ struct RenderArgs {
   std::string fidelity = "approx";
   std::optional<std::string> out, report, diff, capture;
   bool all_frames = false;
+  bool validate = false;
   bool no_golden = false;
   bool check = false;
   std::optional<std::string> rtl;      // rtl fidelity: RTL unit names, comma-separated

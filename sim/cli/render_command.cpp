@@ -54,6 +54,7 @@ int render_command(const RenderArgs& a, std::ostream& out) {
     opt.rtl_units = render::parse_rtl_units(*a.rtl);
   }
   if (a.capture) opt.capture_path = *a.capture;
+  opt.validate = a.validate;
   opt.swap_interval = a.swap_interval;
   opt.timing.trace_interval_cycles = a.trace_interval;
   if (a.trace || a.trace_csv) {
@@ -82,7 +83,7 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   rep["frames"] = r.frames.size();
   rep["wall_seconds"] = r.wall_seconds;
   rep["counters"] = r.counters;
-  rep["driver"] = {{"writes", r.driver.writes}, {"writes_skipped", r.driver.writes_skipped},
+  rep["driver"] = {{"writes", r.driver.writes}, {"state_writes", r.driver.state_writes}, {"writes_skipped", r.driver.writes_skipped},
                    {"reads", r.driver.reads}, {"fifo_polls", r.driver.fifo_polls}};
   rep["bus_errors"] = r.bus_errors;
   rep["memory_used_bytes"] = r.memory_used;
@@ -153,8 +154,9 @@ int render_command(const RenderArgs& a, std::ostream& out) {
                 (unsigned long long)counter(r, "z_failed"), (unsigned long long)counter(r, "samples_written"),
                 (unsigned long long)counter(r, "spans"));
   out << line;
-  std::snprintf(line, sizeof line, "  driver     %llu MMIO writes, %llu state writes skipped (unchanged), %llu reads\n",
-                (unsigned long long)r.driver.writes, (unsigned long long)r.driver.writes_skipped,
+  std::snprintf(line, sizeof line, "  driver     %llu MMIO writes, %llu state writes, %llu skipped (unchanged), %llu reads\n",
+                (unsigned long long)r.driver.writes, (unsigned long long)r.driver.state_writes,
+                (unsigned long long)r.driver.writes_skipped,
                 (unsigned long long)r.driver.reads);
   out << line;
   if (r.timing) {
@@ -181,6 +183,7 @@ Subcommand add_render(CLI::App& app) {
                     "; default: all)");
   r->add_option("--out", a->out, "PNG of the last frame (frame-numbered files with --all-frames)");
   r->add_flag("--all-frames", a->all_frames, "Write every frame: OUT becomes NAME_0000.png, ...");
+  r->add_flag("--validate", a->validate, "Check every bus access against rg1_regs.json; stop at the first violation (docs/driver.md)");
   r->add_option("--report", a->report, "JSON report file");
   r->add_option("--diff", a->diff, "Heat map of chip vs golden (PNG)");
   r->add_flag("--no-golden", a->no_golden, "Skip the golden model and the comparison");
