@@ -1,6 +1,9 @@
 // The counter samples of an approx run as CSV, one row per sample (every N cycles and at every
-// vertical blank), for pandas or a spreadsheet. Counters are cumulative since the counter reset,
-// exactly as the registers hold them, so any interval is a difference of two rows.
+// vertical blank), for pandas or a spreadsheet. The columns are the registry's cumulative and
+// level counters (rtl_model/sc/timing_counters.h) in its order. Cumulative counters are since
+// the counter reset, exactly as the registers hold them, so any interval is a difference of two
+// rows; time increases strictly from row to row (a sample at the time of the one before replaces
+// it) and the last row is the run's end, equal to the report's totals.
 #pragma once
 
 #include <cstdint>
@@ -26,7 +29,8 @@ class CsvTrace final : public sc::TimingObserver {
   std::string path_;
   std::ofstream f_;
   uint64_t rows_ = 0;
-  uint64_t last_ps_ = UINT64_MAX;
+  bool have_pending_ = false;
+  sc::TimingSnapshot pending_;  // held back until a later sample shows it is not replaced
 };
 
 }  // namespace rg1::traces

@@ -390,6 +390,8 @@ void CommandProcessor::swap(uint32_t interval, WorkItem& w) {
   const uint32_t buffers = reg(BUFFER_COUNT);
   front_ = back_;
   back_ = (back_ + 1) % buffers;
+  // Without time the flip is the swap; the approx chip counts FRAMES at its flip instead.
+  cnt_.add(Counter::SWAPS);
   cnt_.add(Counter::FRAMES);
 }
 

@@ -18,7 +18,7 @@ std::vector<Client> clients_of(int unit) {
 }
 
 FifoLevels levels(const FifoOccupancy& o, uint32_t capacity) {
-  return {o.level(), o.max(), capacity, o.area(), o.average()};
+  return {o.level(), o.max(), o.window_max(), capacity, o.area(), o.average()};
 }
 }  // namespace
 
@@ -31,14 +31,15 @@ ApproxChip::ApproxChip(sc_core::sc_module_name name, const TimingConfig& cfg, co
     BatchFifo* out = s + 1 < kStageCount ? st_.into[static_cast<size_t>(s + 1)].get() : nullptr;
     stages_[static_cast<size_t>(s)] = std::make_unique<PipelineStage>(
         unit_name(u), u, st_.cycle_ps, *st_.into[static_cast<size_t>(s)], out, st_.mem, clients_of(u),
-        out ? nullptr : sink);
+        out ? nullptr : sink, st_.regions);
   }
+  st_.snapshot = [this] { return snapshot(); };
 }
 
 void ApproxChip::batch_done(const WorkBatch& b) {
-  if (b.last && b.draw > 0) {
-    const uint64_t begin = st_.draw_begin_ps[b.draw - 1];
-    for (TimingObserver* o : st_.observers) o->on_draw(b.draw, begin, now_ps());
+  if (b.last) {
+    const RegionRecord& r = st_.regions.close(b.region, now_ps(), st_.cycle_ps);
+    for (TimingObserver* o : st_.observers) o->on_region(r);
   }
   if (--st_.in_flight == 0) {
     st_.drained.notify();
@@ -59,9 +60,11 @@ uint32_t ApproxChip::status() {
 TimingSnapshot ApproxChip::snapshot() const {
   TimingSnapshot s;
   s.time_ps = now_ps();
-  s.cycles = st_.cycles(s.time_ps - st_.reset_ps);
+  s.elapsed_ps = s.time_ps - st_.reset_ps;
+  s.cycles = st_.cycles(s.elapsed_ps);
   auto times = [this](const UnitStats& u) {
-    return UnitTimes{st_.cycles(u.ps(kBusy)), st_.cycles(u.ps(kStarved)), st_.cycles(u.ps(kBlocked))};
+    return UnitTimes{st_.cycles(u.ps(kBusy)), st_.cycles(u.ps(kStarved)), st_.cycles(u.ps(kBlocked)),
+                     st_.cycles(u.ps(kMemWait))};
   };
   s.unit[kCp] = times(cp_.stats());
   for (int i = 0; i < kStageCount; ++i) s.unit[kFirstStage + i] = times(stages_[static_cast<size_t>(i)]->stats());
@@ -72,9 +75,14 @@ TimingSnapshot ApproxChip::snapshot() const {
   }
   s.mem_busy_cycles = st_.cycles(st_.mem.busy_ps());
   s.row_misses = st_.mem.row_misses();
-  for (int c = 0; c < kClientCount; ++c) s.mem_bytes[c] = st_.mem.bytes(c);
+  for (int c = 0; c < kClientCount; ++c) {
+    s.mem_bytes[c] = st_.mem.bytes(c);
+    s.mem_row_misses[c] = st_.mem.row_misses(c);
+  }
   s.vsyncs = st_.vsyncs - st_.vsyncs_at_reset;
-  s.frames = st_.cp.counters().get(Counter::FRAMES);
+  s.frames = static_cast<uint32_t>(st_.flips.size()) - st_.flips_at_reset;
+  s.swaps = st_.cp.counters().get(Counter::SWAPS);
+  s.work = st_.cp.counters().v;
   s.vsync_waits = st_.vsync_waits;
   s.tearing_flips = st_.tearing_flips;
   s.vsync_wait_cycles = st_.cycles(st_.vsync_wait_ps);
@@ -98,6 +106,7 @@ void ApproxChip::reset_counters() {
   st_.mem.reset();
   st_.reset_ps = now_ps();
   st_.vsyncs_at_reset = st_.vsyncs;
+  st_.flips_at_reset = static_cast<uint32_t>(st_.flips.size());
   st_.vsync_waits = st_.tearing_flips = 0;
   st_.vsync_wait_ps = st_.host_stall_ps = 0;
 }

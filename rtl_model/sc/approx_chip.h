@@ -32,6 +32,8 @@ class ApproxChip : public sc_core::sc_module, private chip::ImmediateSource, pri
   tlm::tlm_target_socket<>& socket() { return target_.socket; }
   // Observers attach before sc_start.
   void add_observer(TimingObserver* o) { st_.observers.push_back(o); }
+  // Ends observation (the run's last snapshot is taken): no sample after this moment.
+  void detach_observers() { st_.observers.clear(); }
   // Another Z unit implementation (the verilated RTL) in place of the C++ core. With `clocks`,
   // its own clock count times the Z unit instead of the cost model (docs/timing.md).
   void use_zunit(core::ZUnit* z, std::function<uint64_t()> clocks = {}) {
@@ -41,6 +43,10 @@ class ApproxChip : public sc_core::sc_module, private chip::ImmediateSource, pri
 
   TimingSnapshot snapshot() const;
   const std::vector<FlipRecord>& flips() const { return st_.flips; }
+  // Every counter at each flip, in flip order (per-frame figures are their differences).
+  const std::vector<TimingSnapshot>& flip_snapshots() const { return st_.flip_snapshots; }
+  // Per draw, clear, resolve and swap, in the order the command processor took them.
+  const std::vector<RegionRecord>& regions() const { return st_.regions.all(); }
   const chip::CommandProcessor& processor() const { return st_.cp; }
   const chip::HostInterface& host() const { return st_.host; }
   const TimingConfig& config() const { return st_.cfg; }

@@ -20,9 +20,13 @@ class FifoOccupancy {
     last_ = now;
     level_ = level;
     if (level > max_) max_ = level;
+    if (level > window_max_) window_max_ = level;
   }
   uint32_t level() const { return level_; }
   uint32_t max() const { return max_; }
+  // The highest level since restart_window(): the sampler's interval maximum.
+  uint32_t window_max() const { return window_max_; }
+  void restart_window() { window_max_ = level_; }
   // Entries times picoseconds since the reset, for averages over any interval.
   uint64_t area() const { return area_ + uint64_t{level_} * (now_ps() - last_); }
   double average() const {
@@ -32,11 +36,11 @@ class FifoOccupancy {
   void reset() {
     area_ = 0;
     last_ = reset_at_ = now_ps();
-    max_ = level_;
+    max_ = window_max_ = level_;
   }
 
  private:
-  uint32_t level_ = 0, max_ = 0;
+  uint32_t level_ = 0, max_ = 0, window_max_ = 0;
   uint64_t area_ = 0, last_ = 0, reset_at_ = 0;
 };
 

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <vector>
 
@@ -16,6 +17,7 @@
 #include "rtl_model/sc/bounded_fifo.h"
 #include "rtl_model/sc/memory_controller.h"
 #include "rtl_model/sc/pipeline_stage.h"
+#include "rtl_model/sc/region_stats.h"
 #include "rtl_model/sc/timing_config.h"
 #include "rtl_model/sc/timing_snapshot.h"
 
@@ -58,12 +60,15 @@ struct ChipState {
   uint32_t scan_line = 0;       // v_active and beyond: vertical blank
 
   std::vector<FlipRecord> flips;
-  std::vector<uint64_t> draw_begin_ps;  // by draw number - 1
+  std::vector<TimingSnapshot> flip_snapshots;  // every counter at each flip, for per-frame figures
+  RegionLedger regions;                        // per draw, clear, resolve and swap
+  uint32_t swaps_executed = 0;                 // never reset: the frame a command belongs to
+  std::function<TimingSnapshot()> snapshot;    // set by the chip
   std::vector<TimingObserver*> observers;
 
   // Counters that are not a unit's or a FIFO's (all reset by COUNTER_RESET).
   uint64_t reset_ps = 0;
-  uint32_t vsyncs_at_reset = 0, vsync_waits = 0, tearing_flips = 0;
+  uint32_t vsyncs_at_reset = 0, flips_at_reset = 0, vsync_waits = 0, tearing_flips = 0;
   uint64_t vsync_wait_ps = 0, host_stall_ps = 0;
 };
 

@@ -5,6 +5,15 @@ namespace rg1::sc {
 using namespace rg1::regs;
 using sc_core::wait;
 
+namespace {
+// The memory cycles a batch's traffic occupies, over all its clients.
+uint64_t memory_cycles_of(const MemoryParams& m, const WorkBatch& b) {
+  uint64_t n = 0;
+  for (const MemTraffic& t : b.mem) n += memory_cycles(m, t);
+  return n;
+}
+}  // namespace
+
 CommandUnit::CommandUnit(sc_core::sc_module_name name, ChipState& st)
     : sc_core::sc_module(name), st_(st), recorder_(st.cfg, st.cp) {
   st_.cp.set_observer(&recorder_);
@@ -50,24 +59,55 @@ void CommandUnit::execute(const chip::Command& c) {
   switch (c.addr) {
     case CMD_DRAW: {
       flush();
-      st_.draw_begin_ps.push_back(now_ps());
+      const uint32_t region = st_.regions.open(RegionKind::Draw, st_.swaps_executed, now_ps());
+      const Mark m = mark();
+      const core::Counters before = st_.cp.counters();
       recorder_.start_draw(++draws_);
       st_.cp.execute(r, c);
-      for (const WorkBatch& b : recorder_.batches()) issue(b);
+      add_work(region, before);
+      for (const WorkBatch& b : recorder_.batches()) issue(b, region);
+      credit(region, m);
       return;
     }
-    case CMD_CLEAR:
+    case CMD_CLEAR: {
+      flush();
+      const uint32_t region = st_.regions.open(RegionKind::Clear, st_.swaps_executed, now_ps());
+      const Mark m = mark();
+      const core::Counters before = st_.cp.counters();
       st_.cp.execute(r, c);
-      issue(recorder_.clear_batch(c.data));
+      add_work(region, before);
+      issue(recorder_.clear_batch(c.data), region);
+      credit(region, m);
       return;
+    }
     case CMD_SWAP: swap(c); return;
     case CMD_FENCE: fence(c); return;
     default: st_.cp.execute(r, c); return;
   }
 }
 
-void CommandUnit::issue(const WorkBatch& b) {
+CommandUnit::Mark CommandUnit::mark() const {
+  Mark m;
+  for (int s = 0; s < kStateCount; ++s) m.ps[s] = stats_.ps(static_cast<UnitState>(s));
+  return m;
+}
+
+void CommandUnit::credit(uint32_t region, const Mark& from) {
+  UnitTimes& u = st_.regions.at(region).unit[kCp];
+  u.busy += st_.cycles(stats_.ps(kBusy) - from.ps[kBusy]);
+  u.blocked += st_.cycles(stats_.ps(kBlocked) - from.ps[kBlocked]);
+  u.mem_wait += st_.cycles(stats_.ps(kMemWait) - from.ps[kMemWait]);
+}
+
+void CommandUnit::add_work(uint32_t region, const core::Counters& before) {
+  RegionRecord& r = st_.regions.at(region);
+  for (uint32_t i = 0; i < regs::COUNTER_COUNT; ++i) r.work[i] += st_.cp.counters().v[i] - before.v[i];
+}
+
+void CommandUnit::issue(WorkBatch b, uint32_t region) {
   flush();
+  b.region = region;
+  st_.regions.charge(b, memory_cycles_of(st_.cfg.memory, b));
   ++st_.in_flight;
   BatchFifo& f = *st_.into[0];
   if (f.full()) stats_.enter(kBlocked);
@@ -90,6 +130,9 @@ void CommandUnit::fence(const chip::Command& c) {
 }
 
 void CommandUnit::swap(const chip::Command& c) {
+  flush();
+  const uint32_t region = st_.regions.open(RegionKind::Swap, st_.swaps_executed, now_ps());
+  const Mark m = mark();
   drain();
   const uint64_t drawn_ps = now_ps();  // everything before the SWAP has drawn
   const bool waited = st_.flip_pending;
@@ -99,12 +142,17 @@ void CommandUnit::swap(const chip::Command& c) {
     while (st_.flip_pending) wait(flip_done_);
     stats_.enter(kBusy);
   }
+  const core::Counters before = st_.cp.counters();
   const chip::WorkItem w = st_.cp.execute(st_.host.decode(c.addr), c);
+  add_work(region, before);
   WorkBatch resolve;
   if (recorder_.resolve_batch(w, resolve)) {
-    issue(resolve);
+    const uint32_t rr = st_.regions.open(RegionKind::Resolve, st_.swaps_executed, now_ps());
+    st_.regions.at(rr).work[static_cast<uint32_t>(Counter::RESOLVED_PIXELS)] = w.resolved_pixels;
+    issue(resolve, rr);
     drain();
   }
+  ++st_.swaps_executed;
   FlipRecord f;
   f.frame = static_cast<uint32_t>(st_.flips.size());
   f.interval = w.swap_interval;
@@ -116,8 +164,10 @@ void CommandUnit::swap(const chip::Command& c) {
     // the command processor goes on and the flip happens on its own at the vblank.
     pending_ = f;
     pending_target_vsync_ = st_.vsyncs + w.swap_interval;
+    pending_region_ = region;
     st_.flip_pending = true;
     flip_requested_.notify();
+    credit(region, m);
     return;
   }
   if (w.swap_interval > 0) {
@@ -132,16 +182,22 @@ void CommandUnit::swap(const chip::Command& c) {
     f.tear_line = static_cast<int>(st_.scan_line);
     ++st_.tearing_flips;
   }
-  complete_flip(f);
+  credit(region, m);
+  complete_flip(f, region);
 }
 
-void CommandUnit::complete_flip(FlipRecord f) {
+void CommandUnit::complete_flip(FlipRecord f, uint32_t region) {
   st_.displayed = st_.cp.front_buffer();
   if (st_.swaps_pending > 0) --st_.swaps_pending;
   f.flip_ps = now_ps();
   f.vsync = st_.vsyncs;
   st_.flips.push_back(f);
-  for (TimingObserver* o : st_.observers) o->on_flip(f);
+  if (st_.snapshot) st_.flip_snapshots.push_back(st_.snapshot());
+  const RegionRecord& r = st_.regions.close(region, f.flip_ps, st_.cycle_ps);
+  for (TimingObserver* o : st_.observers) {
+    o->on_flip(f);
+    o->on_region(r);
+  }
 }
 
 void CommandUnit::flipper() {
@@ -150,7 +206,7 @@ void CommandUnit::flipper() {
     while (st_.vsyncs < pending_target_vsync_) wait(st_.vblank);
     ++st_.vsync_waits;
     st_.vsync_wait_ps += now_ps() - pending_.ready_ps;
-    complete_flip(pending_);
+    complete_flip(pending_, pending_region_);
     st_.flip_pending = false;
     flip_done_.notify();
     if (st_.quiet()) st_.quieted.notify();

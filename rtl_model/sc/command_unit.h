@@ -28,11 +28,18 @@ class CommandUnit : public sc_core::sc_module {
   void execute(const chip::Command& c);
   void swap(const chip::Command& c);
   void fence(const chip::Command& c);
-  void issue(const WorkBatch& b);
+  void issue(WorkBatch b, uint32_t region);
+  // The command processor's own state times, to credit a region with what it spent on it.
+  struct Mark {
+    uint64_t ps[kStateCount];
+  };
+  Mark mark() const;
+  void credit(uint32_t region, const Mark& from);
+  void add_work(uint32_t region, const core::Counters& before);
   void drain();
   void flush();  // waits out the decode cycles charged so far
   void flipper();  // triple buffering: completes a pending flip at its vblank
-  void complete_flip(FlipRecord f);
+  void complete_flip(FlipRecord f, uint32_t region);
 
   ChipState& st_;
   WorkRecorder recorder_;
@@ -41,6 +48,7 @@ class CommandUnit : public sc_core::sc_module {
   uint32_t draws_ = 0;
   FlipRecord pending_;
   uint32_t pending_target_vsync_ = 0;
+  uint32_t pending_region_ = 0;
   sc_core::sc_event flip_requested_, flip_done_;
 };
 

@@ -7,9 +7,10 @@ namespace rg1::sc {
 using sc_core::sc_time;
 
 PipelineStage::PipelineStage(sc_core::sc_module_name name, Unit unit, uint64_t cycle_ps, BatchFifo& in, BatchFifo* out,
-                             MemoryController& mem, std::vector<Client> clients, BatchSink* sink)
+                             MemoryController& mem, std::vector<Client> clients, BatchSink* sink,
+                             RegionLedger& regions)
     : sc_core::sc_module(name), unit_(unit), cycle_ps_(cycle_ps), in_(in), out_(out), mem_(mem),
-      clients_(std::move(clients)), sink_(sink) {
+      clients_(std::move(clients)), sink_(sink), regions_(regions) {
   SC_THREAD(run);
 }
 
@@ -27,12 +28,19 @@ void PipelineStage::run() {
     }
     if (compute_end > start) wait(sc_time::from_value(compute_end - start));
     if (mem_end > compute_end) {
-      stats_.enter(kBlocked);  // the unit's own work is done; memory is not
+      stats_.enter(kMemWait);  // the unit's own work is done; memory is not
       wait(sc_time::from_value(mem_end - compute_end));
+      regions_.at(b.region).unit[unit_].mem_wait += (mem_end - compute_end) / cycle_ps_;
     }
     if (out_) {
-      if (out_->full()) stats_.enter(kBlocked);
-      out_->put(b);
+      if (out_->full()) {
+        stats_.enter(kBlocked);
+        const uint64_t held = now_ps();
+        out_->put(b);
+        regions_.at(b.region).unit[unit_].blocked += (now_ps() - held) / cycle_ps_;
+      } else {
+        out_->put(b);
+      }
     } else if (sink_) {
       sink_->batch_done(b);
     }

@@ -9,6 +9,7 @@
 
 #include "rtl_model/sc/bounded_fifo.h"
 #include "rtl_model/sc/memory_controller.h"
+#include "rtl_model/sc/region_stats.h"
 #include "rtl_model/sc/unit_stats.h"
 #include "rtl_model/sc/work_batch.h"
 
@@ -27,7 +28,7 @@ class PipelineStage : public sc_core::sc_module {
  public:
   SC_HAS_PROCESS(PipelineStage);
   PipelineStage(sc_core::sc_module_name name, Unit unit, uint64_t cycle_ps, BatchFifo& in, BatchFifo* out,
-                MemoryController& mem, std::vector<Client> clients, BatchSink* sink);
+                MemoryController& mem, std::vector<Client> clients, BatchSink* sink, RegionLedger& regions);
 
   const UnitStats& stats() const { return stats_; }
   UnitStats& stats() { return stats_; }
@@ -43,6 +44,7 @@ class PipelineStage : public sc_core::sc_module {
   MemoryController& mem_;
   std::vector<Client> clients_;
   BatchSink* sink_;
+  RegionLedger& regions_;
   UnitStats stats_;
 };
 

@@ -2,18 +2,24 @@
 // counter registers, the report and the trace writers read.
 #pragma once
 
+#include <array>
 #include <cstdint>
+
+#include "rg1/regs.h"
 
 #include "rtl_model/sc/work_batch.h"
 
 namespace rg1::sc {
 
 struct UnitTimes {
-  uint64_t busy = 0, starved = 0, blocked = 0;  // cycles
+  uint64_t busy = 0, starved = 0, blocked = 0, mem_wait = 0;  // cycles (unit_stats.h)
 };
 
 struct FifoLevels {
-  uint32_t level = 0, max = 0, capacity = 0;
+  uint32_t level = 0;
+  uint32_t max = 0;         // run-wide high-water mark since the reset
+  uint32_t window_max = 0;  // highest level since the sampler's previous sample (the interval's)
+  uint32_t capacity = 0;
   uint64_t area_ps = 0;  // entries x picoseconds, for averages over any interval
   double average = 0;    // entries, since the reset
 };
@@ -26,16 +32,22 @@ inline const char* fifo_name(int f) {
 }
 
 struct TimingSnapshot {
-  uint64_t time_ps = 0;  // simulated time now
+  uint64_t time_ps = 0;     // simulated time now
+  uint64_t elapsed_ps = 0;  // simulated time since the counter reset
   uint64_t cycles = 0;   // core cycles since the reset
   UnitTimes unit[kUnitCount];
   FifoLevels fifo[kFifoCount];
   uint64_t mem_busy_cycles = 0, row_misses = 0;
-  uint64_t mem_bytes[kClientCount] = {};
-  uint32_t vsyncs = 0, frames = 0, vsync_waits = 0, tearing_flips = 0;
+  uint64_t mem_bytes[kClientCount] = {};       // moved by now (memory_controller.h)
+  uint64_t mem_row_misses[kClientCount] = {};  // rows opened by now, by the client that opened them
+  uint32_t vsyncs = 0;
+  uint32_t frames = 0;  // flips whose displayed buffer has changed by now
+  uint32_t swaps = 0;   // SWAP commands executed by the command processor
+  uint32_t vsync_waits = 0, tearing_flips = 0;
   uint64_t vsync_wait_cycles = 0;
   uint32_t fifo_stalls = 0;
   uint64_t host_stall_cycles = 0;
+  std::array<uint32_t, regs::COUNTER_COUNT> work{};  // the command processor's work counters
 };
 
 // One SWAP: when its work was done, when it flipped, and where scanout was.
@@ -48,13 +60,16 @@ struct FlipRecord {
   int tear_line = -1;       // interval 0 inside the visible lines: the line scanout was on
 };
 
+struct RegionRecord;  // region_stats.h
+
 // Watchers of the timing model (trace writers, frame grabbers). Units never format output;
 // they report here.
 class TimingObserver {
  public:
   virtual ~TimingObserver() = default;
   virtual void on_sample(const TimingSnapshot&) {}
-  virtual void on_draw(uint32_t /*draw*/, uint64_t /*begin_ps*/, uint64_t /*end_ps*/) {}
+  // A draw, clear, resolve or swap ended (region_stats.h).
+  virtual void on_region(const RegionRecord&) {}
   virtual void on_flip(const FlipRecord&) {}
 };
 

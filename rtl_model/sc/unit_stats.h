@@ -1,5 +1,6 @@
-// Where a unit's time goes: working, waiting for input (starved) or waiting for its output
-// FIFO or memory (blocked). Time is accumulated at state changes, so a reading at any moment
+// Where a unit's time goes: working (busy), waiting for input (starved), held by the unit after
+// it (blocked: a full output FIFO, or for the command processor a drain or a flip) or waiting for
+// its own memory traffic after its compute is done (memory wait). Time is accumulated at state changes, so a reading at any moment
 // includes the state the unit is in now.
 #pragma once
 
@@ -9,7 +10,7 @@
 
 namespace rg1::sc {
 
-enum UnitState : uint8_t { kStarved, kBusy, kBlocked, kStateCount };
+enum UnitState : uint8_t { kStarved, kBusy, kBlocked, kMemWait, kStateCount };
 
 inline uint64_t now_ps() { return sc_core::sc_time_stamp().value(); }
 

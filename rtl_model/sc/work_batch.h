@@ -37,6 +37,7 @@ struct MemTraffic {
 
 struct WorkBatch {
   uint32_t draw = 0;       // 1-based draw number, 0 for clears and resolves
+  uint32_t region = 0;     // the command's entry in the region ledger (region_stats.h)
   bool last = false;       // the last batch of its command
   uint32_t triangles = 0;  // input triangles
   uint64_t cycles[kUnitCount] = {};

@@ -187,6 +187,12 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   out << line;
 
   if (a.report) write_json(*a.report, rep);
+  if (a.stats) {
+    if (!r.timing) throw std::invalid_argument("--stats needs a timed fidelity (--fidelity approx): functional has no time");
+    std::ofstream f(*a.stats);
+    f << render::stats_text(*r.timing);
+    if (!f) throw std::runtime_error("cannot write " + *a.stats);
+  }
   return (a.check && !ok) ? 2 : 0;
 }
 
@@ -206,6 +212,7 @@ Subcommand add_render(CLI::App& app) {
   r->add_option("--capture", a->capture, "Record every host access into a .rg1cap file (rg1 replay, rg1 dump)");
   r->add_option("--trace", a->trace, "approx: write a Chrome/Perfetto JSON trace of the counters (docs/timing.md)");
   r->add_option("--trace-csv", a->trace_csv, "approx: write the counter samples as CSV, one row per sample, cumulative counters");
+  r->add_option("--stats", a->stats, "approx: per-frame and per-draw statistics as text (gem5 stats.txt style)");
   r->add_option("--trace-interval", a->trace_interval, "approx: cycles between trace counter samples")->default_val(1000);
   r->add_option("--swap-interval", a->swap_interval, "Override the scene's swap interval (0: flip at once, for benchmarks)");
   r->add_option("--clock-mhz", a->clock_mhz, "approx: core clock")->default_val(100.0);

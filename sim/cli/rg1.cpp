@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
       rg1::cli::add_diff(app),
       rg1::cli::add_sweep(app),
       rg1::cli::add_sweep_merge(app),
+      rg1::cli::add_trace(app),
   };
   CLI11_PARSE(app, argc, argv);
   try {

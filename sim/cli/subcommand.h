@@ -22,5 +22,6 @@ Subcommand add_quality(CLI::App& app);  // quality_command.cpp
 Subcommand add_diff(CLI::App& app);     // diff_command.cpp
 Subcommand add_sweep(CLI::App& app);    // sweep_command.cpp
 Subcommand add_sweep_merge(CLI::App& app);  // sweep_command.cpp
+Subcommand add_trace(CLI::App& app);    // trace_command.cpp
 
 }  // namespace rg1::cli

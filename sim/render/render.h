@@ -13,6 +13,7 @@
 #include "driver/device.h"
 #include "rtl_model/core/zunit_if.h"
 #include "rtl_model/sc/timing_config.h"
+#include "rtl_model/sc/region_stats.h"
 #include "rtl_model/sc/timing_snapshot.h"
 #include "sim/compare/image.h"
 #include "sim/scene/scene.h"
@@ -46,6 +47,8 @@ struct TimingResult {
   double real_time_factor = 0;   // chip_seconds / wall_seconds
   sc::TimingSnapshot end;        // every timing counter at that moment, 64-bit
   std::vector<sc::FlipRecord> flips;
+  std::vector<sc::TimingSnapshot> flip_snapshots;  // every counter at each flip
+  std::vector<sc::RegionRecord> regions;           // per draw, clear, resolve and swap
   uint64_t host_bus_ps = 0;      // time the host spent on bus transfers
   uint64_t trace_events = 0;
 };

@@ -66,6 +66,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
     // cycle.
     hb.wait_until(chip.quiet_event(), [&chip] { return chip.quiet(); });
     t.end = chip.snapshot();
+    chip.detach_observers();  // the traces end with this snapshot, not with the bookkeeping after it
     run_records = cap.records.size();
     t.host_bus_ps = hb.bus_ps();
     read_counters(hb, r);
@@ -92,6 +93,8 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   t.chip_seconds = static_cast<double>(t.end.time_ps) * 1e-12;
   t.real_time_factor = r.wall_seconds > 0 ? t.chip_seconds / r.wall_seconds : 0;
   t.flips = chip.flips();
+  t.flip_snapshots = chip.flip_snapshots();
+  t.regions = chip.regions();
   r.timing = t;
   return r;
 }

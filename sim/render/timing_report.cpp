@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cstdio>
 
+#include "rtl_model/sc/timing_counters.h"
+#include "traces/region_tables.h"
+
 namespace rg1::render {
 
 namespace {
@@ -44,7 +47,8 @@ void add_timing_json(nlohmann::json& rep, const TimingResult& t) {
   nlohmann::json units = nlohmann::json::object();
   for (int u = 0; u < sc::kUnitCount; ++u) {
     const sc::UnitTimes& x = e.unit[u];
-    units[sc::unit_name(u)] = {{"busy", x.busy}, {"starved", x.starved}, {"blocked", x.blocked},
+    units[sc::unit_name(u)] = {{"busy", x.busy},         {"starved", x.starved},
+                               {"blocked", x.blocked},   {"mem_wait", x.mem_wait},
                                {"busy_pct", pct(x.busy, e.cycles)}};
   }
   units["memory"] = {{"busy", e.mem_busy_cycles}, {"starved", e.cycles - std::min(e.cycles, e.mem_busy_cycles)},
@@ -71,6 +75,25 @@ void add_timing_json(nlohmann::json& rep, const TimingResult& t) {
   rep["host"] = {{"fifo_stalls", e.fifo_stalls}, {"stall_cycles", e.host_stall_cycles},
                  {"bus_seconds", static_cast<double>(t.host_bus_ps) * 1e-12}};
   if (t.trace_events) rep["trace_events"] = t.trace_events;
+  // Every registry counter at the end (rates since the reset), keyed by its CSV column name.
+  nlohmann::json counters = nlohmann::json::object();
+  const sc::TimingSnapshot zero;
+  for (const sc::CounterInfo& c : sc::counter_registry())
+    counters[c.name] = c.kind == sc::CounterKind::Rate ? nlohmann::json(c.rate(zero, e)) : nlohmann::json(c.value(e));
+  rep["counters"] = counters;
+  nlohmann::json frames = nlohmann::json::array(), regions = nlohmann::json::array();
+  for (const traces::StretchStats& s : traces::frames_of(t.flip_snapshots)) frames.push_back(traces::to_json(s));
+  for (const sc::RegionRecord& r : t.regions)
+    if (r.done) regions.push_back(traces::to_json(traces::region_stats(r)));
+  rep["per_frame"] = frames;
+  rep["per_region"] = regions;
+}
+
+std::string stats_text(const TimingResult& t) {
+  std::vector<traces::StretchStats> regions;
+  for (const sc::RegionRecord& r : t.regions)
+    if (r.done) regions.push_back(traces::region_stats(r));
+  return traces::stats_text(traces::frames_of(t.flip_snapshots), regions);
 }
 
 void print_timing(std::ostream& out, const TimingResult& t) {

@@ -13,6 +13,9 @@ namespace rg1::render {
 // memory traffic per client, frame times and swap figures to a report.
 void add_timing_json(nlohmann::json& rep, const TimingResult& t);
 
+// Per frame and per region (draw, clear, resolve, swap), gem5's stats.txt shape (--stats FILE).
+std::string stats_text(const TimingResult& t);
+
 // "  cycles ..." and the lines after it.
 void print_timing(std::ostream& out, const TimingResult& t);
 

@@ -79,7 +79,8 @@ TEST(Approx, TimingCountersCountOnlyInApprox) {
   for (uint32_t i = 0; i < regs::COUNTER_COUNT; ++i) {
     const auto c = static_cast<regs::Counter>(i);
     timing = timing || c == regs::Counter::CYCLES;
-    if (timing) {
+    // SWAPS sits after the timing counters but counts commands, in every fidelity.
+    if (timing && c != regs::Counter::SWAPS) {
       EXPECT_EQ(f.counters.at(regs::counter_name(c)), 0u) << regs::counter_name(c);
     }
   }
@@ -93,12 +94,13 @@ TEST(Approx, TimingCountersCountOnlyInApprox) {
     EXPECT_GT(a.counters.at(busy), 0u) << busy;
   // The demo has no AA: no resolve reads.
   EXPECT_EQ(a.counters.at("mem_bytes_color_read"), 0u);
-  // Each unit's time is all accounted for: busy + starved + blocked = the run.
+  EXPECT_EQ(a.counters.at("swaps"), f.counters.at("swaps"));
+  // Each unit's time is all accounted for: busy + starved + blocked + memory wait = the run.
   const sc::TimingSnapshot& e = a.timing->end;
   // (Each share is rounded down to whole cycles on its own.)
   for (int u = 0; u < sc::kUnitCount; ++u)
-    EXPECT_NEAR(static_cast<double>(e.unit[u].busy + e.unit[u].starved + e.unit[u].blocked),
-                static_cast<double>(e.cycles), 3.0)
+    EXPECT_NEAR(static_cast<double>(e.unit[u].busy + e.unit[u].starved + e.unit[u].blocked + e.unit[u].mem_wait),
+                static_cast<double>(e.cycles), 4.0)
         << sc::unit_name(u);
 }
 
