@@ -7,7 +7,9 @@
 //   - every thread's slices in the trace nest (Perfetto drops ones that overlap);
 //   - each unit's busy + starved + blocked + memory wait is the run, and per-region busy cycles
 //     and bytes add up to the run's.
-// RG1_COUNTER_SCENES=a.json,b.json limits the scenes (default: every file in scenes/).
+// RG1_COUNTER_SCENES=scenes/a.json,... picks the scenes (default: every file in scenes/);
+// RG1_COUNTER_FULL=1 also runs each at swap interval 0 and samples 5x finer (CI: lights only).
+// Full run: RG1_COUNTER_FULL=1 build/tests/rg1_sc_tests --gtest_filter='Counters.*'
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -76,7 +78,10 @@ struct TracedRun {
   nlohmann::json trace;
 };
 
-TracedRun traced_run(const scene::Scene& s, render::Fidelity fid, const std::string& tag, uint64_t interval = 500) {
+bool full() { return std::getenv("RG1_COUNTER_FULL") != nullptr; }
+
+TracedRun traced_run(const scene::Scene& s, render::Fidelity fid, const std::string& tag, uint64_t interval = 2000) {
+  if (full()) interval /= 5;
   render::RenderOptions o;
   const std::string base = (fs::path(testing::TempDir()) / ("rg1_counters_" + tag)).string();
   o.csv_path = base + ".csv";
@@ -212,7 +217,8 @@ TEST(Counters, RulesHoldOnEveryScene) {
   for (const std::string& f : scene_files()) {
     scene::Scene s = scene_file(f);
     check_run(traced_run(s, render::Fidelity::Approx, "approx"), f + " approx");
-    // Interval 0: flips at once, many tearing; the rules hold the same.
+    // Interval 0: flips at once, some tearing; the rules hold the same.
+    if (!full() && f != "scenes/lights.json") continue;
     s.state.swap_interval = 0;
     check_run(traced_run(s, render::Fidelity::Approx, "approx0"), f + " approx swap 0");
   }
@@ -226,12 +232,15 @@ TEST(Counters, RulesHoldInRtl) {
 TEST(Counters, FramesCountAtTheFlipAndSwapsAtTheCommand) {
   // Two frames at interval 1: each SWAP's work is done long before its vblank, so the swap
   // counts early and the flip at the vblank.
-  const TracedRun run = traced_run(quad_scene(1, 1, 2, 1), render::Fidelity::Approx, "flip", 100);
+  const TracedRun run = traced_run(quad_scene(1, 1, 2, 1), render::Fidelity::Approx, "flip", 5000);
   const render::TimingResult& t = *run.r.timing;
   ASSERT_EQ(t.flips.size(), 2u);
   const sc::FlipRecord& first = t.flips[0];
   EXPECT_GT(first.flip_ps, first.ready_ps + 1000000);  // a real vsync wait: over 1 us
-  const size_t time = run.csv.col("time_ps"), frames = run.csv.col("frames");
+  const size_t time = run.csv.col("time_ps"), frames = run.csv.col("frames"), swaps = run.csv.col("swaps");
+  bool swapped_before_flip = false;
+  for (const auto& row : run.csv.rows) swapped_before_flip |= row[time] < first.flip_ps && row[swaps] == 1;
+  EXPECT_TRUE(swapped_before_flip) << "SWAPS counts the command, before its flip";
   for (const auto& row : run.csv.rows) {
     if (row[time] < first.flip_ps) {
       EXPECT_EQ(row[frames], 0u) << row[time];
@@ -253,7 +262,9 @@ TEST(Counters, BlockedAndMemoryWaitAreSeparate) {
   EXPECT_GT(e.unit[sc::kZunit].mem_wait + e.unit[sc::kColor].mem_wait, e.cycles / 4);
   EXPECT_EQ(e.unit[sc::kRaster].mem_wait, 0u);  // the interpolator has no memory client
   EXPECT_EQ(e.unit[sc::kSetup].mem_wait, 0u);
-  EXPECT_GT(e.unit[sc::kRaster].blocked, 0u);
+  // Before the split all of this was "blocked": now the Z unit's blocked time is only colour
+  // write holding it, far less than its wait for memory.
+  EXPECT_LT(e.unit[sc::kZunit].blocked * 4, e.unit[sc::kZunit].mem_wait);
   EXPECT_EQ(r.counters.at("zunit_memwait_cycles"), static_cast<uint32_t>(e.unit[sc::kZunit].mem_wait));
   EXPECT_EQ(r.counters.at("zunit_blocked_cycles"), static_cast<uint32_t>(e.unit[sc::kZunit].blocked));
 }

@@ -1,0 +1,119 @@
+// TraceSummary.*: `rg1 trace summary` names the unit that limits each draw on scenes built to be
+// T&L-bound, fill-bound and memory-bound, from the report and from the trace alike, and its
+// totals are the report's.
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "sim/render/timing_report.h"
+#include "tests/sc/approx_test_util.h"
+#include "traces/trace_summary.h"
+
+namespace rg1::test {
+
+namespace {
+
+// A small, densely tessellated sphere under eight specular spot lights: about 240 T&L cycles per
+// vertex against a few samples per triangle.
+scene::Scene tnl_bound() {
+  std::string lights;
+  for (int i = 0; i < 8; ++i)
+    lights += std::string(i ? "," : "") + R"({"type": "spot", "position": [0, 3, 3], "direction": [0, -1, -1],
+      "diffuse": [0.2, 0.2, 0.2], "specular": [0.3, 0.3, 0.3], "spot_falloff": 4})";
+  return scene::parse_scene(R"({
+    "viewport": {"width": 640, "height": 480},
+    "camera": {"eye": [0, 0, 6], "target": [0, 0, 0], "fov_y_deg": 45, "near": 1, "far": 20},
+    "objects": [{"mesh": {"builtin": "sphere", "segments": 48, "rings": 24}, "transform": {"scale": 0.5},
+                 "material": {"diffuse": [0.8, 0.3, 0.2], "specular": [1, 1, 1], "shininess": 30}}],
+    "lights": [)" + lights + R"(],
+    "state": {"cull": "back", "swap_interval": 0}})",
+                            "tnl_bound", "");
+}
+
+// A quad over most of the screen, unlit: one sample per cycle in colour write. Without depth the
+// memory moves 4 bytes a sample (half a cycle): fill-bound. With depth and four pixel pipes the
+// units take a quarter cycle a sample and memory a whole one: memory-bound.
+scene::Scene quad(bool depth) {
+  scene::Scene s = quad_scene(5, 3.5);
+  s.state.depth_test = depth;
+  s.state.depth_write = depth;
+  return s;
+}
+
+nlohmann::json report(const scene::Scene& s, uint32_t pipes, const std::string& trace = "") {
+  render::RenderOptions o;
+  o.timing.pixel_pipes = pipes;
+  o.trace_path = trace;
+  const render::RenderResult r = render_as(s, render::Fidelity::Approx, o);
+  nlohmann::json rep;
+  render::add_timing_json(rep, *r.timing);
+  return rep;
+}
+
+void expect_draws_limited_by(const traces::Summary& s, const std::string& unit, const std::string& what) {
+  int draws = 0;
+  for (const traces::SummaryRow& r : s.regions) {
+    if (r.kind != "draw") continue;
+    ++draws;
+    EXPECT_EQ(r.limiter, unit) << what << " " << r.label << " (next " << r.next << ", margin " << r.margin_pct << ")";
+    EXPECT_GT(r.margin_pct, 5.0) << what << " " << r.label;
+  }
+  EXPECT_GT(draws, 0) << what;
+}
+
+}  // namespace
+
+TEST(TraceSummary, NamesTheLimiterOfEachDraw) {
+  struct Case {
+    const char* what;
+    scene::Scene s;
+    uint32_t pipes;
+    const char* unit;
+  } cases[] = {{"T&L-bound", tnl_bound(), 1, "tnl"}, {"fill-bound", quad(false), 1, "color"}, {"memory-bound", quad(true), 4, "memory"}};
+  for (const Case& c : cases) {
+    const std::string trace = (std::filesystem::path(testing::TempDir()) / "rg1_summary_trace.json").string();
+    const nlohmann::json rep = report(c.s, c.pipes, trace);
+    expect_draws_limited_by(traces::summarize(rep), c.unit, std::string(c.what) + " report");
+    std::ifstream f(trace);
+    expect_draws_limited_by(traces::summarize(nlohmann::json::parse(f)), c.unit, std::string(c.what) + " trace");
+    std::filesystem::remove(trace);
+  }
+}
+
+TEST(TraceSummary, TotalsAreTheReports) {
+  const std::string trace = (std::filesystem::path(testing::TempDir()) / "rg1_summary_totals.json").string();
+  const nlohmann::json rep = report(scene_file("scenes/lights.json"), 1, trace);
+  std::ifstream f(trace);
+  for (const traces::Summary& s : {traces::summarize(rep), traces::summarize(nlohmann::json::parse(f))}) {
+    const nlohmann::json j = traces::summary_json(s);
+    EXPECT_EQ(j["frames"].size(), rep["per_frame"].size());
+    for (const char* u : {"tnl", "setup", "raster", "zunit", "color"})
+      EXPECT_NEAR(j["region_busy"][u].get<double>(), rep["units"][u]["busy"].get<double>(), 4.0) << u;
+    // Every byte the pipeline moved belongs to a region (scanout and host writes to none).
+    for (const char* c : {"z_read", "z_write", "color_write", "color_read", "vertex"})
+      EXPECT_EQ(j["bytes"].value(c, uint64_t{0}), rep["memory_bytes"][c].get<uint64_t>()) << c;
+    uint64_t frame_cycles = 0;
+    for (const nlohmann::json& fr : rep["per_frame"]) frame_cycles += fr["cycles"].get<uint64_t>();
+    EXPECT_LE(frame_cycles, rep["total_cycles"].get<uint64_t>());
+  }
+  std::filesystem::remove(trace);
+}
+
+TEST(TraceSummary, ForeignFilesAreAClearError) {
+  EXPECT_THROW(traces::summarize(nlohmann::json{{"hello", 1}}), std::runtime_error);
+  EXPECT_THROW(traces::diff_text(nlohmann::json::object(), nlohmann::json::object()), std::runtime_error);
+}
+
+TEST(TraceSummary, DiffPutsTheChangedUnitFirst) {
+  // Four pipes cut the colour write's and the Z unit's busy cycles four-fold; T&L does not change.
+  const nlohmann::json a = report(quad(true), 1), b = report(quad(true), 4);
+  const std::string d = traces::diff_text(a, b);
+  const size_t first = d.find('\n', d.find("(change in cycles per frame)")) + 1;
+  const std::string top = d.substr(first, d.find(' ', first) - first);
+  EXPECT_TRUE(top == "color" || top == "zunit") << d;
+}
+
+}  // namespace rg1::test
