@@ -9,6 +9,7 @@
 
 #include "rtl_model/sc/region_stats.h"
 #include "traces/region_tables.h"
+#include "traces/trace_files.h"
 
 namespace rg1::traces {
 
@@ -31,11 +32,12 @@ void append_fixed(std::string& out, uint64_t scaled, int decimals) {
 }
 }  // namespace
 
-ChromeTrace::ChromeTrace(const std::string& path, const std::string& process_name) : path_(path), f_(path) {
+ChromeTrace::ChromeTrace(const std::string& path, const std::string& process_name, const std::vector<std::string>& select)
+    : path_(path), f_(plain_path(path)) {
   if (!f_) throw std::runtime_error("cannot write trace " + path);
   // The registry's tracks, in its order.
   for (const sc::CounterInfo& c : sc::counter_registry()) {
-    if (c.track.empty()) continue;
+    if (c.track.empty() || !selected(select, c.track)) continue;
     auto t = std::find_if(tracks_.begin(), tracks_.end(), [&c](const Track& x) { return x.name == c.track; });
     if (t == tracks_.end()) t = tracks_.insert(tracks_.end(), Track{c.track, {}, {}});
     t->series.push_back(&c);
@@ -136,8 +138,9 @@ void ChromeTrace::finish(const sc::TimingSnapshot& last) {
   finished_ = true;
   on_sample(last);
   f_ << "\n]}\n";
-  f_.flush();
+  f_.close();
   if (!f_) throw std::runtime_error("cannot write trace " + path_);
+  finish_file(path_);
 }
 
 }  // namespace rg1::traces

@@ -21,8 +21,10 @@ namespace rg1::traces {
 
 class ChromeTrace final : public sc::TimingObserver {
  public:
-  // Throws std::runtime_error when the file cannot be written.
-  ChromeTrace(const std::string& path, const std::string& process_name);
+  // Throws std::runtime_error when the file cannot be written. A path ending in ".gz" is
+  // written gzip-compressed; `select` keeps the counter tracks whose names start with one of
+  // its items (traces/trace_files.h; empty: all). Slices are always written.
+  ChromeTrace(const std::string& path, const std::string& process_name, const std::vector<std::string>& select = {});
   ~ChromeTrace() override;
   ChromeTrace(const ChromeTrace&) = delete;
   ChromeTrace& operator=(const ChromeTrace&) = delete;

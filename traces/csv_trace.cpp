@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "rtl_model/sc/timing_counters.h"
+#include "traces/trace_files.h"
 
 namespace rg1::traces {
 
@@ -10,19 +11,36 @@ namespace {
 bool is_column(const sc::CounterInfo& c) { return c.kind != sc::CounterKind::Rate; }
 }  // namespace
 
-CsvTrace::CsvTrace(const std::string& path) : path_(path), f_(path) {
+CsvTrace::CsvTrace(const std::string& path, const std::vector<std::string>& select) : path_(path), f_(plain_path(path)) {
   if (!f_) throw std::runtime_error("cannot write the CSV trace " + path);
+  for (const sc::CounterInfo& c : sc::counter_registry())
+    if (is_column(c) && (c.name == "time_ps" || c.name == "cycles" || selected(select, c.name))) cols_.push_back(&c);
   f_ << header() << "\n";
 }
 
-std::string CsvTrace::header() {
+std::string CsvTrace::header() const {
+  std::string h;
+  for (const sc::CounterInfo* c : cols_) h += (h.empty() ? "" : ",") + c->name;
+  return h;
+}
+
+std::string CsvTrace::row(const sc::TimingSnapshot& s) const {
+  std::string r;
+  for (const sc::CounterInfo* c : cols_) {
+    if (!r.empty()) r.push_back(',');
+    r += std::to_string(c->value(s));
+  }
+  return r;
+}
+
+std::string CsvTrace::full_header() {
   std::string h;
   for (const sc::CounterInfo& c : sc::counter_registry())
     if (is_column(c)) h += (h.empty() ? "" : ",") + c.name;
   return h;
 }
 
-std::string CsvTrace::row(const sc::TimingSnapshot& s) {
+std::string CsvTrace::full_row(const sc::TimingSnapshot& s) {
   std::string r;
   for (const sc::CounterInfo& c : sc::counter_registry()) {
     if (!is_column(c)) continue;
@@ -50,8 +68,9 @@ void CsvTrace::finish(const sc::TimingSnapshot& last) {
     ++rows_;
     have_pending_ = false;
   }
-  f_.flush();
+  f_.close();
   if (!f_) throw std::runtime_error("error writing the CSV trace " + path_);
+  finish_file(path_);
 }
 
 }  // namespace rg1::traces

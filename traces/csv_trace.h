@@ -9,6 +9,9 @@
 #include <cstdint>
 #include <fstream>
 #include <string>
+#include <vector>
+
+#include "rtl_model/sc/timing_counters.h"
 
 #include "rtl_model/sc/timing_snapshot.h"
 
@@ -16,16 +19,23 @@ namespace rg1::traces {
 
 class CsvTrace final : public sc::TimingObserver {
  public:
-  explicit CsvTrace(const std::string& path);  // throws std::runtime_error if it cannot write
+  // Throws std::runtime_error if it cannot write. A path ending in ".gz" is written
+  // gzip-compressed; `select` keeps the columns whose names start with one of its items (and
+  // always time_ps and cycles).
+  explicit CsvTrace(const std::string& path, const std::vector<std::string>& select = {});
   void on_sample(const sc::TimingSnapshot& s) override;
   // Takes the last sample and flushes; throws std::runtime_error on a write error.
   void finish(const sc::TimingSnapshot& last);
   uint64_t rows() const { return rows_; }
 
-  static std::string header();
-  static std::string row(const sc::TimingSnapshot& s);
+  std::string header() const;
+  std::string row(const sc::TimingSnapshot& s) const;
+  // Every column, as the trace writes without a selection.
+  static std::string full_header();
+  static std::string full_row(const sc::TimingSnapshot& s);
 
  private:
+  std::vector<const sc::CounterInfo*> cols_;
   std::string path_;
   std::ofstream f_;
   uint64_t rows_ = 0;

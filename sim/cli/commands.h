@@ -22,6 +22,7 @@ struct RenderArgs {
   // approx fidelity
   std::optional<std::string> trace;    // Chrome/Perfetto JSON
   std::optional<std::string> trace_csv;  // the same counter samples as CSV
+  std::string trace_select;            // track / column prefixes to keep
   std::optional<std::string> stats;    // per-frame and per-region statistics, gem5 stats.txt style
   uint64_t trace_interval = 1000;      // cycles between counter samples
   std::optional<int> swap_interval;    // overrides the scene's

@@ -66,6 +66,7 @@ int render_command(const RenderArgs& a, std::ostream& out) {
     if (a.trace_interval == 0) throw std::invalid_argument("--trace-interval must be at least 1 cycle");
     if (a.trace) opt.trace_path = *a.trace;
     if (a.trace_csv) opt.csv_path = *a.trace_csv;
+    opt.trace_select = a.trace_select;
   }
   const render::RenderResult r = render::render_scene(s, opt);
 
@@ -212,6 +213,8 @@ Subcommand add_render(CLI::App& app) {
   r->add_option("--capture", a->capture, "Record every host access into a .rg1cap file (rg1 replay, rg1 dump)");
   r->add_option("--trace", a->trace, "approx: write a Chrome/Perfetto JSON trace of the counters (docs/timing.md)");
   r->add_option("--trace-csv", a->trace_csv, "approx: write the counter samples as CSV, one row per sample, cumulative counters");
+  r->add_option("--trace-select", a->trace_select,
+                "approx: keep only the counter tracks / CSV columns starting with these (comma-separated: tnl,memory,bandwidth)");
   r->add_option("--stats", a->stats, "approx: per-frame and per-draw statistics as text (gem5 stats.txt style)");
   r->add_option("--trace-interval", a->trace_interval, "approx: cycles between trace counter samples")->default_val(1000);
   r->add_option("--swap-interval", a->swap_interval, "Override the scene's swap interval (0: flip at once, for benchmarks)");

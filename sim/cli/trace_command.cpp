@@ -1,5 +1,4 @@
 // rg1 trace summary FILE | rg1 trace diff A B | rg1 trace counters: reading runs back.
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
@@ -8,6 +7,7 @@
 
 #include "rtl_model/sc/timing_counters.h"
 #include "sim/cli/subcommand.h"
+#include "traces/trace_files.h"
 #include "traces/trace_summary.h"
 
 namespace rg1::cli {
@@ -15,10 +15,9 @@ namespace rg1::cli {
 namespace {
 
 nlohmann::json read_json(const std::string& path) {
-  std::ifstream f(path);
-  if (!f) throw std::runtime_error("cannot read " + path);
+  const std::string text = traces::read_file(path);  // plain or .gz
   try {
-    return nlohmann::json::parse(f);
+    return nlohmann::json::parse(text);
   } catch (const nlohmann::json::exception& e) {
     throw std::runtime_error(path + ": not JSON: " + e.what());
   }

@@ -34,6 +34,7 @@ struct RenderOptions {
   sc::TimingConfig timing;       // approx: clock, FIFOs, cost models, memory, bus, display
   std::string trace_path;        // approx: non-empty: write a Chrome/Perfetto JSON trace here
   std::string csv_path;          // approx: non-empty: write the counter samples as CSV here
+  std::string trace_select;      // approx: comma-separated track / column prefixes (empty: all)
   // approx: a Z unit in place of the C++ core (not owned), and its clock count for timing.
   core::ZUnit* zunit = nullptr;
   std::function<uint64_t()> zunit_clocks;

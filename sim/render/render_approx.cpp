@@ -10,6 +10,7 @@
 #include "sim/render/scene_player.h"
 #include "traces/chrome_trace.h"
 #include "traces/csv_trace.h"
+#include "traces/trace_files.h"
 
 namespace rg1::render {
 
@@ -45,12 +46,13 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   chip.add_observer(&grabber);
   std::unique_ptr<traces::ChromeTrace> trace;
   if (!opt.trace_path.empty()) {
-    trace = std::make_unique<traces::ChromeTrace>(opt.trace_path, "RG-1 approx: " + title);
+    trace = std::make_unique<traces::ChromeTrace>(opt.trace_path, "RG-1 approx: " + title,
+                                                  traces::split_select(opt.trace_select));
     chip.add_observer(trace.get());
   }
   std::unique_ptr<traces::CsvTrace> csv;
   if (!opt.csv_path.empty()) {
-    csv = std::make_unique<traces::CsvTrace>(opt.csv_path);
+    csv = std::make_unique<traces::CsvTrace>(opt.csv_path, traces::split_select(opt.trace_select));
     chip.add_observer(csv.get());
   }
   capture::Capture cap;

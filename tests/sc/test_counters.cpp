@@ -121,7 +121,7 @@ void check_run(const TracedRun& run, const std::string& what) {
     for (size_t k : cumulative) ASSERT_GE(c.rows[i][k], c.rows[i - 1][k]) << c.header[k] << " row " << i;
   }
   // The last row is the report's totals, column by column.
-  EXPECT_EQ(traces::CsvTrace::row(e), [&] {
+  EXPECT_EQ(traces::CsvTrace::full_row(e), [&] {
     std::string s;
     for (uint64_t v : c.rows.back()) s += (s.empty() ? "" : ",") + std::to_string(v);
     return s;
@@ -299,7 +299,7 @@ TEST(Counters, RegistryMatchesTheRegisterMap) {
     if (c.kind == sc::CounterKind::Rate) {
       EXPECT_TRUE(static_cast<bool>(c.per)) << c.name;
     } else {
-      EXPECT_NE(traces::CsvTrace::header().find(c.name), std::string::npos) << c.name;
+      EXPECT_NE(traces::CsvTrace::full_header().find(c.name), std::string::npos) << c.name;
     }
   }
 }

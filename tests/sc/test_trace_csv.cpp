@@ -33,7 +33,7 @@ TEST(Trace, CsvRowsAreCumulativeAndEndAtTheTotals) {
   std::string line;
   ASSERT_TRUE(std::getline(f, line));
   const std::vector<std::string> header = split(line);
-  EXPECT_EQ(line, traces::CsvTrace::header());
+  EXPECT_EQ(line, traces::CsvTrace::full_header());
   size_t cycles_col = 0, zbusy_col = 0, frames_col = 0;
   for (size_t i = 0; i < header.size(); ++i) {
     if (header[i] == "cycles") cycles_col = i;

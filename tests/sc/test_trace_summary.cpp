@@ -1,8 +1,10 @@
 // TraceSummary.*: `rg1 trace summary` names the unit that limits each draw on scenes built to be
 // T&L-bound, fill-bound and memory-bound, from the report and from the trace alike, and its
-// totals are the report's.
+// totals are the report's. TraceSize.*: a selection of tracks and gzip output keep it small.
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -114,6 +116,43 @@ TEST(TraceSummary, DiffPutsTheChangedUnitFirst) {
   const size_t first = d.find('\n', d.find("(change in cycles per frame)")) + 1;
   const std::string top = d.substr(first, d.find(' ', first) - first);
   EXPECT_TRUE(top == "color" || top == "zunit") << d;
+}
+
+}  // namespace rg1::test
+
+namespace rg1::test {
+
+TEST(TraceSize, SelectionAndGzipShrinkTheTraceAndKeepItReadable) {
+  namespace fs = std::filesystem;
+  const scene::Scene s = scene_file("scenes/demo.json");
+  const std::string dir = testing::TempDir();
+  render::RenderOptions all, some;
+  all.trace_path = dir + "rg1_size_all.json";
+  all.csv_path = dir + "rg1_size_all.csv";
+  some.trace_path = dir + "rg1_size_some.json.gz";
+  some.csv_path = dir + "rg1_size_some.csv.gz";
+  some.trace_select = "tnl,memory,bytes";
+  const render::RenderResult a = render_as(s, render::Fidelity::Approx, all);
+  const render::RenderResult b = render_as(s, render::Fidelity::Approx, some);
+  EXPECT_EQ(a.timing->total_cycles, b.timing->total_cycles);
+  EXPECT_LT(fs::file_size(some.trace_path) * 20, fs::file_size(all.trace_path));
+  EXPECT_LT(fs::file_size(some.csv_path) * 5, fs::file_size(all.csv_path));
+  EXPECT_FALSE(fs::exists(some.trace_path + ".part"));
+  // The compressed trace holds the kept tracks and every slice.
+  std::string cmd = "gzip -dc " + some.trace_path + " > " + dir + "rg1_size_some.json";
+  ASSERT_EQ(std::system(cmd.c_str()), 0);
+  std::ifstream f(dir + "rg1_size_some.json");
+  const nlohmann::json j = nlohmann::json::parse(f);
+  std::set<std::string> tracks;
+  int draws = 0;
+  for (const nlohmann::json& e : j["traceEvents"]) {
+    if (e["ph"] == "C") tracks.insert(e["name"].get<std::string>());
+    if (e["ph"] == "X" && e.value("cat", "") == "draw") ++draws;
+  }
+  EXPECT_EQ(tracks, (std::set<std::string>{"tnl", "memory"}));
+  EXPECT_EQ(draws, 3);
+  for (const std::string& p : {all.trace_path, all.csv_path, some.trace_path, some.csv_path, dir + "rg1_size_some.json"})
+    fs::remove(p);
 }
 
 }  // namespace rg1::test
