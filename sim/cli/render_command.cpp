@@ -63,6 +63,7 @@ int render_command(const RenderArgs& a, std::ostream& out) {
     if (a.trace_interval == 0) throw std::invalid_argument("--trace-interval must be at least 1 cycle");
     if (a.trace) opt.trace_path = *a.trace;
     if (a.trace_csv) opt.csv_path = *a.trace_csv;
+    opt.trace_select = a.trace_select;
   }
   const render::RenderResult r = render::render_scene(s, opt);
 
@@ -169,6 +170,12 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   out << line;
 
   if (a.report) write_json(*a.report, rep);
+  if (a.stats) {
+    if (!r.timing) throw std::invalid_argument("--stats needs a timed fidelity (--fidelity approx): functional has no time");
+    std::ofstream f(*a.stats);
+    f << render::stats_text(*r.timing);
+    if (!f) throw std::runtime_error("cannot write " + *a.stats);
+  }
   return (a.check && !ok) ? 2 : 0;
 }
 
@@ -191,6 +198,9 @@ Subcommand add_render(CLI::App& app) {
   r->add_option("--capture", a->capture, "Record every host access into a .rg1cap file (rg1 replay, rg1 dump)");
   r->add_option("--trace", a->trace, "approx: write a Chrome/Perfetto JSON trace of the counters (docs/timing.md)");
   r->add_option("--trace-csv", a->trace_csv, "approx: write the counter samples as CSV, one row per sample, cumulative counters");
+  r->add_option("--trace-select", a->trace_select,
+                "approx: keep only the counter tracks / CSV columns starting with these (comma-separated: tnl,memory,bandwidth)");
+  r->add_option("--stats", a->stats, "approx: per-frame and per-draw statistics as text (gem5 stats.txt style)");
   r->add_option("--trace-interval", a->trace_interval, "approx: cycles between trace counter samples")->default_val(1000);
   r->add_option("--swap-interval", a->swap_interval, "Override the scene's swap interval (0: flip at once, for benchmarks)");
   add_chip_options(r, std::shared_ptr<ChipArgs>(a, &a->chip));

@@ -12,6 +12,7 @@
 #include "driver/device.h"
 #include "rtl_model/sc/timed_unit.h"
 #include "rtl_model/sc/timing_config.h"
+#include "rtl_model/sc/region_stats.h"
 #include "rtl_model/sc/timing_snapshot.h"
 #include "sim/compare/image.h"
 #include "sim/scene/scene.h"
@@ -34,6 +35,7 @@ struct RenderOptions {
   sc::TimingConfig timing;       // approx: clock, FIFOs, cost models, memory, bus, display
   std::string trace_path;        // approx: non-empty: write a Chrome/Perfetto JSON trace here
   std::string csv_path;          // approx: non-empty: write the counter samples as CSV here
+  std::string trace_select;      // approx: comma-separated track / column prefixes (empty: all)
   // rtl: the RTL units to run inside approx, by name (sim/render/rtl_units.h); empty: all.
   std::vector<std::string> rtl_units;
   // approx: unit implementations that keep their own time, in place of C++ cores and of their
@@ -49,6 +51,8 @@ struct TimingResult {
   double real_time_factor = 0;   // chip_seconds / wall_seconds
   sc::TimingSnapshot end;        // every timing counter at that moment, 64-bit
   std::vector<sc::FlipRecord> flips;
+  std::vector<sc::TimingSnapshot> flip_snapshots;  // every counter at each flip
+  std::vector<sc::RegionRecord> regions;           // per draw, clear, resolve and swap
   uint64_t host_bus_ps = 0;      // time the host spent on bus transfers
   uint64_t trace_events = 0;
   double wall_seconds = 0;       // the timed run's, as RenderResult::wall_seconds

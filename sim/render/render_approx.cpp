@@ -12,6 +12,7 @@
 #include "sim/render/scene_player.h"
 #include "traces/chrome_trace.h"
 #include "traces/csv_trace.h"
+#include "traces/trace_files.h"
 
 namespace rg1::render {
 
@@ -47,12 +48,13 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   chip.add_observer(&grabber);
   std::unique_ptr<traces::ChromeTrace> trace;
   if (!opt.trace_path.empty()) {
-    trace = std::make_unique<traces::ChromeTrace>(opt.trace_path, "RG-1 approx: " + title);
+    trace = std::make_unique<traces::ChromeTrace>(opt.trace_path, "RG-1 approx: " + title,
+                                                  traces::split_select(opt.trace_select));
     chip.add_observer(trace.get());
   }
   std::unique_ptr<traces::CsvTrace> csv;
   if (!opt.csv_path.empty()) {
-    csv = std::make_unique<traces::CsvTrace>(opt.csv_path);
+    csv = std::make_unique<traces::CsvTrace>(opt.csv_path, traces::split_select(opt.trace_select));
     chip.add_observer(csv.get());
   }
   capture::Capture cap;
@@ -71,6 +73,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
     // cycle.
     hb.wait_until(chip.quiet_event(), [&chip] { return chip.quiet(); });
     t.end = chip.snapshot();
+    chip.detach_observers();  // the traces end with this snapshot, not with the bookkeeping after it
     run_records = cap.records.size();
     t.host_bus_ps = hb.bus_ps();
     read_counters(chip_bus, r);
@@ -98,6 +101,8 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   t.chip_seconds = static_cast<double>(t.end.time_ps) * 1e-12;
   t.real_time_factor = r.wall_seconds > 0 ? t.chip_seconds / r.wall_seconds : 0;
   t.flips = chip.flips();
+  t.flip_snapshots = chip.flip_snapshots();
+  t.regions = chip.regions();
   r.timing = t;
   return r;
 }
