@@ -2,6 +2,8 @@
 
 #include <cstring>
 
+#include "rg1/regs_limits.h"
+
 namespace rg1::driver {
 
 using namespace rg1::regs;
@@ -56,21 +58,26 @@ void Device::state_f(uint32_t addr, float value) { state(addr, bits(value)); }
 
 void Device::command(uint32_t addr, uint32_t value) { fifo_write(addr, value); }
 
-uint32_t Device::alloc(uint32_t bytes, const char* what) {
+OutOfMemory::OutOfMemory(const std::string& buffer_name, uint64_t buffer_bytes, uint64_t needed, uint64_t board)
+    : DriverError("out of video memory: " + buffer_name + " needs " + std::to_string(buffer_bytes) +
+                  " bytes, which makes " + std::to_string(needed) + " bytes of video memory in all; the board has " +
+                  std::to_string(board)),
+      buffer(buffer_name), bytes(buffer_bytes), needed_bytes(needed), board_bytes(board) {}
+
+// Sizes are 64-bit so that no request can wrap around and look small.
+uint32_t Device::alloc(uint64_t bytes, const char* what) {
   const uint32_t at = align_up(next_free_, 64);
-  if (uint64_t{at} + bytes > memory_bytes_) {
-    throw DriverError(std::string("out of video memory: ") + what + " needs " + std::to_string(bytes) +
-                      " bytes at offset " + std::to_string(at) + ", the board has " +
-                      std::to_string(memory_bytes_));
-  }
-  next_free_ = at + bytes;
+  if (uint64_t{at} + bytes > memory_bytes_) throw OutOfMemory(what, bytes, uint64_t{at} + bytes, memory_bytes_);
+  next_free_ = static_cast<uint32_t>(at + bytes);
   return at;
 }
 
 void Device::configure(const FramebufferConfig& fb) {
-  if (fb.width < 1 || fb.width > 2048 || fb.height < 1 || fb.height > 2048)
+  // FB_SIZE's own limit (regs_limits.h), so the driver refuses exactly what the chip would drop.
+  const int max_w = static_cast<int>(fb_size::WIDTH_MAX), max_h = static_cast<int>(fb_size::HEIGHT_MAX);
+  if (fb.width < 1 || fb.width > max_w || fb.height < 1 || fb.height > max_h)
     throw DriverError("framebuffer size " + std::to_string(fb.width) + "x" + std::to_string(fb.height) +
-                      " is outside 1..2048");
+                      " is outside 1.." + std::to_string(max_w) + " x 1.." + std::to_string(max_h));
   if (fb.buffers < 2 || fb.buffers > 3) throw DriverError("buffers must be 2 or 3");
   if (fb.depth == Depth::Z32F) throw DriverError("the chip has no Z32F depth unit yet (Z16 and Z24 only)");
   if (fb.aa == Aa::RANDOM && (fb.jitter.empty() || fb.jitter.size() > 16))
@@ -88,9 +95,19 @@ void Device::configure(const FramebufferConfig& fb) {
     case Aa::RANDOM: samples = static_cast<uint32_t>(fb.jitter.size()); break;
   }
   const uint32_t stride = w * cb;
-  for (int b = 0; b < fb.buffers; ++b) color_base_[b] = alloc(stride * h, "a display colour buffer");
-  const uint32_t depth = alloc(w * h * zb * samples, "the depth buffer");
-  const uint32_t sample = fb.aa == Aa::NONE ? 0 : alloc(w * h * cb * samples, "the sample colour buffer");
+  const uint64_t pixels = uint64_t{w} * h;
+  const uint64_t color_bytes = pixels * cb, depth_bytes = pixels * zb * samples;
+  const uint64_t sample_bytes = fb.aa == Aa::NONE ? 0 : pixels * cb * samples;
+  // The whole framebuffer is checked first, so the error names all of it (and the memory that
+  // would hold it), not whichever of its buffers happened to be the first that did not fit.
+  const uint64_t fb_bytes = align_up(color_bytes, 64) * static_cast<uint64_t>(fb.buffers) + align_up(depth_bytes, 64) + sample_bytes;
+  if (fb_bytes > memory_bytes_)
+    throw OutOfMemory("the framebuffer (" + std::to_string(fb.buffers) + " colour buffers, depth" +
+                          (sample_bytes ? ", samples" : "") + ")",
+                      fb_bytes, fb_bytes, memory_bytes_);
+  for (int b = 0; b < fb.buffers; ++b) color_base_[b] = alloc(color_bytes, "a display colour buffer");
+  const uint32_t depth = alloc(depth_bytes, "the depth buffer");
+  const uint32_t sample = fb.aa == Aa::NONE ? 0 : alloc(sample_bytes, "the sample colour buffer");
   heap_start_ = next_free_;
 
   state(FB_SIZE, fb_size::WIDTH.put(w) | fb_size::HEIGHT.put(h));
@@ -117,8 +134,8 @@ MeshBuffer Device::upload_mesh(const std::vector<float>& vertices, const std::ve
   MeshBuffer m;
   m.u32 = vcount > 0xFFFF;
   m.index_count = static_cast<uint32_t>(indices.size());
-  m.vb = alloc(vcount * 24, "a vertex buffer");
-  m.ib = alloc(static_cast<uint32_t>(indices.size()) * (m.u32 ? 4 : 2) + 4, "an index buffer");
+  m.vb = alloc(uint64_t{vcount} * 24, "a vertex buffer");
+  m.ib = alloc(uint64_t{indices.size()} * (m.u32 ? 4 : 2) + 4, "an index buffer");
   for (size_t i = 0; i < vertices.size(); ++i) command(MEMORY_BASE + m.vb + 4 * static_cast<uint32_t>(i), bits(vertices[i]));
   if (m.u32) {
     for (size_t i = 0; i < indices.size(); ++i) command(MEMORY_BASE + m.ib + 4 * static_cast<uint32_t>(i), indices[i]);

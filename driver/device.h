@@ -17,6 +17,16 @@ struct DriverError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+// Video memory ran out. `needed_bytes` is the board size that would hold everything allocated
+// so far plus this buffer, so a tool can name the memory option that makes it fit.
+struct OutOfMemory : DriverError {
+  OutOfMemory(const std::string& buffer_name, uint64_t buffer_bytes, uint64_t needed, uint64_t board);
+  std::string buffer;
+  uint64_t bytes;
+  uint64_t needed_bytes;
+  uint64_t board_bytes;
+};
+
 using regs::fb_format::Aa;
 using regs::fb_format::Color;
 using regs::fb_format::Depth;
@@ -122,7 +132,7 @@ class Device {
   void state_f(uint32_t addr, float value);
   void command(uint32_t addr, uint32_t value);  // always written
   void fifo_write(uint32_t addr, uint32_t value);
-  uint32_t alloc(uint32_t bytes, const char* what);
+  uint32_t alloc(uint64_t bytes, const char* what);
 
   Mmio& bus_;
   uint32_t memory_bytes_;

@@ -8,6 +8,10 @@ add_library(rg1_core STATIC
   chip/host_if.cpp chip/command_processor.cpp chip/functional_chip.cpp)
 target_link_libraries(rg1_core PUBLIC rg1_regs PRIVATE rg1_options)
 
+if(RG1_FUZZ)
+  return()  # the fuzz build (tests/fuzz) needs neither the SystemC model nor the RTL
+endif()
+
 # The approx fidelity: SystemC modules around the cores (sc/, docs/timing.md).
 add_subdirectory(sc)
 

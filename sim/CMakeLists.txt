@@ -1,3 +1,4 @@
+add_subdirectory(input)    # rg1_input: input limits, the bounded file reader
 add_subdirectory(scene)    # rg1_scene: scene file loader, meshes, scene matrices
 add_subdirectory(compare)  # rg1_compare: PNG I/O, image metrics, diff maps
 add_subdirectory(golden)   # rg1_golden: independent double-precision reference renderer

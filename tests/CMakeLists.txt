@@ -13,6 +13,9 @@ gtest_discover_tests(rg1_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 # The contract documents name the tests that hold each row; those tests must exist.
 
 
+# Error exits of every rg1 subcommand (tests/cli, CliError.*).
+add_subdirectory(cli)
+
 # RTL units against their C++ cores (tests/rtl, Rtl.*).
 add_subdirectory(rtl)
 

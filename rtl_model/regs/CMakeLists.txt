@@ -3,7 +3,7 @@
 set(RG1_REGS_SPEC ${CMAKE_CURRENT_SOURCE_DIR}/rg1_regs.json)
 set(RG1_GEN_DIR ${PROJECT_BINARY_DIR}/gen)
 set(RG1_REGS_OUTPUTS
-  ${RG1_GEN_DIR}/rg1/regs.h ${RG1_GEN_DIR}/rg1/regs_table.cpp
+  ${RG1_GEN_DIR}/rg1/regs.h ${RG1_GEN_DIR}/rg1/regs_limits.h ${RG1_GEN_DIR}/rg1/regs_table.cpp
   ${RG1_GEN_DIR}/rg1_regs_pkg.sv ${RG1_GEN_DIR}/registers.md)
 add_custom_command(
   OUTPUT ${RG1_REGS_OUTPUTS}

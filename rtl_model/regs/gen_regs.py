@@ -3,6 +3,7 @@
 
 The JSON file is the single source of truth. This script writes:
   <out>/rg1/regs.h         driver header: addresses, fields, enums, counters (C++17)
+  <out>/rg1/regs_limits.h  the fields' "max" rules as constants (sim/input/limits.h uses them)
   <out>/rg1/regs_table.cpp the chip's decode table (rtl_model/regs/reg_info.h types)
   <out>/rg1_regs_pkg.sv    SystemVerilog package with the same addresses and fields
   <out>/registers.md       the Markdown reference (checked in as docs/registers.md)
@@ -183,6 +184,22 @@ def emit_fields(o, reg, prefix=""):
     o.append("}")
 
 
+def gen_limits(spec):
+    """Each field's "max" rule as FIELD_MAX in the register's namespace: chip limits that the
+    driver and the scene loader check before the chip would drop the write. A header of its own,
+    so that only the code that reads limits depends on it."""
+    o = [f"// {GENERATED}", "// The chip's field limits: every \"max:FIELD:N\" rule of the register map.",
+         "#pragma once", "", "#include <cstdint>", "", "namespace rg1::regs {"]
+    for reg in spec["registers"]:
+        for r in reg.get("rules", []):
+            parts = r.split(":")
+            if parts[0] == "max" and len(parts) == 3:
+                o.append(f"namespace {reg['name'].lower()} {{ constexpr uint32_t {parts[1]}_MAX = {num(parts[2])}; }}"
+                         f"  // {reg['name']} rule {r}")
+    o += ["}  // namespace rg1::regs", ""]
+    return "\n".join(o)
+
+
 def gen_table(spec, words):
     o = [f"// {GENERATED}", "// The chip's decode table: one entry per 32-bit register word.",
          '#include "rtl_model/regs/reg_info.h"', "", "namespace rg1::regs {", "namespace {"]
@@ -321,7 +338,7 @@ def main():
         with open(args.spec, encoding="utf-8") as f:
             spec = json.load(f)
         words = flatten(spec)
-        outputs = {"rg1/regs.h": gen_header(spec, words), "rg1/regs_table.cpp": gen_table(spec, words),
+        outputs = {"rg1/regs.h": gen_header(spec, words), "rg1/regs_table.cpp": gen_table(spec, words), "rg1/regs_limits.h": gen_limits(spec),
                    "rg1_regs_pkg.sv": gen_sv(spec, words), "registers.md": gen_md(spec, words)}
     except (SpecError, KeyError, ValueError) as e:
         print(f"{args.spec}: error: {e}", file=sys.stderr)

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "rg1/regs.h"
+#include "sim/input/input_file.h"
+#include "sim/input/limits.h"
 #include "rtl_model/regs/reg_info.h"
 
 namespace rg1::capture {
@@ -65,9 +67,12 @@ void write_capture(const std::string& path, const Capture& c) {
 }
 
 Capture read_capture(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw CaptureError(path + ": cannot open the capture");
-  const std::string b((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const input::FileText file = input::read_file(path, limits::kMaxCaptureFileBytes, "capture");
+  if (!file.error.empty()) throw CaptureError(path + ": cannot open the capture: " + file.error);
+  return parse_capture(file.bytes, path);
+}
+
+Capture parse_capture(const std::string& b, const std::string& path) {
   const auto* p = reinterpret_cast<const unsigned char*>(b.data());
   if (b.size() < sizeof kMagic || std::memcmp(p, kMagic, sizeof kMagic) != 0)
     throw CaptureError(path + ": not an RG-1 capture (bad magic)");
@@ -84,13 +89,20 @@ Capture read_capture(const std::string& path) {
   if (get32(t + 12) != fnv1a(p, kHeaderBytes + body)) throw CaptureError(path + ": capture is corrupt (hash mismatch)");
   Capture c;
   c.memory_bytes = get32(p + 12);
-  if (c.memory_bytes == 0 || c.memory_bytes > (16u << 20))
-    throw CaptureError(path + ": capture names a board with " + std::to_string(c.memory_bytes) + " bytes of memory (1..16 MiB)");
+  if (c.memory_bytes == 0 || c.memory_bytes > limits::kMaxMemoryBytes)
+    throw CaptureError(path + ": capture names a board with " + std::to_string(c.memory_bytes) + " bytes of memory (1.." +
+                       std::to_string(limits::kMaxMemoryMib) + " MiB)");
+  // Fields documented as 0 are checked, so a later version that gives them a meaning cannot be
+  // misread by this one.
+  if (get32(p + 16) != 0) throw CaptureError(path + ": header flags are " + hex(get32(p + 16)) + "; version 1 defines none (0)");
+  if (get32(p + 20) != 0) throw CaptureError(path + ": header reserved word is " + hex(get32(p + 20)) + ", must be 0");
   c.records.reserve(count);
   for (size_t i = 0; i < count; ++i) {
     const unsigned char* r = p + kHeaderBytes + i * kRecordBytes;
     if (r[0] != static_cast<uint8_t>(Op::Write) && r[0] != static_cast<uint8_t>(Op::Read))
       throw CaptureError(path + ": record " + std::to_string(i) + " has unknown op " + std::to_string(r[0]));
+    if (r[1] != 0 || r[2] != 0 || r[3] != 0)
+      throw CaptureError(path + ": record " + std::to_string(i) + " has non-zero padding bytes (must be 0)");
     c.records.push_back({static_cast<Op>(r[0]), get32(r + 4), get32(r + 8), get64(r + 12)});
   }
   return c;

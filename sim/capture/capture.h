@@ -39,6 +39,8 @@ struct CaptureError : std::runtime_error {
 
 void write_capture(const std::string& path, const Capture& c);  // throws CaptureError
 Capture read_capture(const std::string& path);                  // throws CaptureError
+// The same from the file's bytes; `path` names it in messages.
+Capture parse_capture(const std::string& bytes, const std::string& path);  // throws CaptureError
 
 // A bus that records every access it forwards. `now_ps` gives the simulated time.
 class Recorder final : public driver::Mmio {

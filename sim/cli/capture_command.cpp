@@ -30,6 +30,8 @@ struct ReplayArgs {
 int run_replay(const ReplayArgs& a) {
   const capture::Capture cap = capture::read_capture(a.file);
   const render::Fidelity fid = render::parse_fidelity(a.fidelity);
+  // The same answer in every fidelity (docs/capture.md): no access, no image to show.
+  if (cap.records.empty()) throw capture::CaptureError(a.file + ": the capture holds no accesses; there is nothing to replay");
   capture::ReplayStats st;
   Image img;
   std::optional<render::TimingResult> timing;

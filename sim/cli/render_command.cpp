@@ -17,6 +17,7 @@
 #include "sim/render/render.h"
 #include "rtl_model/sc/work_batch.h"
 #include "sim/render/timing_report.h"
+#include "sim/input/limits.h"
 #include "sim/scene/loader.h"
 
 namespace rg1::cli {
@@ -43,13 +44,30 @@ uint64_t counter(const render::RenderResult& r, const char* name) {
   return it == r.counters.end() ? 0 : it->second;
 }
 
+// Out of video memory: where the scene asked for it, what it needs, and the option that fits it.
+std::string memory_advice(const scene::Scene& s, const driver::OutOfMemory& e, int memory_mib) {
+  const bool framebuffer = e.buffer.rfind("the framebuffer", 0) == 0;
+  const std::string where = framebuffer ? scene::format_pos(s.viewport_at) : s.path;
+  const uint64_t mib = (e.needed_bytes + (1u << 20) - 1) >> 20;
+  std::string advice;
+  if (mib <= static_cast<uint64_t>(limits::kMaxMemoryMib)) {
+    advice = "--memory-mib " + std::to_string(mib) + " would fit it (now " + std::to_string(memory_mib) + ")";
+  } else {
+    advice = "that is more than the largest board (--memory-mib " + std::to_string(limits::kMaxMemoryMib) +
+             ") holds; use a smaller viewport, fewer samples (state.aa), a 16-bit format or smaller meshes";
+  }
+  return where + ": error: " + e.what() + "; " + advice;
+}
+
 }  // namespace
 
 int render_command(const RenderArgs& a, std::ostream& out) {
   const scene::Scene s = scene::load_scene(a.scene);
   render::RenderOptions opt;
   opt.fidelity = render::parse_fidelity(a.fidelity);
-  if (a.memory_mib < 1 || a.memory_mib > 16) throw std::invalid_argument("--memory-mib must be 1..16 (the aperture is 16 MiB)");
+  if (a.memory_mib < 1 || a.memory_mib > limits::kMaxMemoryMib)
+    throw std::invalid_argument("--memory-mib must be 1.." + std::to_string(limits::kMaxMemoryMib) + " (the aperture is " +
+                                std::to_string(limits::kMaxMemoryMib) + " MiB)");
   opt.memory_bytes = static_cast<uint32_t>(a.memory_mib) << 20;
   if (a.capture) opt.capture_path = *a.capture;
   opt.swap_interval = a.swap_interval;
@@ -67,22 +85,48 @@ int render_command(const RenderArgs& a, std::ostream& out) {
     if (a.trace) opt.trace_path = *a.trace;
     if (a.trace_csv) opt.csv_path = *a.trace_csv;
   }
-  const render::RenderResult r = render::render_scene(s, opt);
-
-  if (a.out) {
-    if (a.all_frames) {
-      for (size_t f = 0; f < r.frames.size(); ++f) write_png(frame_path(*a.out, static_cast<int>(f)), r.frames[f]);
-    } else {
-      write_png(*a.out, r.frames.back());
+  // Every per-frame job runs as the frame is shown, so only the last frame is held and memory
+  // stays flat however many frames the scene has (docs/robustness.md).
+  opt.keep_frames = false;
+  nlohmann::json per_frame = nlohmann::json::array();
+  double golden_wall = 0;
+  render::Accuracy worst;
+  bool have_worst = false;
+  Image last_golden;  // for --diff, of the last frame
+  opt.on_frame = [&](int f, const Image& img) {
+    if (a.out && a.all_frames) write_png(frame_path(*a.out, f), img);
+    if (a.no_golden) return;
+    golden::Result g = golden::render(s, golden::Options{}, f);
+    golden_wall += g.wall_seconds;
+    const render::Accuracy acc = render::judge(img, g.image, g.counts.pixels_drawn, s.state.color_format == scene::ColorFormat::RGB565, g.ambiguous);
+    if (a.report) {  // one entry a frame: only when a report asks for it
+      nlohmann::json jf = to_json(acc.cmp);
+      jf["within_bound"] = acc.within_bound;
+      jf["golden_pixels_drawn"] = acc.reference_pixels;
+      jf["masked_depth_ties"] = acc.masked_pixels;
+      per_frame.push_back(jf);
     }
+    if (!have_worst || acc.cmp.max_abs_error > worst.cmp.max_abs_error || !acc.within_bound) {
+      worst = acc;
+      have_worst = true;
+    }
+    if (a.diff) last_golden = std::move(g.image);
+  };
+  render::RenderResult r;
+  try {
+    r = render::render_scene(s, opt);
+  } catch (const driver::OutOfMemory& e) {
+    throw std::runtime_error(memory_advice(s, e, a.memory_mib));
   }
+
+  if (a.out && !a.all_frames) write_png(*a.out, r.frames.back());
 
   nlohmann::json rep;
   rep["scene"] = a.scene;
   rep["fidelity"] = render::fidelity_name(opt.fidelity);
   rep["width"] = s.viewport.width;
   rep["height"] = s.viewport.height;
-  rep["frames"] = r.frames.size();
+  rep["frames"] = r.frame_count;
   rep["wall_seconds"] = r.wall_seconds;
   rep["counters"] = r.counters;
   rep["driver"] = {{"writes", r.driver.writes}, {"writes_skipped", r.driver.writes_skipped},
@@ -90,7 +134,7 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   rep["bus_errors"] = r.bus_errors;
   rep["memory_used_bytes"] = r.memory_used;
   if (r.timing) {
-    render::add_timing_json(rep, *r.timing);
+    if (a.report) render::add_timing_json(rep, *r.timing);  // an entry per flip: only for a report
     if (r.approx_reference) {
       const auto& ap = *r.approx_reference;
       rep["rtl_vs_approx"] = {{"rtl_units", {"zunit"}},
@@ -105,36 +149,18 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   }
 
   out << "rg1 render " << a.scene << " (" << render::fidelity_name(opt.fidelity) << ", " << s.viewport.width << "x"
-      << s.viewport.height << ", " << r.frames.size() << " frame" << (r.frames.size() == 1 ? "" : "s") << ")\n";
+      << s.viewport.height << ", " << r.frame_count << " frame" << (r.frame_count == 1 ? "" : "s") << ")\n";
   if (a.out) out << "  image      " << *a.out << "\n";
 
   bool ok = true;
   if (!a.no_golden) {
-    nlohmann::json frames = nlohmann::json::array();
-    double golden_wall = 0;
-    render::Accuracy worst;
-    bool have_worst = false;
-    for (size_t f = 0; f < r.frames.size(); ++f) {
-      const golden::Result g = golden::render(s, golden::Options{}, static_cast<int>(f));
-      golden_wall += g.wall_seconds;
-      const render::Accuracy acc = render::judge(r.frames[f], g.image, g.counts.pixels_drawn, s.state.color_format == scene::ColorFormat::RGB565, g.ambiguous);
-      nlohmann::json jf = to_json(acc.cmp);
-      jf["within_bound"] = acc.within_bound;
-      jf["golden_pixels_drawn"] = acc.reference_pixels;
-      jf["masked_depth_ties"] = acc.masked_pixels;
-      frames.push_back(jf);
-      if (!have_worst || acc.cmp.max_abs_error > worst.cmp.max_abs_error || !acc.within_bound) {
-        worst = acc;
-        have_worst = true;
-      }
-      if (a.diff && f + 1 == r.frames.size()) write_png(*a.diff, diff_heat_map(r.frames[f], g.image));
-    }
+    if (a.diff) write_png(*a.diff, diff_heat_map(r.frames.back(), last_golden));
     ok = worst.within_bound;
     nlohmann::json err = to_json(worst.cmp);
     err["golden_mode"] = "spec";
     err["within_bound"] = worst.within_bound;
     err["verdict"] = worst.verdict;
-    err["per_frame"] = frames;
+    err["per_frame"] = per_frame;
     rep["error"] = err;
     rep["golden_wall_seconds"] = golden_wall;
     char line[512];

@@ -113,10 +113,14 @@ std::vector<double> filter_valid(const std::vector<double>& src, int w, int h,
   return out;
 }
 
-double ssim_unchecked(const Image& a, const Image& b) {
-  const int w = a.width, h = a.height;
-  if (w == 0 || h == 0) return 1.0;
-  const std::vector<double> ya = luma(a), yb = luma(b);
+std::vector<double> channel(const Image& img, int c) {
+  std::vector<double> v(static_cast<size_t>(img.width) * static_cast<size_t>(img.height));
+  for (size_t i = 0; i < v.size(); ++i) v[i] = img.rgba[i * 4 + static_cast<size_t>(c)];
+  return v;
+}
+
+// Mean SSIM of two w x h planes of 0..255 values.
+double ssim_plane(const std::vector<double>& ya, const std::vector<double>& yb, int w, int h) {
   std::vector<double> aa(ya.size()), bb(ya.size()), ab(ya.size());
   for (size_t i = 0; i < ya.size(); ++i) {
     aa[i] = ya[i] * ya[i];
@@ -144,6 +148,20 @@ double ssim_unchecked(const Image& a, const Image& b) {
            ((ma * ma + mb * mb + kC1) * (var_a + var_b + kC2));
   }
   return sum / static_cast<double>(mu_a.size());
+}
+
+double ssim_luma_unchecked(const Image& a, const Image& b) {
+  if (a.width == 0 || a.height == 0) return 1.0;
+  return ssim_plane(luma(a), luma(b), a.width, a.height);
+}
+
+// Luma alone is blind to chroma: two flat images of equal luma (red against a darker green)
+// score 1 whatever their colours. Each colour channel is therefore compared on its own.
+double ssim_rgb_unchecked(const Image& a, const Image& b) {
+  if (a.width == 0 || a.height == 0) return 1.0;
+  double sum = 0;
+  for (int c = 0; c < 3; ++c) sum += ssim_plane(channel(a, c), channel(b, c), a.width, a.height);
+  return sum / 3.0;
 }
 
 struct RegionAccumulator {
@@ -229,7 +247,7 @@ Comparison compare(const Image& a, const Image& b, int threshold, int edge_thres
     const double mse = static_cast<double>(squared_sum) / samples;
     c.psnr_db = 10.0 * std::log10(255.0 * 255.0 / mse);
   }
-  c.ssim = ssim_unchecked(a, b);
+  c.ssim = ssim_rgb_unchecked(a, b);
   c.differing_pixels = static_cast<int>(differing);
   c.pixels_over_threshold = static_cast<int>(over);
   c.edges = edges.stats();
@@ -239,7 +257,12 @@ Comparison compare(const Image& a, const Image& b, int threshold, int edge_thres
 
 double ssim_luma(const Image& a, const Image& b) {
   check_pair(a, b, "ssim_luma");
-  return ssim_unchecked(a, b);
+  return ssim_luma_unchecked(a, b);
+}
+
+double ssim_rgb(const Image& a, const Image& b) {
+  check_pair(a, b, "ssim_rgb");
+  return ssim_rgb_unchecked(a, b);
 }
 
 void heat_map_colour(int d, int full_scale, uint8_t rgba_out[4]) {

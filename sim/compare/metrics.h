@@ -48,7 +48,8 @@ struct Comparison {
   // 10 log10(255^2 / MSE), MSE over all RGB samples. +infinity when the images are identical in
   // RGB (std::numeric_limits<double>::infinity()); to_json() writes that as null.
   double psnr_db = std::numeric_limits<double>::infinity();
-  // Mean SSIM (Wang, Bovik, Sheikh, Simoncelli 2004) on luma Y = 0.299 R + 0.587 G + 0.114 B,
+  // Mean SSIM (Wang, Bovik, Sheikh, Simoncelli 2004) of the R, G and B planes, averaged over
+  // the three (luma alone scores two flat images of equal luma and different colour as 1),
   // 11x11 Gaussian window with sigma 1.5, C1 = (0.01 * 255)^2, C2 = (0.03 * 255)^2, averaged over
   // every window position that lies wholly inside the image (no padding). An image narrower or
   // shorter than 11 pixels uses the window cut down to the image size in that direction
@@ -73,7 +74,9 @@ struct Comparison {
 Comparison compare(const Image& a, const Image& b, int threshold = 1,
                    int edge_threshold = kDefaultEdgeThreshold);
 
-// Mean SSIM on luma as described for Comparison::ssim. Same size rules as compare().
+// Comparison::ssim: the mean of the R, G and B planes' SSIM. Same size rules as compare().
+double ssim_rgb(const Image& a, const Image& b);
+// The same SSIM on luma Y = 0.299 R + 0.587 G + 0.114 B alone. Same size rules as compare().
 double ssim_luma(const Image& a, const Image& b);
 
 // Colour of the heat map for a pixel error `d` (largest RGB channel difference) when errors of

@@ -62,6 +62,8 @@ RenderResult render_rtl(const scene::Scene& s, const RenderOptions& opt) {
   a.capture_path.clear();
   a.trace_path.clear();
   a.csv_path.clear();
+  a.on_frame = {};  // the reference run is for its timing only
+  a.keep_frames = false;
   r.approx_reference = render_approx(s, a).timing;
   return r;
 }
@@ -99,11 +101,24 @@ RenderResult render_functional(const scene::Scene& s, const RenderOptions& opt) 
   driver::Device dev(bus, opt.memory_bytes);
   ScenePlayer player(s, dev);
   player.upload();
+  double sink_seconds = 0;
   for (int f = 0; f < s.frames; ++f) {
     player.frame(f);
-    r.frames.push_back(capture(chip));
+    Image img = capture(chip);
+    if (opt.on_frame) {
+      // The sink's time (a golden comparison, a PNG) is not the render's.
+      const auto s0 = std::chrono::steady_clock::now();
+      opt.on_frame(f, img);
+      sink_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+    }
+    if (opt.keep_frames || r.frames.empty()) {
+      r.frames.push_back(std::move(img));
+    } else {
+      r.frames.back() = std::move(img);
+    }
+    ++r.frame_count;
   }
-  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - sink_seconds;
   // The capture ends with the last frame: the counter reads below are the tool's, not the run's.
   if (!opt.capture_path.empty()) capture::write_capture(opt.capture_path, cap);
   read_counters(chip_bus, r);

@@ -36,6 +36,12 @@ struct RenderOptions {
   // approx: a Z unit in place of the C++ core (not owned), and its clock count for timing.
   core::ZUnit* zunit = nullptr;
   std::function<uint64_t()> zunit_clocks;
+  // Each frame scanout showed, in order, as it is shown: on the caller's stack, never inside
+  // the SystemC kernel, so it may throw, compare with the golden model or write files.
+  std::function<void(int frame, const Image&)> on_frame;
+  // false: RenderResult::frames keeps only the last frame, so memory stays flat however many
+  // frames a scene has (a 640x480 frame is 1.2 MB); per-frame work goes through on_frame.
+  bool keep_frames = true;
 };
 
 // What the approx fidelity measured. Times are simulated unless named wall.
@@ -51,7 +57,8 @@ struct TimingResult {
 };
 
 struct RenderResult {
-  std::vector<Image> frames;                   // what scanout showed after each swap
+  std::vector<Image> frames;                   // what scanout showed after each swap (the last only without keep_frames)
+  size_t frame_count = 0;                      // swaps scanout showed, kept or not
   std::map<std::string, uint64_t> counters;    // chip counters by name, read over the bus
   driver::DriverStats driver;
   uint32_t bus_errors = 0;

@@ -1,6 +1,8 @@
 #include "sim/render/render_approx.h"
 
 #include <chrono>
+#include <deque>
+#include <exception>
 #include <memory>
 
 #include "rtl_model/sc/approx_chip.h"
@@ -15,20 +17,55 @@ namespace rg1::render {
 
 namespace {
 
-// What scanout showed: the new front buffer at each flip (a debug port, no bus time).
+// What scanout showed: the new front buffer at each flip (a debug port, no bus time). Frames
+// for a sink wait in `pending` while the kernel pauses (sc_pause at the end of this delta
+// cycle), so the sink runs on the caller's stack and the simulation resumes where it was; a
+// pause changes no simulated time.
 class FrameGrabber final : public sc::TimingObserver {
  public:
-  FrameGrabber(const sc::ApproxChip& chip, std::vector<Image>& frames) : chip_(chip), frames_(frames) {}
+  FrameGrabber(const sc::ApproxChip& chip, const RenderOptions& opt, RenderResult& r) : chip_(chip), opt_(opt), r_(r) {}
   void on_flip(const sc::FlipRecord&) override {
     Image img;
     const chip::CommandProcessor& cp = chip_.processor();
     img.rgba = chip::read_display_buffer(cp, cp.front_buffer(), img.width, img.height);
-    frames_.push_back(std::move(img));
+    if (opt_.on_frame) {
+      pending.push_back(std::move(img));
+      sc_core::sc_pause();
+    } else {
+      keep(std::move(img));
+    }
   }
 
+  // Hands the waiting frames to the sink, in order; true if there were any.
+  bool drain() {
+    const bool any = !pending.empty();
+    while (!pending.empty()) {
+      Image img = std::move(pending.front());
+      pending.pop_front();
+      const auto s0 = std::chrono::steady_clock::now();
+      opt_.on_frame(static_cast<int>(r_.frame_count), img);
+      sink_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+      keep(std::move(img));
+    }
+    return any;
+  }
+
+  double sink_seconds = 0;  // the sink's time (a golden comparison, a PNG) is not the render's
+
  private:
+  void keep(Image img) {
+    if (opt_.keep_frames || r_.frames.empty()) {
+      r_.frames.push_back(std::move(img));
+    } else {
+      r_.frames.back() = std::move(img);
+    }
+    ++r_.frame_count;
+  }
+
   const sc::ApproxChip& chip_;
-  std::vector<Image>& frames_;
+  const RenderOptions& opt_;
+  RenderResult& r_;
+  std::deque<Image> pending;
 };
 
 }  // namespace
@@ -41,7 +78,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   sc::fresh_kernel();
   sc::ApproxChip chip("rg1", opt.timing, {memory_bytes, opt.fault_color_bias_lsb});
   if (opt.zunit) chip.use_zunit(opt.zunit, opt.zunit_clocks);
-  FrameGrabber grabber(chip, r.frames);
+  FrameGrabber grabber(chip, opt, r);
   chip.add_observer(&grabber);
   std::unique_ptr<traces::ChromeTrace> trace;
   if (!opt.trace_path.empty()) {
@@ -71,9 +108,22 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
     read_counters(hb, r);
   });
   host.socket.bind(chip.socket());
-  sc_core::sc_start();
-  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // The kernel returns for a frame the sink should see (a pause) or at the end of the run (the
+  // host's sc_stop, or nothing left to do). A sink that throws ends the run.
+  std::exception_ptr sink_error;
+  for (;;) {
+    sc_core::sc_start();
+    try {
+      if (!grabber.drain()) break;
+    } catch (...) {
+      sink_error = std::current_exception();
+      break;
+    }
+    if (sc_core::sc_get_status() != sc_core::SC_PAUSED) break;
+  }
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - grabber.sink_seconds;
   if (host.error()) std::rethrow_exception(host.error());
+  if (sink_error) std::rethrow_exception(sink_error);
 
   // The capture ends with the last frame, as in the functional fidelity: what follows is the
   // tool's bookkeeping, not the scene.

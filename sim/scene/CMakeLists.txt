@@ -8,4 +8,4 @@ add_library(rg1_scene STATIC
   scene_math.cpp)
 target_include_directories(rg1_scene PUBLIC ${PROJECT_SOURCE_DIR})
 # GLM is public: scene.h hands out glm vectors and matrices.
-target_link_libraries(rg1_scene PUBLIC PkgConfig::GLM PRIVATE rg1_options)
+target_link_libraries(rg1_scene PUBLIC PkgConfig::GLM PRIVATE rg1_input rg1_options)

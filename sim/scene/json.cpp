@@ -1,5 +1,7 @@
 #include "sim/scene/json.h"
 
+#include "sim/input/limits.h"
+
 #include <charconv>
 #include <cstdint>
 #include <map>
@@ -45,7 +47,7 @@ std::string describe(const Node& n) {
 namespace {
 
 // Deep enough for any sensible scene, shallow enough that the recursion cannot exhaust the stack.
-constexpr int kMaxDepth = 200;
+constexpr int kMaxDepth = limits::kMaxJsonDepth;
 
 class Parser {
  public:
@@ -290,6 +292,36 @@ class Parser {
     return v;
   }
 
+  // One UTF-8 encoded character (RFC 3629: no overlong forms, no surrogates, at most U+10FFFF),
+  // appended to `out`; anything else is an error, since the format says scene files are UTF-8.
+  void utf8_sequence(std::string& out) {
+    const auto lead = static_cast<unsigned char>(peek());
+    size_t len = 0;
+    unsigned char lo = 0x80, hi = 0xBF;  // the range of the second byte
+    if (lead >= 0xC2 && lead <= 0xDF) {
+      len = 2;
+    } else if (lead >= 0xE0 && lead <= 0xEF) {
+      len = 3;
+      if (lead == 0xE0) lo = 0xA0;  // overlong below U+0800
+      if (lead == 0xED) hi = 0x9F;  // surrogates U+D800..DFFF
+    } else if (lead >= 0xF0 && lead <= 0xF4) {
+      len = 4;
+      if (lead == 0xF0) lo = 0x90;  // overlong below U+10000
+      if (lead == 0xF4) hi = 0x8F;  // above U+10FFFF
+    }
+    if (len == 0) fail_here("invalid UTF-8 in a string: " + what_is_here() + " cannot start a character; scene files are UTF-8");
+    for (size_t k = 1; k < len; ++k) {
+      const unsigned char b = i_ + k < s_.size() ? static_cast<unsigned char>(s_[i_ + k]) : 0;
+      const bool ok = k == 1 ? (b >= lo && b <= hi) : (b >= 0x80 && b <= 0xBF);
+      if (!ok) fail_here("invalid UTF-8 in a string: the character starting with " + what_is_here() +
+                         " is cut short or malformed; scene files are UTF-8");
+    }
+    for (size_t k = 0; k < len; ++k) {
+      out += peek();
+      advance();
+    }
+  }
+
   std::string string_literal() {
     const int line = line_, col = col_;
     advance();  // '"'
@@ -304,6 +336,10 @@ class Parser {
       if (c == '\n') fail_at(line, col, "string not closed before the end of the line");
       if (static_cast<unsigned char>(c) < 0x20)
         fail_here("control character " + what_is_here() + " in a string; write it as an escape");
+      if (static_cast<unsigned char>(c) >= 0x80) {
+        utf8_sequence(out);
+        continue;
+      }
       if (c != '\\') {
         out += c;
         advance();

@@ -13,6 +13,8 @@
 #include <utility>
 #include <vector>
 
+#include "sim/input/input_file.h"
+#include "sim/input/limits.h"
 #include "sim/scene/json.h"
 #include "sim/scene/meshes.h"
 #include "sim/scene/obj.h"
@@ -30,10 +32,11 @@ using json::Type;
 // depth range) have no meaningful non-finite setting, so they are always errors.
 enum class NF { OptIn, Never };
 
-constexpr int kMaxViewport = 4096;  // the guard band is +-4096 pixels (docs/arithmetic.md)
-constexpr int kMaxLights = 8;
-constexpr int kMaxJitter = 16;
-constexpr int kMaxTessellation = 1024;  // keeps a typo from asking for a billion triangles
+// Every bound comes from sim/input/limits.h (docs/robustness.md lists them).
+using limits::kMaxJitter;
+using limits::kMaxLights;
+using limits::kMaxTessellation;  // keeps a typo from asking for a billion triangles
+using limits::kMaxViewport;      // the chip's FB_SIZE limit
 
 std::string child(const std::string& path, const std::string& key) {
   return path.empty() ? key : path + "." + key;
@@ -110,6 +113,7 @@ class Loader {
 
   Scene run(const Node& root) {
     scene_.path = file_;
+    scene_.viewport_at = SourcePos{file_, root.line, root.column};  // until a "viewport" is read
     if (root.type != Type::Object)
       fail(root, "a scene file is a JSON object { ... }, got " + json::describe(root));
     // These two shape how everything else is read, wherever they appear in the file.
@@ -138,7 +142,7 @@ class Loader {
               } else if (m.key == "state") {
                 state(m.value, p);
               } else if (m.key == "frames") {
-                scene_.frames = static_cast<int>(integer(m.value, p, 1, 1000000));
+                scene_.frames = static_cast<int>(integer(m.value, p, 1, limits::kMaxFrames));
               }
             });
     if (!have_objects)
@@ -152,6 +156,8 @@ class Loader {
   std::string base_dir_;
   bool allow_nonfinite_ = false;
   Scene scene_;
+  uint64_t triangles_ = 0;              // drawn: over all objects so far
+  uint64_t defined_triangles_ = 0;      // held: over all meshes defined so far
   size_t listed_meshes_ = 0;            // meshes from the top-level "meshes"; inline ones follow
   std::vector<std::string> mesh_names_;  // of the listed meshes; "" for unnamed
 
@@ -261,6 +267,7 @@ class Loader {
   // ---- sections ---------------------------------------------------------------------------
 
   void viewport(const Node& n, const std::string& path) {
+    scene_.viewport_at = SourcePos{file_, n.line, n.column};
     members(n, path, {"width", "height"}, [&](const Member& m, const std::string& p) {
       const int v = static_cast<int>(integer(m.value, p, 1, kMaxViewport));
       (m.key == "width" ? scene_.viewport.width : scene_.viewport.height) = v;
@@ -348,7 +355,19 @@ class Loader {
     listed_meshes_ = scene_.meshes.size();
   }
 
+  // Every mesh the file defines is built and held, drawn or not, so their triangles share the
+  // scene's budget too.
   Mesh mesh_def(const Node& n, const std::string& path, bool listed) {
+    Mesh m = build_mesh(n, path, listed);
+    defined_triangles_ += m.indices.size() / 3;
+    if (defined_triangles_ > limits::kMaxSceneTriangles)
+      fail(n, path + ": the scene's meshes reach " + std::to_string(defined_triangles_) +
+                  " triangles with this one; the limit is " + std::to_string(limits::kMaxSceneTriangles) +
+                  " per scene");
+    return m;
+  }
+
+  Mesh build_mesh(const Node& n, const std::string& path, bool listed) {
     expect_object(n, path);
     const Member* kind = nullptr;
     for (const Member& m : n.members) {
@@ -399,19 +418,15 @@ class Loader {
     if (rel.empty()) fail(v, path + ": the OBJ path is empty");
     std::filesystem::path full(rel);
     if (full.is_relative() && !base_dir_.empty()) full = std::filesystem::path(base_dir_) / full;
-    std::ifstream in(full, std::ios::binary);
-    if (!in) {
-      const int err = errno;
+    const input::FileText text = input::read_file(full.string(), limits::kMaxObjFileBytes, "OBJ file");
+    if (!text.error.empty()) {
       // Relative paths start at the scene file's directory, which the user may not expect.
       const std::string looked = full.string() == rel ? "" : " (looked for '" + full.string() + "')";
-      fail(v, path + ": cannot open OBJ file '" + rel + "'" + looked + ": " +
-                  (err != 0 ? std::strerror(err) : "unknown error"));
+      fail(v, path + ": cannot open OBJ file '" + rel + "'" + looked + ": " + text.error);
     }
-    std::ostringstream ss;
-    ss << in.rdbuf();
     Mesh m;
     try {
-      m = parse_obj(ss.str(), full.string(), allow_nonfinite_);
+      m = parse_obj(text.bytes, full.string(), allow_nonfinite_);
     } catch (const SceneError& e) {
       throw SceneError(e.where(), e.message(), SourcePos{file_, v.line, v.column},
                        "in the OBJ file named by " + path);
@@ -499,6 +514,12 @@ class Loader {
       if (!have_mesh && listed_meshes_ == 0)
         fail(on, p + ": no \"mesh\", and the scene has no \"meshes\" list for the default mesh 0; "
                      "add e.g. \"mesh\": {\"builtin\": \"cube\"}");
+      // Every object is drawn in full each frame, so the scene's triangles bound the work of
+      // both the chip and the golden model.
+      triangles_ += scene_.meshes[o.mesh].indices.size() / 3;
+      if (triangles_ > limits::kMaxSceneTriangles)
+        fail(on, p + ": the scene reaches " + std::to_string(triangles_) + " triangles with this object; "
+                     "the limit is " + std::to_string(limits::kMaxSceneTriangles) + " per scene");
       scene_.objects.push_back(std::move(o));
     }
   }
@@ -653,11 +674,8 @@ class Loader {
                 f.radial = boolean(v, p);
               }
             });
-    if (f.mode == FogMode::Linear && f.start == f.end) {
-      const Node* at = n.find("end") ? n.find("end") : (n.find("start") ? n.find("start") : n.find("mode"));
-      fail(*at, child(path, "end") + " (" + fmt(f.end) + ") must differ from " + child(path, "start") +
-                    " for linear fog; the fog factor is (end - d) / (end - start)");
-    }
+    // Linear fog with start == end is a step at d = start (docs/arithmetic.md, Fog): both the
+    // chip and the golden model define it, so it is not an error.
   }
 
   void state(const Node& n, const std::string& path) {
@@ -756,16 +774,9 @@ Scene parse_scene(const std::string& text, const std::string& path_for_messages,
 }
 
 Scene load_scene(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int err = errno;
-    throw SceneError(SourcePos{path, 0, 0},
-                     std::string("cannot open scene file: ") + (err != 0 ? std::strerror(err) : "unknown error"));
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) throw SceneError(SourcePos{path, 0, 0}, "cannot read scene file");
-  return parse_scene(ss.str(), path, std::filesystem::path(path).parent_path().string());
+  const input::FileText text = input::read_file(path, limits::kMaxSceneFileBytes, "scene file");
+  if (!text.error.empty()) throw SceneError(SourcePos{path, 0, 0}, "cannot open scene file: " + text.error);
+  return parse_scene(text.bytes, path, std::filesystem::path(path).parent_path().string());
 }
 
 }  // namespace rg1::scene

@@ -12,6 +12,8 @@
 #include <unordered_map>
 #include <vector>
 
+#include "sim/input/input_file.h"
+#include "sim/input/limits.h"
 #include "sim/scene/meshes.h"
 
 namespace rg1::scene {
@@ -61,6 +63,7 @@ class ObjParser {
   std::vector<glm::dvec3> positions_;
   std::vector<glm::dvec3> normals_;
   long long texcoords_ = 0;
+  uint64_t triangles_ = 0;          // of the faces read so far, once fan-triangulated
   std::vector<Corner> corners_;     // all corners of all faces, in order
   std::vector<uint32_t> face_size_;  // corners per face
 
@@ -91,7 +94,10 @@ class ObjParser {
   void statement(size_t begin, size_t end) {
     std::vector<Token> tok;
     size_t k = begin;
-    while (k < end) {
+    // No statement has more than a face's keyword and corners: a longer line is refused from
+    // what fits, so a giant line never becomes a giant token list.
+    const size_t max_tokens = static_cast<size_t>(limits::kMaxFaceCorners) + 2;
+    while (k < end && tok.size() < max_tokens) {
       while (k < end && space(s_[k])) ++k;
       if (k >= end || s_[k] == '#') break;  // a comment runs to the end of the line
       const size_t t0 = k;
@@ -113,6 +119,7 @@ class ObjParser {
       glm::dvec3 p;
       for (int c = 0; c < 3; ++c) p[c] = number(tok[static_cast<size_t>(c) + 1], true);
       for (size_t c = 4; c < tok.size(); ++c) number(tok[c], false);
+      bound(positions_.size(), tok[0].offset, "vertices ('v')");
       positions_.push_back(p);
     } else if (kw == "vn") {
       if (tok.size() != 4)
@@ -120,9 +127,11 @@ class ObjParser {
              "a normal ('vn') needs exactly 3 numbers, got " + std::to_string(tok.size() - 1));
       glm::dvec3 nrm;
       for (int c = 0; c < 3; ++c) nrm[c] = number(tok[static_cast<size_t>(c) + 1], true);
+      bound(normals_.size(), tok[0].offset, "normals ('vn')");
       normals_.push_back(nrm);
     } else if (kw == "vt") {
       if (tok.size() < 2) fail(tok[0].offset, "a texture coordinate ('vt') needs at least 1 number");
+      bound(static_cast<size_t>(texcoords_), tok[0].offset, "texture coordinates ('vt')");
       ++texcoords_;  // counted only so that face indices into it can be checked
     } else if (kw == "f") {
       face(tok);
@@ -179,9 +188,27 @@ class ObjParser {
     return v;
   }
 
+  // Refuses the next element of a kind that already has the most a mesh may hold.
+  void bound(size_t have, size_t offset, const char* what) const {
+    if (have >= static_cast<size_t>(limits::kMaxObjElements))
+      fail(offset, std::string("too many ") + what + "; an OBJ mesh has at most " +
+                       std::to_string(limits::kMaxObjElements));
+  }
+
   void face(const std::vector<Token>& tok) {
     if (tok.size() < 4)
       fail(tok[0].offset, "a face ('f') needs at least 3 corners, got " + std::to_string(tok.size() - 1));
+    const size_t corners = tok.size() - 1;
+    if (corners > static_cast<size_t>(limits::kMaxFaceCorners))
+      fail(tok[static_cast<size_t>(limits::kMaxFaceCorners) + 1].offset,
+           "a face ('f') has more than " + std::to_string(limits::kMaxFaceCorners) +
+               " corners, the limit (split the polygon)");
+    // Fan triangulation makes corners - 2 triangles; the mesh's total is bounded like a scene's.
+    triangles_ += corners - 2;
+    if (triangles_ > limits::kMaxSceneTriangles)
+      fail(tok[0].offset, "the OBJ file reaches " + std::to_string(triangles_) +
+                              " triangles at this face; the limit is " +
+                              std::to_string(limits::kMaxSceneTriangles) + " per scene");
     for (size_t c = 1; c < tok.size(); ++c) {
       const std::string_view t = tok[c].text;
       const size_t s1 = t.find('/');
@@ -270,15 +297,9 @@ Mesh parse_obj(const std::string& text, const std::string& path_for_messages, bo
 }
 
 Mesh read_obj(const std::string& path, bool allow_nonfinite) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    const int err = errno;
-    throw SceneError(SourcePos{path, 0, 0},
-                     "cannot open OBJ file: " + std::string(err != 0 ? std::strerror(err) : "unknown error"));
-  }
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  return parse_obj(ss.str(), path, allow_nonfinite);
+  const input::FileText text = input::read_file(path, limits::kMaxObjFileBytes, "OBJ file");
+  if (!text.error.empty()) throw SceneError(SourcePos{path, 0, 0}, "cannot open OBJ file: " + text.error);
+  return parse_obj(text.bytes, path, allow_nonfinite);
 }
 
 }  // namespace rg1::scene

@@ -11,6 +11,8 @@
 
 #include <glm/glm.hpp>
 
+#include "sim/scene/error.h"
+
 namespace rg1::scene {
 
 // Right-handed world, y up. The camera looks from eye towards target.
@@ -121,6 +123,9 @@ struct Viewport {
 struct Scene {
   std::string path;  // the file it came from, for messages
   Viewport viewport;
+  // Where the viewport was set (the top-level object when the file has none): errors found
+  // later, such as a framebuffer the board's memory cannot hold, point there.
+  SourcePos viewport_at;
   Camera camera;
   glm::dvec3 global_ambient{0.2};  // the lecture's La
   std::vector<Mesh> meshes;

@@ -115,3 +115,68 @@ TEST(Capture, DescribeNamesRegistersAndFields) {
             "#0 t=0.000000us W MODELVIEW[1] = 0x3F800000 (1)");
   EXPECT_EQ(capture::describe(1, {capture::Op::Read, 0x0FF0, 0xFFFFFFFFu, 0}), "#1 t=0.000000us R UNMAPPED[0x00000FF0] -> 0xFFFFFFFF");
 }
+
+namespace {
+
+// The file's FNV-1a over header and records, so a test can change a field and still present a
+// well-formed file: the check under test must be the field's own, not the hash.
+void rehash(std::string& b) {
+  uint32_t h = 2166136261u;
+  for (size_t i = 0; i + 16 < b.size(); ++i) h = (h ^ static_cast<unsigned char>(b[i])) * 16777619u;
+  for (int k = 0; k < 4; ++k) b[b.size() - 4 + static_cast<size_t>(k)] = static_cast<char>((h >> (8 * k)) & 0xFF);
+}
+
+std::string capture_error(const std::string& path) {
+  try {
+    capture::read_capture(path);
+  } catch (const capture::CaptureError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST(Capture, FieldsDocumentedAsZeroAreChecked) {
+  capture::Capture c;
+  c.records = {{capture::Op::Write, regs::FB_SIZE, 1, 0}, {capture::Op::Read, regs::STATUS, 2, 0}};
+  const std::string p = tmp("zero_fields.rg1cap");
+  capture::write_capture(p, c);
+  const std::string good = slurp(p);
+  struct Case {
+    size_t offset;
+    const char* says;
+  };
+  // Header: flags at 16, reserved at 20; records from 24, 20 bytes each, padding at 1..3.
+  const Case cases[] = {{16, "header flags are 0x00000001; version 1 defines none (0)"},
+                        {20, "header reserved word is 0x00000001, must be 0"},
+                        {24 + 1, "record 0 has non-zero padding bytes (must be 0)"},
+                        {24 + 20 + 3, "record 1 has non-zero padding bytes (must be 0)"}};
+  for (const Case& k : cases) {
+    std::string bad = good;
+    bad[k.offset] = 1;
+    rehash(bad);
+    spit(p, bad);
+    EXPECT_NE(capture_error(p).find(k.says), std::string::npos) << capture_error(p);
+  }
+  std::string same = good;
+  rehash(same);
+  EXPECT_EQ(same, good);  // rehash is the writer's hash
+  fs::remove(p);
+}
+
+TEST(Capture, NonRegularFilesAreRefused) {
+  EXPECT_NE(capture_error("/dev/zero").find("/dev/zero: cannot open the capture: the path is a character device"), std::string::npos)
+      << capture_error("/dev/zero");
+  const std::string dir = fs::temp_directory_path().string();
+  EXPECT_NE(capture_error(dir).find("the path is a directory, not a regular file"), std::string::npos) << capture_error(dir);
+}
+
+TEST(Capture, ZeroRecordsReadBackAsAnEmptyCapture) {
+  // Well formed; rg1 replay refuses it in every fidelity alike (tests/cli CliError.Replay_*_EmptyCapture).
+  const std::string p = tmp("empty.rg1cap");
+  capture::write_capture(p, capture::Capture{});
+  EXPECT_TRUE(capture::read_capture(p).records.empty());
+  EXPECT_EQ(slurp(p), slurp(std::string(RG1_SOURCE_DIR) + "/tests/cli/empty.rg1cap"));
+  fs::remove(p);
+}

@@ -223,6 +223,24 @@ TEST(Compare, SsimOfConstantImagesMatchesFormula) {
               kC1 / (y_red * y_red + kC1), 1e-12);
 }
 
+// Two flat images of (nearly) equal luma and very different colour: luma SSIM says they match,
+// which is what the report once printed (0.9987 beside a PSNR of 4.9 dB). compare() averages
+// the SSIM of R, G and B, each of which is the flat-image formula of its channel.
+TEST(Compare, SsimOfFlatImagesSeesColourNotOnlyLuma) {
+  const Image red = filled(16, 16, 255, 0, 0), green = filled(16, 16, 0, 130, 0);
+  EXPECT_GT(ssim_luma(red, green), 0.999);  // Y 76.2 against 76.3: luma cannot tell them apart
+  const Comparison c = compare(red, green);
+  EXPECT_LT(c.psnr_db, 5.0);
+  auto flat = [](double a, double b) { return (2.0 * a * b + kC1) / (a * a + b * b + kC1); };
+  const double expected = (flat(255, 0) + flat(0, 130) + flat(0, 0)) / 3.0;
+  EXPECT_NEAR(c.ssim, expected, 1e-12);
+  EXPECT_LT(c.ssim, 0.34);
+  EXPECT_EQ(c.ssim, ssim_rgb(red, green));
+  // Grey images are the luma case in every channel.
+  EXPECT_NEAR(compare(filled(8, 8, 100, 100, 100), filled(8, 8, 110, 110, 110)).ssim, flat(100, 110), 1e-12);
+  EXPECT_EQ(compare(red, red).ssim, 1.0);
+}
+
 // One changed pixel in a flat square exactly the window's size: there is one window, the
 // reference has no variance and the covariance is 0, so SSIM has a closed form in the Gaussian
 // weight w of that pixel: mu_b = 100 + 100 w, var_b = 100^2 w (1 - w). This pins the window

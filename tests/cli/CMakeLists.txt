@@ -1,0 +1,58 @@
+# Error exits of every rg1 subcommand: the exit code and the message, with no sanitizer report.
+# They run in the plain suite and in the ASan + UBSan suite alike, so the error paths that follow
+# a SystemC run (approx, rtl) are exercised under the sanitizers (docs/robustness.md).
+set(RG1_CLI_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+set(RG1_CLI_OUT ${CMAKE_CURRENT_BINARY_DIR})
+# A path below a regular file can never be written, not even by root.
+set(RG1_UNWRITABLE ${RG1_CLI_DIR}/tiny.json/no/such.dir)
+
+# rg1_error_test(NAME CODE TEXT ARGS...): `rg1 ARGS...` exits with CODE and says TEXT on stderr.
+function(rg1_error_test name code text)
+  add_test(NAME CliError.${name}
+    COMMAND ${Python3_EXECUTABLE} ${RG1_CLI_DIR}/expect_exit.py ${code} "${text}" -- $<TARGET_FILE:rg1> ${ARGN})
+  set_tests_properties(CliError.${name} PROPERTIES LABELS cli ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+endfunction()
+
+set(tiny ${RG1_CLI_DIR}/tiny.json)
+# render: an output that cannot be written after each fidelity's run; per-frame output failing
+# while the kernel is paused; inputs refused before any run.
+foreach(fid functional approx rtl)
+  rg1_error_test(Render_${fid}_UnwritableOut 1 "cannot" render ${tiny} --fidelity ${fid} --out ${RG1_UNWRITABLE}/x.png)
+  rg1_error_test(Render_${fid}_UnwritableReport 1 "cannot write" render ${tiny} --fidelity ${fid} --report ${RG1_UNWRITABLE}/x.json)
+endforeach()
+rg1_error_test(Render_approx_UnwritableAllFrames 1 "cannot" render ${tiny} --out ${RG1_UNWRITABLE}/x.png --all-frames)
+rg1_error_test(Render_approx_UnwritableCapture 1 "cannot write the capture" render ${tiny} --no-golden --capture ${RG1_UNWRITABLE}/x.rg1cap)
+rg1_error_test(Render_SceneIsADirectory 1 "the path is a directory, not a regular file" render ${RG1_CLI_DIR})
+rg1_error_test(Render_SceneIsADevice 1 "the path is a character device, not a regular file" render /dev/zero)
+rg1_error_test(Render_FramebufferTooBig 1 "too_big_for_memory.json:3:15: error: out of video memory: the framebuffer"
+  render ${RG1_CLI_DIR}/too_big_for_memory.json --no-golden)
+rg1_error_test(Render_FramebufferNamesTheOption 1 "--memory-mib 17"
+  render ${RG1_CLI_DIR}/too_big_for_memory.json --no-golden --memory-mib 16)
+rg1_error_test(Render_BadOption 1 "--pipes must be 1, 2 or 4" render ${tiny} --pipes 3)
+
+# golden, quality, compare, diff, sweep, sweep-merge.
+rg1_error_test(Golden_UnwritableOut 1 "cannot" golden ${tiny} --out ${RG1_UNWRITABLE}/x.png)
+rg1_error_test(Golden_BadFrame 1 "--frame must be in 0..1" golden ${tiny} --out ${RG1_CLI_OUT}/g.png --frame 2)
+rg1_error_test(Quality_UnwritableReport 1 "cannot" quality ${tiny} --samples-per-axis 2 --report ${RG1_UNWRITABLE}/q.json)
+rg1_error_test(Compare_MissingImage 1 "no_such.png" compare ${RG1_CLI_DIR}/no_such.png ${RG1_CLI_DIR}/no_such.png)
+rg1_error_test(Diff_MissingReport 1 "no_such.json" diff ${RG1_CLI_DIR}/no_such.json ${RG1_CLI_DIR}/no_such.json)
+rg1_error_test(Sweep_UnwritableOutDir 1 "" sweep ${tiny} --set pipes=1,2 --out-dir ${RG1_UNWRITABLE})
+rg1_error_test(Sweep_BadParameter 1 "no_such_parameter" sweep ${tiny} --set no_such_parameter=1 --out-dir ${RG1_CLI_OUT}/sweep)
+rg1_error_test(SweepMerge_MissingDir 1 "no_such_dir" sweep-merge ${RG1_CLI_DIR}/no_such_dir --csv ${RG1_CLI_OUT}/m.csv)
+
+# replay and dump: a capture made here, then errors after each fidelity's replay.
+add_test(NAME CliError.Setup_Capture
+  COMMAND $<TARGET_FILE:rg1> render ${tiny} --no-golden --capture ${RG1_CLI_OUT}/tiny.rg1cap)
+set_tests_properties(CliError.Setup_Capture PROPERTIES FIXTURES_SETUP rg1_cli_capture LABELS cli
+  ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+foreach(fid functional approx rtl)
+  rg1_error_test(Replay_${fid}_UnwritableOut 1 "cannot" replay ${RG1_CLI_OUT}/tiny.rg1cap --fidelity ${fid} --out ${RG1_UNWRITABLE}/x.png)
+  set_tests_properties(CliError.Replay_${fid}_UnwritableOut PROPERTIES FIXTURES_REQUIRED rg1_cli_capture)
+  # A capture without records means the same in every fidelity (docs/capture.md).
+  rg1_error_test(Replay_${fid}_EmptyCapture 1 "the capture holds no accesses; there is nothing to replay"
+    replay ${RG1_CLI_DIR}/empty.rg1cap --fidelity ${fid})
+endforeach()
+rg1_error_test(Replay_approx_UnwritableReport 1 "cannot write" replay ${RG1_CLI_OUT}/tiny.rg1cap --report ${RG1_UNWRITABLE}/r.json)
+set_tests_properties(CliError.Replay_approx_UnwritableReport PROPERTIES FIXTURES_REQUIRED rg1_cli_capture)
+rg1_error_test(Dump_CaptureIsADirectory 1 "the path is a directory, not a regular file" dump ${RG1_CLI_DIR})
+rg1_error_test(Dump_NotACapture 1 "not an RG-1 capture (bad magic)" dump ${tiny})

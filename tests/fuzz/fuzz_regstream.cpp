@@ -1,0 +1,51 @@
+// libFuzzer: any stream of bus accesses into the host interface and the command processor of
+// the functional chip. Each access is 1 selector byte and the bytes it needs; addresses lean
+// towards the register map, commands and the memory aperture so that the fuzzer reaches draws,
+// clears, resolves and swaps. Every refusal must be a bus error or a counter, never a crash.
+#include <cstddef>
+#include <cstdint>
+
+#include "fuzz_input.h"
+#include "rg1/regs.h"
+#include "rtl_model/chip/functional_chip.h"
+#include "rtl_model/regs/reg_info.h"
+
+using namespace rg1::regs;
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  rg1::fuzz::Input in(data, size);
+  // A small board keeps a draw from a huge render target cheap.
+  rg1::chip::FunctionalChip chip({(1u + in.pick(4)) << 20});
+  for (int n = 0; n < 4096 && !in.empty(); ++n) {
+    const uint8_t sel = in.u8();
+    uint32_t addr = 0;
+    switch (sel & 7) {
+      case 0: case 1: case 2:
+        addr = kRegTable[in.u16() % kRegTableSize].addr;
+        break;
+      case 3:
+        addr = (sel & 8) ? CMD_DRAW : ((sel & 16) ? CMD_CLEAR : CMD_SWAP);
+        break;
+      case 4:
+        addr = MEMORY_BASE + (in.u32() % MEMORY_SIZE);
+        break;
+      case 5:
+        addr = FB_SIZE;
+        break;
+      default:
+        addr = in.u32();
+        break;
+    }
+    uint32_t value = in.u32();
+    if (addr == CMD_DRAW) value %= 1024;  // index counts beyond this only cost time
+    if ((sel & 0xC0) == 0xC0) {
+      uint32_t got = 0;
+      chip.read32(addr, got);
+    } else {
+      chip.write32(addr, value);
+    }
+  }
+  int w = 0, h = 0;
+  if (chip.capture_front(w, h).size() != static_cast<size_t>(w) * static_cast<size_t>(h) * 4) __builtin_trap();
+  return 0;
+}
