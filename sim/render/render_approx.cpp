@@ -1,6 +1,9 @@
 #include "sim/render/render_approx.h"
 
+#include <pthread.h>
+
 #include <chrono>
+#include <cstddef>
 #include <deque>
 #include <exception>
 #include <memory>
@@ -13,9 +16,45 @@
 #include "traces/chrome_trace.h"
 #include "traces/csv_trace.h"
 
+// AddressSanitizer's fiber interface, declared weak as libsystemc declares it: present only
+// when the program links the ASan runtime, null (and never called) otherwise.
+extern "C" {
+void __sanitizer_start_switch_fiber(void** fake_stack_save, const void* bottom, size_t size) __attribute__((weak));
+void __sanitizer_finish_switch_fiber(void* fake_stack_save, const void** bottom_old, size_t* size_old) __attribute__((weak));
+}
+
 namespace rg1::render {
 
 namespace {
+
+// libsystemc 2.3.4 tells ASan about each switch between its QuickThreads coroutines (weak
+// __sanitizer_*_switch_fiber calls), but when the kernel hands control back to sc_start's
+// caller, ASan is left believing that the main thread runs on the last coroutine's stack. The
+// first throw (or longjmp) on the main stack afterwards then asks ASan to unpoison "from here
+// to the stack top" with a top on the heap: ASan refuses ("ignoring requested
+// __asan_handle_no_return"), the unwound frames stay poisoned, and the next throw reports a
+// stack-buffer-overflow in its own sigaltstack call, hiding the tool's message
+// (docs/robustness.md). Announcing a switch to the main thread's real stack puts ASan's record
+// right again; it is called on the main stack each time sc_start returns.
+void tell_asan_we_are_on_the_main_stack() {
+  if (__sanitizer_start_switch_fiber == nullptr || __sanitizer_finish_switch_fiber == nullptr) return;
+  pthread_attr_t attr;
+  if (pthread_getattr_np(pthread_self(), &attr) != 0) return;
+  void* bottom = nullptr;
+  size_t size = 0;
+  const bool ok = pthread_attr_getstack(&attr, &bottom, &size) == 0;
+  pthread_attr_destroy(&attr);
+  if (!ok) return;
+  void* fake_stack = nullptr;
+  __sanitizer_start_switch_fiber(&fake_stack, bottom, size);
+  __sanitizer_finish_switch_fiber(fake_stack, nullptr, nullptr);
+}
+
+// sc_start on the caller's (main) stack, with ASan's view of that stack restored afterwards.
+void run_kernel() {
+  sc_core::sc_start();
+  tell_asan_we_are_on_the_main_stack();
+}
 
 // What scanout showed: the new front buffer at each flip (a debug port, no bus time). Frames
 // for a sink wait in `pending` while the kernel pauses (sc_pause at the end of this delta
@@ -112,7 +151,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   // host's sc_stop, or nothing left to do). A sink that throws ends the run.
   std::exception_ptr sink_error;
   for (;;) {
-    sc_core::sc_start();
+    run_kernel();
     try {
       if (!grabber.drain()) break;
     } catch (...) {

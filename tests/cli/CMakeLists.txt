@@ -56,3 +56,18 @@ rg1_error_test(Replay_approx_UnwritableReport 1 "cannot write" replay ${RG1_CLI_
 set_tests_properties(CliError.Replay_approx_UnwritableReport PROPERTIES FIXTURES_REQUIRED rg1_cli_capture)
 rg1_error_test(Dump_CaptureIsADirectory 1 "the path is a directory, not a regular file" dump ${RG1_CLI_DIR})
 rg1_error_test(Dump_NotACapture 1 "not an RG-1 capture (bad magic)" dump ${tiny})
+
+# Memory flat over frames: the peak RSS of two renders that differ only in their frame count
+# (tests/cli/memory_per_frame.py prints bytes per frame). Before, every frame was kept: 1.2 MB each.
+foreach(fid functional approx)
+  if(fid STREQUAL "functional")
+    set(frames 5 45)
+  else()
+    set(frames 5 25)
+  endif()
+  add_test(NAME CliMemory.RenderHoldsMemoryFlatOverFrames_${fid}
+    COMMAND ${Python3_EXECUTABLE} ${RG1_CLI_DIR}/memory_per_frame.py $<TARGET_FILE:rg1> ${RG1_CLI_DIR}/frames_640x480.json
+            ${fid} ${frames} 65536 --no-golden)
+  set_tests_properties(CliMemory.RenderHoldsMemoryFlatOverFrames_${fid} PROPERTIES LABELS cli
+    ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+endforeach()

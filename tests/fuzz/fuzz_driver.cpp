@@ -22,9 +22,9 @@ void one_call(fuzz::Input& in, driver::Device& dev, std::vector<driver::MeshBuff
       // Sizes up to past the chip's limit, every format and AA mode, 1..4 buffers.
       fb.width = 1 + in.u16() % 2100;
       fb.height = 1 + in.u16() % 2100;
-      if (in.pick(4) != 0) {  // mostly small, so that draws stay cheap
-        fb.width = 1 + fb.width % 96;
-        fb.height = 1 + fb.height % 96;
+      if (in.pick(16) != 0) {  // mostly small, so that clears and draws stay cheap
+        fb.width = 1 + fb.width % 64;
+        fb.height = 1 + fb.height % 64;
       }
       fb.color = static_cast<driver::Color>(in.pick(3));
       fb.depth = static_cast<driver::Depth>(in.pick(4));
@@ -133,6 +133,11 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   chip::FunctionalChip chip({memory});
   render::FunctionalBus bus(chip);
   driver::Device dev(bus, memory);
+  // The reset render target is 640 x 480; start from a small one (see the configure call above).
+  driver::FramebufferConfig small;
+  small.width = 32;
+  small.height = 24;
+  dev.configure(small);
   std::vector<driver::MeshBuffer> meshes;
   for (int n = 0; n < 256 && !in.empty(); ++n) {
     try {

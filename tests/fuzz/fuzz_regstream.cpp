@@ -16,6 +16,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   rg1::fuzz::Input in(data, size);
   // A small board keeps a draw from a huge render target cheap.
   rg1::chip::FunctionalChip chip({(1u + in.pick(4)) << 20});
+  // The reset render target is 640 x 480; a small one keeps each clear and draw to microseconds,
+  // so the fuzzer spends its time on decode paths rather than on filling pixels.
+  chip.write32(FB_SIZE, fb_size::WIDTH.put(32) | fb_size::HEIGHT.put(24));
   for (int n = 0; n < 4096 && !in.empty(); ++n) {
     const uint8_t sel = in.u8();
     uint32_t addr = 0;
@@ -38,6 +41,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     }
     uint32_t value = in.u32();
     if (addr == CMD_DRAW) value %= 1024;  // index counts beyond this only cost time
+    // Render targets up to 64 x 64, and one in eight as written (up to the field's 4095).
+    if (addr == FB_SIZE && (sel & 0x38) != 0x38)
+      value = fb_size::WIDTH.put(1 + fb_size::WIDTH.get(value) % 64) | fb_size::HEIGHT.put(1 + fb_size::HEIGHT.get(value) % 64);
     if ((sel & 0xC0) == 0xC0) {
       uint32_t got = 0;
       chip.read32(addr, got);
