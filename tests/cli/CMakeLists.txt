@@ -26,8 +26,10 @@ rg1_error_test(Render_SceneIsADirectory 1 "the path is a directory, not a regula
 rg1_error_test(Render_SceneIsADevice 1 "the path is a character device, not a regular file" render /dev/zero)
 rg1_error_test(Render_FramebufferTooBig 1 "too_big_for_memory.json:3:15: error: out of video memory: the framebuffer"
   render ${RG1_CLI_DIR}/too_big_for_memory.json --no-golden)
-rg1_error_test(Render_FramebufferNamesTheOption 1 "--memory-mib 17"
+rg1_error_test(Render_FramebufferTooBigForAnyBoard 1 "that is more than the largest board (--memory-mib 16) holds"
   render ${RG1_CLI_DIR}/too_big_for_memory.json --no-golden --memory-mib 16)
+rg1_error_test(Render_FramebufferNamesTheOption 1 "needs_more_memory.json:2:15: error: out of video memory: the framebuffer (2 colour buffers, depth) needs 10485760 bytes, which makes 10485760 bytes of video memory in all; the board has 4194304; --memory-mib 10 would fit it (now 4)"
+  render ${RG1_CLI_DIR}/needs_more_memory.json --no-golden)
 rg1_error_test(Render_BadOption 1 "--pipes must be 1, 2 or 4" render ${tiny} --pipes 3)
 
 # golden, quality, compare, diff, sweep, sweep-merge.

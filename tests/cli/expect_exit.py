@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""Runs a command and checks how it fails: its exit code and a text its stderr must contain.
+"""Runs a command and checks how it fails: its exit code and a text its output must contain
+(stderr, or stdout where a subcommand reports there: rg1 compare writes its error into its report).
 
 Usage: expect_exit.py CODE TEXT -- COMMAND [ARGS...]
 
@@ -20,8 +21,8 @@ def main():
     failures = []
     if p.returncode != code:
         failures.append(f"exit code {p.returncode}, expected {code}")
-    if text not in p.stderr:
-        failures.append(f"stderr lacks {text!r}")
+    if text not in out:
+        failures.append(f"the output lacks {text!r}")
     for marker in ("AddressSanitizer", "LeakSanitizer", "runtime error:", "terminate called"):
         if marker in out:
             failures.append(f"output has a {marker!r} report")
@@ -30,7 +31,8 @@ def main():
         print("--- stdout ---\n" + p.stdout + "--- stderr ---\n" + p.stderr)
         print("FAILED: " + "; ".join(failures))
         return 1
-    print(f"ok: exit {p.returncode}, stderr: {p.stderr.strip().splitlines()[-1] if p.stderr.strip() else ''}")
+    last = out.strip().splitlines()[-1] if out.strip() else ""
+    print(f"ok: exit {p.returncode}: {last}")
     return 0
 
 
