@@ -6,6 +6,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <string>
@@ -54,6 +55,14 @@ SceneError load_error(const std::string& path) {
 }
 
 bool contains(const std::string& s, const std::string& phrase) { return s.find(phrase) != std::string::npos; }
+
+// Reaching a 4-million-triangle limit means building 4 million triangles: seconds in a release
+// build, much more under ASan. These run with RG1_FULL_LIMITS=1 (docs/robustness.md); the
+// scene-wide limit itself is held in every run by SceneTrianglesAreBounded.
+bool full_limits() {
+  const char* v = std::getenv("RG1_FULL_LIMITS");
+  return v != nullptr && std::string(v) == "1";
+}
 
 // A scratch folder of its own per test, removed at the end.
 struct TempDir {
@@ -181,6 +190,7 @@ TEST(SceneLimits, SceneTrianglesAreBounded) {
 }
 
 TEST(SceneLimits, MeshesHeldButNotDrawnCountToo) {
+  if (!full_limits()) GTEST_SKIP() << "builds 6 million triangles; set RG1_FULL_LIMITS=1";
   std::string meshes;
   for (int i = 0; i < 3; ++i) meshes += std::string(i ? ", " : "") + R"({ "builtin": "plane", "subdivisions": 1024 })";
   const SceneError e = scene_error("{ \"meshes\": [ " + meshes + " ], " + std::string(kCube) + " }");
@@ -216,6 +226,7 @@ TEST(SceneLimits, TenMillionCornerFaceIsRefusedQuickly) {
 }
 
 TEST(SceneLimits, ObjTrianglesAreBounded) {
+  if (!full_limits()) GTEST_SKIP() << "parses 4 million triangles; set RG1_FULL_LIMITS=1";
   // 4 194 305 triangles as faces of 256 corners (254 triangles each) on 256 vertices.
   std::string text;
   for (int i = 0; i < 256; ++i) text += "v " + std::to_string(i) + " " + std::to_string(i * i % 17) + " 0\n";
