@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "rg1/regs_limits.h"
+
 namespace rg1::driver {
 
 using namespace rg1::regs;
@@ -68,10 +70,19 @@ void Device::check_finite(const char* what, const float* v, int n) const {
                         "; only finite values are sent unless DeviceOptions::allow_nonfinite is set");
 }
 
+OutOfMemory::OutOfMemory(const std::string& buffer_name, uint64_t buffer_bytes, uint64_t needed, uint64_t board)
+    : DriverError("out of video memory: " + buffer_name + " needs " + std::to_string(buffer_bytes) +
+                  " bytes, which makes " + std::to_string(needed) + " bytes of video memory in all; the board has " +
+                  std::to_string(board)),
+      buffer(buffer_name), bytes(buffer_bytes), needed_bytes(needed), board_bytes(board) {
+}
+
 void Device::configure(const FramebufferConfig& fb) {
-  if (fb.width < 1 || fb.width > 2048 || fb.height < 1 || fb.height > 2048)
+  // FB_SIZE's own limit (regs_limits.h), so the driver refuses exactly what the chip would drop.
+  const int max_w = static_cast<int>(fb_size::WIDTH_MAX), max_h = static_cast<int>(fb_size::HEIGHT_MAX);
+  if (fb.width < 1 || fb.width > max_w || fb.height < 1 || fb.height > max_h)
     throw DriverError("framebuffer size " + std::to_string(fb.width) + "x" + std::to_string(fb.height) +
-                      " is outside 1..2048 (FB_SIZE)");
+                      " is outside 1.." + std::to_string(max_w) + " x 1.." + std::to_string(max_h) + " (FB_SIZE)");
   if (fb.buffers < 2 || fb.buffers > 3)
     throw DriverError("buffers " + std::to_string(fb.buffers) + " is outside 2..3 (BUFFER_COUNT)");
   if (static_cast<uint32_t>(fb.color) > 1) throw DriverError("color format " + str(static_cast<uint32_t>(fb.color)) + " is not RGBA8888 (0) or RGB565 (1)");
@@ -94,21 +105,26 @@ void Device::configure(const FramebufferConfig& fb) {
     case Aa::RANDOM: samples = fb.jitter.size(); break;
   }
   // Lay everything out first: a configuration that does not fit changes nothing. Rows start
-  // on a word (COLOR_STRIDE align:4), which pads odd RGB565 widths by two bytes.
+  // on a word (COLOR_STRIDE align:4), which pads odd RGB565 widths by two bytes. The whole
+  // framebuffer is checked before any of it is placed, so the error names all of it and the
+  // memory that would hold it, not whichever buffer happened to be the first that did not fit.
   const uint64_t stride = align_up(w * cb, 4);
+  const uint64_t depth_bytes = w * h * zb * samples, sample_bytes = fb.aa == Aa::NONE ? 0 : w * h * cb * samples;
+  const uint64_t fb_bytes = align_up(stride * h, 64) * static_cast<uint64_t>(fb.buffers) + align_up(depth_bytes, 64) + sample_bytes;
+  if (fb_bytes > memory_bytes_)
+    throw OutOfMemory("the framebuffer (" + str(fb.buffers) + " colour buffers, depth" + (sample_bytes ? ", samples" : "") + ")",
+                      fb_bytes, fb_bytes, memory_bytes_);
   uint64_t at = 0;
   auto place = [&](uint64_t bytes, const char* what) {
     const uint64_t base = align_up(at, 64);
-    if (base + bytes > memory_bytes_)
-      throw DriverError(std::string("out of video memory: ") + what + " needs " + str(bytes) + " bytes at offset " +
-                        str(base) + ", the board has " + str(memory_bytes_));
+    if (base + bytes > memory_bytes_) throw OutOfMemory(what, bytes, base + bytes, memory_bytes_);
     at = base + bytes;
     return static_cast<uint32_t>(base);
   };
   uint32_t color[3] = {0, 0, 0};
   for (int b = 0; b < fb.buffers; ++b) color[b] = place(stride * h, "a display colour buffer");
-  const uint32_t depth = place(w * h * zb * samples, "the depth buffer");
-  const uint32_t sample = fb.aa == Aa::NONE ? 0 : place(w * h * cb * samples, "the sample colour buffer");
+  const uint32_t depth = place(depth_bytes, "the depth buffer");
+  const uint32_t sample = fb.aa == Aa::NONE ? 0 : place(sample_bytes, "the sample colour buffer");
 
   const uint32_t uw = static_cast<uint32_t>(w), uh = static_cast<uint32_t>(h);
   std::vector<std::pair<uint32_t, uint32_t>> writes = {
@@ -152,8 +168,8 @@ MeshBuffer Device::upload_mesh(const std::vector<float>& vertices, const std::ve
   const uint64_t vb = align_up(next_free_, 64), vb_bytes = vcount * 24;
   const uint64_t ib = align_up(vb + vb_bytes, 64), ib_bytes = indices.size() * (m.u32 ? 4 : 2) + 4;
   if (ib + ib_bytes > memory_bytes_)
-    throw DriverError("out of video memory: a mesh of " + str(vcount) + " vertices and " + str(indices.size()) + " indices needs " +
-                      str(vb_bytes + ib_bytes) + " bytes at offset " + str(vb) + ", the board has " + str(memory_bytes_));
+    throw OutOfMemory("a mesh of " + str(vcount) + " vertices and " + str(indices.size()) + " indices", vb_bytes + ib_bytes,
+                      ib + ib_bytes, memory_bytes_);
   m.vb = static_cast<uint32_t>(vb);
   m.ib = static_cast<uint32_t>(ib);
   m.vertex_count = static_cast<uint32_t>(vcount);

@@ -18,6 +18,16 @@
 
 namespace rg1::driver {
 
+// Video memory ran out. `needed_bytes` is the board size that would hold everything allocated
+// so far plus this buffer, so a tool can name the memory option that makes it fit.
+struct OutOfMemory : DriverError {
+  OutOfMemory(const std::string& buffer_name, uint64_t buffer_bytes, uint64_t needed, uint64_t board);
+  std::string buffer;
+  uint64_t bytes;
+  uint64_t needed_bytes;
+  uint64_t board_bytes;
+};
+
 using regs::fb_format::Aa;
 using regs::fb_format::Color;
 using regs::fb_format::Depth;

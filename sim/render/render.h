@@ -41,6 +41,12 @@ struct RenderOptions {
   // approx: unit implementations that keep their own time, in place of C++ cores and of their
   // units' cost models (not owned). The rtl fidelity fills it from rtl_units.
   std::vector<sc::TimedUnit*> timed_units;
+  // Each frame scanout showed, in order, as it is shown: on the caller's stack, never inside
+  // the SystemC kernel, so it may throw, compare with the golden model or write files.
+  std::function<void(int frame, const Image&)> on_frame;
+  // false: RenderResult::frames keeps only the last frame, so memory stays flat however many
+  // frames a scene has (a 640x480 frame is 1.2 MB); per-frame work goes through on_frame.
+  bool keep_frames = true;
 };
 
 // What the approx fidelity measured. Times are simulated unless named wall.
@@ -59,7 +65,8 @@ struct TimingResult {
 };
 
 struct RenderResult {
-  std::vector<Image> frames;                   // what scanout showed after each swap
+  std::vector<Image> frames;                   // what scanout showed after each swap (the last only without keep_frames)
+  size_t frame_count = 0;                      // swaps scanout showed, kept or not
   std::map<std::string, uint64_t> counters;    // chip counters by name, read over the bus
   driver::DriverStats driver;
   uint32_t bus_errors = 0;
