@@ -33,7 +33,7 @@ struct ApproxBoard::Trace {
 ApproxBoard::ApproxBoard(const ApproxBoardConfig& cfg) : cfg_(cfg) {
   sc::fresh_kernel();
   chip_ = std::make_unique<sc::ApproxChip>("rg1", cfg_.timing, cfg_.chip);
-  if (cfg_.zunit) chip_->use_zunit(cfg_.zunit, cfg_.zunit_clocks);
+  if (!cfg_.timed_units.empty()) chip_->use_units(cfg_.timed_units);
   if (!cfg_.trace_path.empty()) {
     trace_ = std::make_unique<Trace>(cfg_.trace_path);
     chip_->add_observer(&trace_->chrome);

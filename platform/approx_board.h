@@ -8,11 +8,13 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "driver/mmio.h"
 #include "platform/board.h"
 #include "rtl_model/sc/approx_chip.h"
 #include "rtl_model/sc/host_cpu.h"
+#include "rtl_model/sc/timed_unit.h"
 
 namespace rg1::platform {
 
@@ -33,9 +35,9 @@ struct ApproxBoardConfig {
   sc::TimingConfig timing;
   chip::ChipConfig chip;
   std::string trace_path;  // a Perfetto / chrome://tracing timeline of the run, when set
-  // Another Z unit (the verilated RTL: the rtl fidelity) and its clock count; not owned.
-  core::ZUnit* zunit = nullptr;
-  std::function<uint64_t()> zunit_clocks;
+  // Unit implementations that keep their own time (the verilated RTL: the rtl fidelity), in
+  // place of the C++ cores and of their cost models; not owned (sim/render/rtl_units.h builds them).
+  std::vector<sc::TimedUnit*> timed_units;
 };
 
 class ApproxBoard final : public Board {
@@ -46,7 +48,7 @@ class ApproxBoard final : public Board {
   // returns (a program that wants the chip's work done calls Device::finish()).
   void run(const Program& program) override;
   uint32_t memory_bytes() const override { return cfg_.chip.memory_bytes; }
-  const char* fidelity() const override { return cfg_.zunit ? "rtl" : "approx"; }
+  const char* fidelity() const override { return cfg_.timed_units.empty() ? "approx" : "rtl"; }
 
   sc::ApproxChip& chip() { return *chip_; }
   // Simulated time when the program returned.

@@ -8,7 +8,7 @@
 #include "driver/device.h"
 #include "platform/approx_board.h"
 #include "platform/functional_board.h"
-#include "rtl_model/rtl/zunit_rtl.h"
+#include "sim/render/rtl_units.h"
 #include "tests/common/driver_programs.h"
 
 using namespace rg1;
@@ -57,10 +57,9 @@ TEST(DriverSync, ReadbackAfterSwapShowsTheFlippedImageApprox) {
 }
 
 TEST(DriverSync, ReadbackAfterSwapShowsTheFlippedImageRtl) {
-  rtl::ZUnitRtl zunit;
+  const render::RtlUnitSet units = render::make_rtl_units({});  // every RTL unit
   platform::ApproxBoardConfig cfg;
-  cfg.zunit = &zunit;
-  cfg.zunit_clocks = [&zunit] { return zunit.cycles(); };
+  cfg.timed_units = units.pointers();
   platform::ApproxBoard board(cfg);
   EXPECT_STREQ(board.fidelity(), "rtl");
   expect_readback(board, 2);
