@@ -30,7 +30,7 @@ rg1_error_test(Render_FramebufferTooBigForAnyBoard 1 "that is more than the larg
   render ${RG1_CLI_DIR}/too_big_for_memory.json --no-golden --memory-mib 16)
 rg1_error_test(Render_FramebufferNamesTheOption 1 "needs_more_memory.json:2:15: error: out of video memory: the framebuffer (2 colour buffers, depth) needs 10485760 bytes, which makes 10485760 bytes of video memory in all; the board has 4194304; --memory-mib 10 would fit it (now 4)"
   render ${RG1_CLI_DIR}/needs_more_memory.json --no-golden)
-rg1_error_test(Render_BadOption 1 "--pipes must be 1, 2 or 4" render ${tiny} --pipes 3)
+rg1_error_test(Render_BadOption 1 "pipes=3: out of range: expected one of 1, 2, 4" render ${tiny} --pipes 3)
 
 # golden, quality, compare, diff, sweep, sweep-merge.
 rg1_error_test(Golden_UnwritableOut 1 "cannot" golden ${tiny} --out ${RG1_UNWRITABLE}/x.png)

@@ -65,17 +65,19 @@ class RecordingBus final : public driver::Mmio {
                const mem::MemCtlConfig& mc, CapturedTraffic& out)
       : bus_(chip), chip_(chip), rec_(rec), cfg_(cfg), mc_(mc), out_(out) {}
 
-  void write32(uint32_t addr, uint32_t data) override {
+  driver::BusResult write(uint32_t addr, uint32_t data) override {
     if (addr == CMD_DRAW) rec_.start_draw(++draws_);
-    bus_.write32(addr, data);
+    const driver::BusResult r = bus_.write(addr, data);
     if (addr == CMD_DRAW) {
       for (const sc::WorkBatch& b : rec_.batches()) charge(b);
     } else if (addr == CMD_CLEAR) {
       charge(rec_.clear_batch(data));
       clear_bursts(data);
     }
+    return r;
   }
-  uint32_t read32(uint32_t addr) override { return bus_.read32(addr); }
+  driver::BusResult read(uint32_t addr, uint32_t& data) override { return bus_.read(addr, data); }
+  bool wait_interrupt(uint64_t timeout_ps) override { return bus_.wait_interrupt(timeout_ps); }
 
  private:
   void charge(const sc::WorkBatch& b) {

@@ -116,7 +116,7 @@ TEST_F(DriverErrors, BuffersThatDoNotFitChangeNothing) {
   driver::FramebufferConfig big;
   big.width = 2048;
   big.height = 2048;  // two 16 MiB colour buffers on a 4 MiB board
-  expect_refused([&] { dev.configure(big); }, "out of video memory: a display colour buffer needs 16777216 bytes");
+  expect_refused([&] { dev.configure(big); }, "out of video memory: the framebuffer (2 colour buffers, depth) needs 41943040 bytes");
   EXPECT_EQ(dev.memory_used(), used);
   EXPECT_EQ(dev.framebuffer().width, 64);
   expect_refused([&] { dev.upload_mesh(std::vector<float>(6 * 200000, 0.0f), {0, 1, 2}); }, "out of video memory: a mesh of 200000 vertices");
