@@ -55,6 +55,7 @@ if(RG1_FUZZ)
   # Only what the harnesses link: no SystemC, Verilator or test framework to configure or build.
   add_subdirectory(rtl_model)    # the register map and the functional chip (rtl_model/CMakeLists.txt)
   add_subdirectory(driver)
+  add_subdirectory(platform)     # the functional board the capture and driver harnesses run on
   add_subdirectory(sim/input)
   add_subdirectory(sim/scene)
   add_subdirectory(sim/capture)

@@ -4,6 +4,10 @@ add_library(rg1_functional STATIC functional_board.cpp)
 target_link_libraries(rg1_functional PUBLIC rg1_driver rg1_core PRIVATE rg1_options)
 target_include_directories(rg1_functional PUBLIC ${PROJECT_SOURCE_DIR})
 
+# The fuzz build (RG1_FUZZ) has no SystemC model, so only the functional board.
+if(NOT TARGET rg1_sc)
+  return()
+endif()
 add_library(rg1_approx STATIC approx_board.cpp)
 target_link_libraries(rg1_approx PUBLIC rg1_driver rg1_sc PRIVATE rg1_traces rg1_options)
 target_include_directories(rg1_approx PUBLIC ${PROJECT_SOURCE_DIR})

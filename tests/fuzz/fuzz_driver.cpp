@@ -116,7 +116,11 @@ void one_call(fuzz::Input& in, driver::Device& dev, std::vector<driver::MeshBuff
       break;
     default:
       switch (in.pick(4)) {
-        case 0: dev.fence(in.u32()); break;
+        case 0: {
+          const uint32_t f = dev.fence();
+          if (in.pick(2)) dev.wait_fence(f);
+          break;
+        }
         case 1: dev.read_counter(static_cast<regs::Counter>(in.pick(regs::COUNTER_COUNT))); break;
         case 2: dev.read_status(); break;
         default: if (in.pick(8) == 0) dev.read_front_buffer(); break;
