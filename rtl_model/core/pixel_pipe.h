@@ -13,11 +13,15 @@
 
 namespace rg1::core {
 
-// The unit implementations shade_span() runs; nullptr is the C++ core. The rtl fidelity installs
-// verilated twins (sim/render/rtl_units.h). Not owned.
+class Rasterizer;  // rtl_model/core/raster_if.h
+
+// The unit implementations shade_span() runs, and the interpolator the command processor walks
+// triangles with; nullptr is the C++ core. The rtl fidelity installs verilated twins
+// (sim/render/rtl_units.h). Not owned.
 struct PixelUnits {
   ZUnit* zunit = nullptr;
   ColorUnit* color = nullptr;
+  Rasterizer* raster = nullptr;
 };
 
 struct PixelState {

@@ -42,10 +42,12 @@ void WorkRecorder::span(const core::Span& s, const core::PixelState& ps, const c
   // The cost model's cycles for the span's units, each replaced by the clocks of a unit that
   // keeps its own time.
   uint64_t cycles[kUnitCount] = {};
-  cycles[kRaster] = raster_span_cycles(cfg_.cost, n, pipes);
+  // An interpolator that keeps its own time walks the whole triangle before its first span is
+  // shaded: its clocks are read per triangle (triangle()), none here.
+  if (!timed_[kRaster]) cur_.cycles[kRaster] += raster_span_cycles(cfg_.cost, n, pipes);
   cycles[kZunit] = pipe_cycles(cfg_.cost.z_per_sample, n, pipes);
   cycles[kColor] = pipe_cycles(cfg_.cost.color_per_sample, w.written, pipes);
-  for (int u = kRaster; u <= kColor; ++u) {
+  for (int u = kZunit; u <= kColor; ++u) {
     if (const TimedUnit* t = timed_[u]) {
       const uint64_t now = t->clocks();
       cycles[u] = now - clocks_seen_[u];
@@ -80,7 +82,14 @@ void WorkRecorder::span(const core::Span& s, const core::PixelState& ps, const c
 void WorkRecorder::triangle(const chip::TriangleWork& t) {
   cur_.cycles[kTnl] += tnl_cycles(cfg_.cost, t, per_vertex_);
   cur_.cycles[kSetup] += setup_cycles(cfg_.cost, t, planes_);
-  cur_.cycles[kRaster] += uint64_t{cfg_.cost.raster_per_triangle} * t.rasterized;
+  if (const TimedUnit* r = timed_[kRaster]) {
+    // The RTL's clocks for every piece's walks, covered samples or not.
+    const uint64_t now = r->clocks();
+    cur_.cycles[kRaster] += now - clocks_seen_[kRaster];
+    clocks_seen_[kRaster] = now;
+  } else {
+    cur_.cycles[kRaster] += uint64_t{cfg_.cost.raster_per_triangle} * t.rasterized;
+  }
   cur_.mem[kVertex].bytes += uint64_t{t.indices} * index_bytes_ + uint64_t{t.shaded} * kVertexBytes;
   if (++cur_.triangles >= cfg_.batch_triangles) close_batch(false);
 }

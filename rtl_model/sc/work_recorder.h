@@ -29,8 +29,8 @@ class WorkRecorder final : public chip::WorkObserver {
   bool resolve_batch(const chip::WorkItem& w, WorkBatch& b);
   // Traffic of one host write through the memory aperture.
   MemTraffic host_write(uint32_t offset, uint32_t bytes);
-  // A unit that keeps its own time (the verilated RTL): its clock count, read around each span,
-  // replaces that unit's span cost model. Clears and resolves stay on the cost model. Not owned;
+  // A unit that keeps its own time (the verilated RTL): its clock count, read around each span
+  // (the interpolator's around each input triangle), replaces that unit's cost model. Clears and resolves stay on the cost model. Not owned;
   // nullptr returns the unit to the cost model.
   void use_unit_clocks(Unit u, const TimedUnit* t) { timed_[u] = t; }
 

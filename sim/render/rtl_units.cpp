@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "rtl_model/rtl/color_rtl.h"
+#include "rtl_model/rtl/raster_rtl.h"
 #include "rtl_model/rtl/zunit_rtl.h"
 
 namespace rg1::render {
@@ -36,6 +37,8 @@ std::string trim(const std::string& s) {
 
 const std::vector<RtlUnitInfo>& rtl_unit_table() {
   static const std::vector<RtlUnitInfo> t = {
+      {"raster", sc::kRaster, "interpolator (rg1_raster.sv)",
+       &make<RtlUnit<rtl::RasterRtl, sc::kRaster, &core::PixelUnits::raster>>},
       {"zunit", sc::kZunit, "Z unit (rg1_zunit.sv)",
        &make<RtlUnit<rtl::ZUnitRtl, sc::kZunit, &core::PixelUnits::zunit>>},
       {"color", sc::kColor, "colour write (rg1_color.sv)",
