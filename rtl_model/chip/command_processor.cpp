@@ -252,6 +252,16 @@ SpanWork CommandProcessor::span_counts() const {
   return {cnt_.get(Counter::Z_FAILED), cnt_.get(Counter::Z_WRITES), cnt_.get(Counter::SAMPLES_WRITTEN)};
 }
 
+namespace {
+// The pixel state of sample plane `si`: plane 0's bases moved to that plane.
+core::PixelState sample_state(const DrawState& ds, int si) {
+  core::PixelState ps = ds.pixel;
+  ps.depth_base += static_cast<uint32_t>(si) * ds.depth_plane_bytes;
+  if (ds.aa) ps.color_base += static_cast<uint32_t>(si) * ds.color_plane_bytes;
+  return ps;
+}
+}  // namespace
+
 void CommandProcessor::raster_triangle(const DrawState& ds, const ClipVertex& a, const ClipVertex& b,
                                        const ClipVertex& c, const float* flat, WorkItem& w, TriangleWork& tw) {
   cnt_.add(Counter::TRI_SETUP_IN);
@@ -265,54 +275,42 @@ void CommandProcessor::raster_triangle(const DrawState& ds, const ClipVertex& a,
   }
   cnt_.add(Counter::TRI_RASTERIZED);
   ++tw.rasterized;
+  // One lambda for both paths, so the C++ path's per-span work is what it was (inlined).
+  auto shade = [&](const core::Span& span, const core::PixelState& ps) {
+    const SpanWork before = observer_ ? span_counts() : SpanWork{};
+    if (!core::shade_span(span, t, ps, mem_, cnt_)) {
+      ++memory_faults_;
+      return;
+    }
+    ++w.spans;
+    w.samples += static_cast<uint32_t>(span.x1 - span.x0);
+    if (observer_) {
+      const SpanWork after = span_counts();
+      observer_->span(span, ps, {after.z_failed - before.z_failed, after.z_writes - before.z_writes,
+                                 after.written - before.written});
+    }
+  };
+  const int n = ds.pattern.count;
   if (units_.raster) {
-    raster_with_unit(ds, t, w);
+    // Every sample offset in one walk, so an RTL interpolator streams them back to back; its
+    // spans are SpanWalker's in SpanWalker's order (raster_if.h), so memory sees the same writes.
+    core::RasterJob jobs[std::size(core::SamplePattern{}.s)];
+    core::PixelState ps[std::size(jobs)];
+    for (int si = 0; si < n; ++si) {
+      jobs[si] = {&t, ds.pattern.s[si].x, ds.pattern.s[si].y};
+      ps[si] = sample_state(ds, si);
+    }
+    raster_spans_.clear();  // kept across triangles: no allocation once it has grown
+    core::RasterResult r;
+    units_.raster->walk(jobs, static_cast<size_t>(n), raster_spans_, r);
+    for (const core::RasterSpan& s : raster_spans_) shade(s.span, ps[s.job]);
     return;
   }
-  for (int si = 0; si < ds.pattern.count; ++si) {
+  for (int si = 0; si < n; ++si) {
     const core::PixelState ps = sample_state(ds, si);
     core::SpanWalker walker(t, ds.pattern.s[si].x, ds.pattern.s[si].y);
     core::Span span;
-    while (walker.next(span)) shade(span, t, ps, w);
-  }
-}
-
-core::PixelState CommandProcessor::sample_state(const DrawState& ds, int si) {
-  core::PixelState ps = ds.pixel;
-  ps.depth_base += static_cast<uint32_t>(si) * ds.depth_plane_bytes;
-  if (ds.aa) ps.color_base += static_cast<uint32_t>(si) * ds.color_plane_bytes;
-  return ps;
-}
-
-void CommandProcessor::raster_with_unit(const DrawState& ds, const core::Triangle& t, WorkItem& w) {
-  // Every sample offset in one walk, so an RTL interpolator streams them back to back; its spans
-  // are SpanWalker's in SpanWalker's order (raster_if.h), so memory sees the same writes.
-  core::RasterJob jobs[std::size(core::SamplePattern{}.s)];
-  core::PixelState ps[std::size(jobs)];
-  const int n = ds.pattern.count;
-  for (int si = 0; si < n; ++si) {
-    jobs[si] = {&t, ds.pattern.s[si].x, ds.pattern.s[si].y};
-    ps[si] = sample_state(ds, si);
-  }
-  raster_spans_.clear();  // kept across triangles: no allocation once it has grown
-  core::RasterResult r;
-  units_.raster->walk(jobs, static_cast<size_t>(n), raster_spans_, r);
-  for (const core::RasterSpan& s : raster_spans_) shade(s.span, t, ps[s.job], w);
-}
-
-void CommandProcessor::shade(const core::Span& span, const core::Triangle& t, const core::PixelState& ps,
-                             WorkItem& w) {
-  const SpanWork before = observer_ ? span_counts() : SpanWork{};
-  if (!core::shade_span(span, t, ps, mem_, cnt_)) {
-    ++memory_faults_;
-    return;
-  }
-  ++w.spans;
-  w.samples += static_cast<uint32_t>(span.x1 - span.x0);
-  if (observer_) {
-    const SpanWork after = span_counts();
-    observer_->span(span, ps, {after.z_failed - before.z_failed, after.z_writes - before.z_writes,
-                               after.written - before.written});
+    while (walker.next(span)) shade(span, ps);
   }
 }
 

@@ -67,12 +67,6 @@ class CommandProcessor {
   void resolve(WorkItem& w);
   void raster_triangle(const DrawState& ds, const core::ClipVertex& a, const core::ClipVertex& b,
                        const core::ClipVertex& c, const float* flat, WorkItem& w, TriangleWork& tw);
-  // The triangle through units_.raster, every sample offset in one walk.
-  void raster_with_unit(const DrawState& ds, const core::Triangle& t, WorkItem& w);
-  // The pixel state of sample plane `si`: plane 0's bases moved to that plane.
-  static core::PixelState sample_state(const DrawState& ds, int si);
-  // One span through Z, fog and colour write, reported to the observer.
-  void shade(const core::Span& span, const core::Triangle& t, const core::PixelState& ps, WorkItem& w);
   SpanWork span_counts() const;
   bool fetch_vertex(uint32_t index, core::VertexIn& v);
 
@@ -84,7 +78,7 @@ class CommandProcessor {
   uint32_t memory_faults_ = 0;
   int color_bias_lsb_ = 0;  // fault injection (core::PixelState::color_bias_lsb)
   core::PixelUnits units_;
-  std::vector<core::RasterSpan> raster_spans_;  // one triangle's spans from units_.raster
+  std::vector<core::RasterSpan> raster_spans_;  // one triangle's spans from units_.raster (reused)
   WorkObserver* observer_ = nullptr;
 };
 

@@ -9,7 +9,7 @@ target_include_directories(rg1_memctl_calibration PUBLIC ${PROJECT_SOURCE_DIR})
 add_executable(rg1_memctl_calibrate calibrate_memctl.cpp)
 target_link_libraries(rg1_memctl_calibrate PRIVATE rg1_options rg1_memctl_calibration rg1_rtl_memctl rg1_scene)
 
-add_executable(rg1_rtl_tests test_zunit_rtl.cpp test_chip_with_rtl_zunit.cpp test_color_rtl.cpp
+add_executable(rg1_rtl_tests test_zunit_rtl.cpp test_chip_with_rtl_zunit.cpp test_chip_with_rtl_raster.cpp test_color_rtl.cpp
   test_raster_rtl.cpp test_memctl_rtl.cpp)
 target_link_libraries(rg1_rtl_tests PRIVATE rg1_options GTest::gtest GTest::gtest_main
   rg1_rtl_zunit rg1_rtl_color rg1_rtl_raster rg1_rtl_memctl rg1_mem rg1_memctl_calibration

@@ -2,6 +2,8 @@
 // functional does, and reports each RTL unit's cycles beside the approx cost model's.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 
@@ -50,8 +52,8 @@ TEST(Rtl, FidelityRendersTheDemoIdentically) {
   const render::RenderResult f = render_as(s, render::Fidelity::Functional, o);
   const render::RenderResult r = render_as(s, render::Fidelity::Rtl, o);  // every RTL unit
   EXPECT_EQ(f.frames.back(), r.frames.back());
-  EXPECT_EQ(r.rtl_units, (std::vector<std::string>{"zunit", "color"}));
-  expect_rtl_timed(r, {sc::kZunit, sc::kColor});
+  EXPECT_EQ(r.rtl_units, (std::vector<std::string>{"raster", "zunit", "color"}));
+  expect_rtl_timed(r, {sc::kRaster, sc::kZunit, sc::kColor});
   // Deterministic: the same cycles again.
   const render::RenderResult again = render_as(s, render::Fidelity::Rtl, o);
   EXPECT_EQ(again.timing->total_cycles, r.timing->total_cycles);
@@ -94,17 +96,114 @@ TEST(Rtl, FidelityWithEachUnitAloneRendersIdentically) {
   EXPECT_EQ(j.at("units").at("zunit").at("rtl_busy_cycles").get<uint64_t>(), zc.timing->end.unit[sc::kZunit].busy);
 }
 
+// Every frame and every work counter (those before CYCLES; the rest are time) the same.
+void expect_same_work(const render::RenderResult& f, const render::RenderResult& r, const std::string& what) {
+  ASSERT_EQ(r.frames.size(), f.frames.size()) << what;
+  for (size_t i = 0; i < f.frames.size(); ++i)
+    EXPECT_TRUE(r.frames[i] == f.frames[i]) << what << ": frame " << i << " differs";
+  for (uint32_t i = 0; i < static_cast<uint32_t>(regs::Counter::CYCLES); ++i) {
+    const char* name = regs::counter_name(static_cast<regs::Counter>(i));
+    EXPECT_EQ(r.counters.at(name), f.counters.at(name)) << what << ": " << name;
+  }
+}
+
+TEST(Rtl, FidelityWithTheRtlInterpolatorRendersEverySceneIdentically) {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::directory_iterator(std::string(RG1_SOURCE_DIR) + "/scenes"))
+    if (e.path().extension() == ".json") files.push_back("scenes/" + e.path().filename().string());
+  std::sort(files.begin(), files.end());
+  ASSERT_GE(files.size(), 6u);
+  for (const std::string& file : files) {
+    scene::Scene s = scene_file(file);
+    // A quarter of the pixels or fewer keeps three verilated runs per scene short.
+    s.viewport = {std::min(s.viewport.width, 160), std::min(s.viewport.height, 120)};
+    render::RenderOptions o;
+    o.swap_interval = 0;
+    const render::RenderResult f = render_as(s, render::Fidelity::Functional, o);
+    const render::RenderResult r = render_rtl(s, {"raster"});
+    const render::RenderResult all = render_rtl(s, {});
+    expect_same_work(f, r, file + " --rtl raster");
+    expect_same_work(f, all, file + " --rtl all");
+    ASSERT_TRUE(r.timing && all.timing) << file;
+    // The interpolator's cycles are its RTL's, whichever other units run as RTL.
+    EXPECT_GT(r.timing->end.unit[sc::kRaster].busy, 0u) << file;
+    EXPECT_EQ(r.timing->end.unit[sc::kRaster].busy, all.timing->end.unit[sc::kRaster].busy) << file;
+    EXPECT_NE(r.timing->end.unit[sc::kRaster].busy, r.approx_reference->end.unit[sc::kRaster].busy) << file;
+  }
+}
+
+// Every clock the RTL interpolator runs is charged to the interpolator, triangles with no
+// covered sample included, and nothing else is: its busy cycles are the RTL's clock count.
+TEST(Rtl, FidelityChargesTheInterpolatorItsRtlClocks) {
+  // aa_edges: four sample offsets per triangle; demo: one, with culled and off-screen pieces.
+  for (const char* file : {"scenes/aa_edges.json", "scenes/demo.json"}) {
+    scene::Scene s = scene_file(file);
+    s.viewport = {160, 120};
+    render::RenderOptions o;
+    o.swap_interval = 0;
+    const render::RtlUnitSet units = render::make_rtl_units({"raster"});
+    o.timed_units = units.pointers();
+    const render::RenderResult r = render_as(s, render::Fidelity::Approx, o);
+    ASSERT_TRUE(r.timing) << file;
+    EXPECT_GT(units.units[0]->clocks(), 0u) << file;
+    EXPECT_EQ(r.timing->end.unit[sc::kRaster].busy, units.units[0]->clocks()) << file;
+  }
+  // A triangle that covers no sample centre still takes the RTL's set-up clocks.
+  const std::string text = R"({
+    "viewport": {"width": 64, "height": 48},
+    "camera": {"eye": [0, 5, 0], "target": [0, 0, 0], "up": [0, 0, -1], "orthographic": true,
+               "ortho_height": 4, "near": 1, "far": 10},
+    "objects": [{"mesh": {"builtin": "plane", "subdivisions": 1},
+                 "transform": {"scale": [0.01, 1, 0.01]}, "material": {"diffuse": [1, 1, 1]}}],
+    "state": {"lighting": false, "cull": "none"}, "frames": 1})";
+  const scene::Scene tiny = scene::parse_scene(text, "tiny", "");
+  render::RenderOptions o;
+  o.swap_interval = 0;
+  const render::RtlUnitSet units = render::make_rtl_units({"raster"});
+  o.timed_units = units.pointers();
+  const render::RenderResult r = render_as(tiny, render::Fidelity::Approx, o);
+  ASSERT_GT(r.counters.at("tri_rasterized"), 0u);
+  EXPECT_EQ(r.counters.at("samples_rasterized"), 0u);
+  EXPECT_GT(units.units[0]->clocks(), 0u);
+  EXPECT_EQ(r.timing->end.unit[sc::kRaster].busy, units.units[0]->clocks());
+}
+
+TEST(Rtl, ReportHasAnInterpolatorRow) {
+  scene::Scene s = scene_file("scenes/demo.json");
+  s.viewport = {160, 120};
+  const render::RenderResult r = render_rtl(s, {});
+  const render::RtlComparison cmp = render::compare_rtl(r);
+  ASSERT_EQ(cmp.units.size(), 3u);
+  const render::RtlComparison::Row& raster = cmp.units[0];
+  EXPECT_EQ(raster.unit, "raster");
+  EXPECT_EQ(raster.rtl, r.timing->end.unit[sc::kRaster].busy);
+  EXPECT_EQ(raster.approx, r.approx_reference->end.unit[sc::kRaster].busy);
+  EXPECT_GT(raster.approx, 0u);
+  // The cost model's error against the RTL.
+  const double pct = 100.0 * (static_cast<double>(raster.approx) - static_cast<double>(raster.rtl)) /
+                     static_cast<double>(raster.rtl);
+  EXPECT_NEAR(raster.error_pct, pct, 1e-9);
+  std::ostringstream text;
+  render::print_rtl_comparison(text, cmp);
+  EXPECT_NE(text.str().find("raster"), std::string::npos) << text.str();
+  const nlohmann::json j = render::to_json(cmp);
+  EXPECT_EQ(j.at("units").at("raster").at("rtl_busy_cycles").get<uint64_t>(), raster.rtl);
+  EXPECT_EQ(j.at("rtl_units").at(0).get<std::string>(), "raster");
+}
+
 TEST(Rtl, UnitListIsParsedAgainstTheTable) {
-  EXPECT_EQ(render::parse_rtl_units(""), (std::vector<std::string>{"zunit", "color"}));
-  EXPECT_EQ(render::parse_rtl_units("all"), (std::vector<std::string>{"zunit", "color"}));
+  EXPECT_EQ(render::parse_rtl_units(""), (std::vector<std::string>{"raster", "zunit", "color"}));
+  EXPECT_EQ(render::parse_rtl_units("all"), (std::vector<std::string>{"raster", "zunit", "color"}));
   EXPECT_EQ(render::parse_rtl_units("color, zunit"), (std::vector<std::string>{"zunit", "color"}));
+  EXPECT_EQ(render::parse_rtl_units("color,raster"), (std::vector<std::string>{"raster", "color"}));
   EXPECT_EQ(render::parse_rtl_units("color,color"), (std::vector<std::string>{"color"}));
   EXPECT_THROW(render::parse_rtl_units("zunit,fog"), std::invalid_argument);
   EXPECT_THROW(render::parse_rtl_units("zunit,"), std::invalid_argument);
   try {
-    render::parse_rtl_units("raster");
+    render::parse_rtl_units("fog");
+    ADD_FAILURE() << "fog is not an RTL unit yet";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("zunit, color"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("raster, zunit, color"), std::string::npos) << e.what();
   }
   EXPECT_THROW(render::make_rtl_units({"nope"}), std::invalid_argument);
   // One row per unit, each one building the unit it names.
@@ -113,7 +212,7 @@ TEST(Rtl, UnitListIsParsedAgainstTheTable) {
     EXPECT_EQ(t->unit(), u.unit) << u.name;
     core::PixelUnits slots;
     t->install(slots);
-    EXPECT_TRUE(slots.zunit != nullptr || slots.color != nullptr) << u.name;
+    EXPECT_EQ(int{slots.zunit != nullptr} + int{slots.color != nullptr} + int{slots.raster != nullptr}, 1) << u.name;
     EXPECT_EQ(t->clocks(), 0u) << u.name;
   }
 }
