@@ -16,6 +16,7 @@ endif()
 option(RG1_SANITIZE "Build with ASan + UBSan (+ float-cast-overflow)" OFF)
 option(RG1_WERROR "Treat warnings in the project's own code as errors" ON)
 option(RG1_BENCH "Build the benchmarks (needs libbenchmark-dev, libosmesa6-dev)" ON)
+option(RG1_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only; scripts/fuzz.sh)" OFF)
 
 find_package(PkgConfig REQUIRED)
 find_package(PNG REQUIRED)
@@ -44,11 +45,30 @@ if(RG1_SANITIZE)
   add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
+if(RG1_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "RG1_FUZZ needs clang: CC=clang CXX=clang++ cmake ... (scripts/fuzz.sh)")
+  endif()
+  # Coverage for the fuzzer in every library, and ASan + UBSan for what it finds.
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+  # Only what the harnesses link: no SystemC, Verilator or test framework to configure or build.
+  add_subdirectory(rtl_model)    # the register map and the functional chip (rtl_model/CMakeLists.txt)
+  add_subdirectory(driver)
+  add_subdirectory(sim/input)
+  add_subdirectory(sim/scene)
+  add_subdirectory(sim/capture)
+  add_subdirectory(tests/fuzz)
+  return()
+endif()
+
 enable_testing()
 include(GoogleTest)
 
 add_subdirectory(rtl_model)
 add_subdirectory(driver)
+add_subdirectory(platform)  # boards: each chip with the bus the driver talks through
 add_subdirectory(sim)
 add_subdirectory(traces)
 add_subdirectory(tests)
+include(cmake/install.cmake)  # the driver kit: cmake --install (docs/driver.md)

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "rg1/regs.h"
+#include "sim/input/input_file.h"
+#include "sim/input/limits.h"
 #include "rtl_model/regs/reg_info.h"
 
 namespace rg1::capture {
@@ -65,9 +67,12 @@ void write_capture(const std::string& path, const Capture& c) {
 }
 
 Capture read_capture(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
-  if (!f) throw CaptureError(path + ": cannot open the capture");
-  const std::string b((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const input::FileText file = input::read_file(path, limits::kMaxCaptureFileBytes, "capture");
+  if (!file.error.empty()) throw CaptureError(path + ": cannot open the capture: " + file.error);
+  return parse_capture(file.bytes, path);
+}
+
+Capture parse_capture(const std::string& b, const std::string& path) {
   const auto* p = reinterpret_cast<const unsigned char*>(b.data());
   if (b.size() < sizeof kMagic || std::memcmp(p, kMagic, sizeof kMagic) != 0)
     throw CaptureError(path + ": not an RG-1 capture (bad magic)");
@@ -84,13 +89,20 @@ Capture read_capture(const std::string& path) {
   if (get32(t + 12) != fnv1a(p, kHeaderBytes + body)) throw CaptureError(path + ": capture is corrupt (hash mismatch)");
   Capture c;
   c.memory_bytes = get32(p + 12);
-  if (c.memory_bytes == 0 || c.memory_bytes > (16u << 20))
-    throw CaptureError(path + ": capture names a board with " + std::to_string(c.memory_bytes) + " bytes of memory (1..16 MiB)");
+  if (c.memory_bytes == 0 || c.memory_bytes > limits::kMaxMemoryBytes)
+    throw CaptureError(path + ": capture names a board with " + std::to_string(c.memory_bytes) + " bytes of memory (1.." +
+                       std::to_string(limits::kMaxMemoryMib) + " MiB)");
+  // Fields documented as 0 are checked, so a later version that gives them a meaning cannot be
+  // misread by this one.
+  if (get32(p + 16) != 0) throw CaptureError(path + ": header flags are " + hex(get32(p + 16)) + "; version 1 defines none (0)");
+  if (get32(p + 20) != 0) throw CaptureError(path + ": header reserved word is " + hex(get32(p + 20)) + ", must be 0");
   c.records.reserve(count);
   for (size_t i = 0; i < count; ++i) {
     const unsigned char* r = p + kHeaderBytes + i * kRecordBytes;
     if (r[0] != static_cast<uint8_t>(Op::Write) && r[0] != static_cast<uint8_t>(Op::Read))
       throw CaptureError(path + ": record " + std::to_string(i) + " has unknown op " + std::to_string(r[0]));
+    if (r[1] != 0 || r[2] != 0 || r[3] != 0)
+      throw CaptureError(path + ": record " + std::to_string(i) + " has non-zero padding bytes (must be 0)");
     c.records.push_back({static_cast<Op>(r[0]), get32(r + 4), get32(r + 8), get64(r + 12)});
   }
   return c;
@@ -99,16 +111,16 @@ Capture read_capture(const std::string& path) {
 Recorder::Recorder(driver::Mmio& inner, Capture& out, std::function<uint64_t()> now_ps)
     : inner_(inner), out_(out), now_(std::move(now_ps)) {}
 
-void Recorder::write32(uint32_t addr, uint32_t data) {
+driver::BusResult Recorder::write(uint32_t addr, uint32_t data) {
   out_.records.push_back({Op::Write, addr, data, now_ ? now_() : 0});
-  inner_.write32(addr, data);
+  return inner_.write(addr, data);
 }
 
-uint32_t Recorder::read32(uint32_t addr) {
+driver::BusResult Recorder::read(uint32_t addr, uint32_t& data) {
   const uint64_t t = now_ ? now_() : 0;
-  const uint32_t v = inner_.read32(addr);
-  out_.records.push_back({Op::Read, addr, v, t});
-  return v;
+  const driver::BusResult s = inner_.read(addr, data);
+  out_.records.push_back({Op::Read, addr, data, t});
+  return s;
 }
 
 ReplayMismatch::ReplayMismatch(size_t i, const Record& r, uint64_t g, bool time_mismatch)
@@ -127,14 +139,17 @@ ReplayStats replay(const Capture& c, driver::Mmio& bus, const std::function<void
       if (t != r.time_ps) throw ReplayMismatch(i, r, t, true);
     }
     if (r.op == Op::Write) {
-      bus.write32(r.addr, r.data);
+      // The recorded stream may hold refused accesses (a fuzzed or faulty client): they are
+      // replayed as they were, and a refused read is compared like any other.
+      (void)bus.write(r.addr, r.data);
       ++st.writes;
       if (r.addr == regs::CMD_SWAP) {
         ++st.swaps;
         if (on_swap) on_swap();
       }
     } else {
-      const uint32_t v = bus.read32(r.addr);
+      uint32_t v = 0;
+      (void)bus.read(r.addr, v);
       ++st.reads;
       if (v != r.data) throw ReplayMismatch(i, r, v);
     }

@@ -32,6 +32,8 @@ struct ReplayArgs {
 int run_replay(const ReplayArgs& a) {
   const capture::Capture cap = capture::read_capture(a.file);
   const render::Fidelity fid = render::parse_fidelity(a.fidelity);
+  // The same answer in every fidelity (docs/capture.md): no access, no image to show.
+  if (cap.records.empty()) throw capture::CaptureError(a.file + ": the capture holds no accesses; there is nothing to replay");
   render::RenderOptions opt = chip_options(a.chip);
   opt.memory_bytes = cap.memory_bytes;  // the stream addresses the capture's board
   capture::ReplayStats st;
@@ -48,7 +50,6 @@ int run_replay(const ReplayArgs& a) {
       // hit each one, which is what makes its cycle count the original's.
       const bool timed = !cap.records.empty() && cap.records.back().time_ps != 0;
       render::RtlUnitSet units;
-      render::RenderOptions opt;
       if (fid == render::Fidelity::Rtl) {
         units = render::make_rtl_units({});  // every RTL unit, as rg1 render's default
         opt.timed_units = units.pointers();

@@ -17,6 +17,7 @@
 #include "sim/render/render.h"
 #include "sim/render/rtl_units.h"
 #include "sim/render/timing_report.h"
+#include "sim/input/limits.h"
 #include "sim/scene/loader.h"
 
 namespace rg1::cli {
@@ -43,6 +44,21 @@ uint64_t counter(const render::RenderResult& r, const char* name) {
   return it == r.counters.end() ? 0 : it->second;
 }
 
+// Out of video memory: where the scene asked for it, what it needs, and the option that fits it.
+std::string memory_advice(const scene::Scene& s, const driver::OutOfMemory& e, int memory_mib) {
+  const bool framebuffer = e.buffer.rfind("the framebuffer", 0) == 0;
+  const std::string where = framebuffer ? scene::format_pos(s.viewport_at) : s.path;
+  const uint64_t mib = (e.needed_bytes + (1u << 20) - 1) >> 20;
+  std::string advice;
+  if (mib <= static_cast<uint64_t>(limits::kMaxMemoryMib)) {
+    advice = "--memory-mib " + std::to_string(mib) + " would fit it (now " + std::to_string(memory_mib) + ")";
+  } else {
+    advice = "that is more than the largest board (--memory-mib " + std::to_string(limits::kMaxMemoryMib) +
+             ") holds; use a smaller viewport, fewer samples (state.aa), a 16-bit format or smaller meshes";
+  }
+  return where + ": error: " + e.what() + "; " + advice;
+}
+
 }  // namespace
 
 int render_command(const RenderArgs& a, std::ostream& out) {
@@ -54,6 +70,7 @@ int render_command(const RenderArgs& a, std::ostream& out) {
     opt.rtl_units = render::parse_rtl_units(*a.rtl);
   }
   if (a.capture) opt.capture_path = *a.capture;
+  opt.validate = a.validate;
   opt.swap_interval = a.swap_interval;
   opt.timing.trace_interval_cycles = a.trace_interval;
   if (a.trace || a.trace_csv) {
@@ -62,16 +79,44 @@ int render_command(const RenderArgs& a, std::ostream& out) {
     if (a.trace_interval == 0) throw std::invalid_argument("--trace-interval must be at least 1 cycle");
     if (a.trace) opt.trace_path = *a.trace;
     if (a.trace_csv) opt.csv_path = *a.trace_csv;
+    opt.trace_select = a.trace_select;
   }
-  const render::RenderResult r = render::render_scene(s, opt);
-
-  if (a.out) {
-    if (a.all_frames) {
-      for (size_t f = 0; f < r.frames.size(); ++f) write_png(frame_path(*a.out, static_cast<int>(f)), r.frames[f]);
-    } else {
-      write_png(*a.out, r.frames.back());
+  // Every per-frame job runs as the frame is shown, so only the last frame is held and memory
+  // stays flat however many frames the scene has (docs/robustness.md).
+  opt.keep_frames = false;
+  nlohmann::json per_frame = nlohmann::json::array();
+  double golden_wall = 0;
+  render::Accuracy worst;
+  bool have_worst = false;
+  Image last_golden;  // for --diff, of the last frame
+  opt.on_frame = [&](int f, const Image& img) {
+    if (a.out && a.all_frames) write_png(frame_path(*a.out, f), img);
+    if (a.no_golden) return;
+    golden::Result g = golden::render(s, golden::Options{}, f);
+    golden_wall += g.wall_seconds;
+    const render::Accuracy acc = render::judge(img, g, s.state.color_format == scene::ColorFormat::RGB565);
+    if (a.report) {  // one entry a frame: only when a report asks for it
+      nlohmann::json jf = to_json(acc.cmp);
+      jf["within_bound"] = acc.within_bound;
+      jf["golden_pixels_drawn"] = acc.reference_pixels;
+      jf["masked_depth_ties"] = acc.masked_pixels;
+      jf["edge_pixels_left_out"] = acc.edge_pixels;
+      per_frame.push_back(jf);
     }
+    if (!have_worst || acc.cmp.max_abs_error > worst.cmp.max_abs_error || !acc.within_bound) {
+      worst = acc;
+      have_worst = true;
+    }
+    if (a.diff) last_golden = std::move(g.image);
+  };
+  render::RenderResult r;
+  try {
+    r = render::render_scene(s, opt);
+  } catch (const driver::OutOfMemory& e) {
+    throw std::runtime_error(memory_advice(s, e, static_cast<int>(opt.memory_bytes >> 20)));
   }
+
+  if (a.out && !a.all_frames) write_png(*a.out, r.frames.back());
 
   nlohmann::json rep;
   rep["scene"] = a.scene;
@@ -79,15 +124,15 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   rep["fidelity"] = render::fidelity_name(opt.fidelity);
   rep["width"] = s.viewport.width;
   rep["height"] = s.viewport.height;
-  rep["frames"] = r.frames.size();
+  rep["frames"] = r.frame_count;
   rep["wall_seconds"] = r.wall_seconds;
   rep["counters"] = r.counters;
-  rep["driver"] = {{"writes", r.driver.writes}, {"writes_skipped", r.driver.writes_skipped},
+  rep["driver"] = {{"writes", r.driver.writes}, {"state_writes", r.driver.state_writes}, {"writes_skipped", r.driver.writes_skipped},
                    {"reads", r.driver.reads}, {"fifo_polls", r.driver.fifo_polls}};
   rep["bus_errors"] = r.bus_errors;
   rep["memory_used_bytes"] = r.memory_used;
   if (r.timing) {
-    render::add_timing_json(rep, *r.timing);
+    if (a.report) render::add_timing_json(rep, *r.timing);  // an entry per flip: only for a report
     if (r.approx_reference) rep["rtl_vs_approx"] = render::to_json(render::compare_rtl(r));
   } else {
     rep["cycles"] = nullptr;  // the functional fidelity has no time
@@ -95,36 +140,18 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   }
 
   out << "rg1 render " << a.scene << " (" << render::fidelity_name(opt.fidelity) << ", " << s.viewport.width << "x"
-      << s.viewport.height << ", " << r.frames.size() << " frame" << (r.frames.size() == 1 ? "" : "s") << ")\n";
+      << s.viewport.height << ", " << r.frame_count << " frame" << (r.frame_count == 1 ? "" : "s") << ")\n";
   if (a.out) out << "  image      " << *a.out << "\n";
 
   bool ok = true;
   if (!a.no_golden) {
-    nlohmann::json frames = nlohmann::json::array();
-    double golden_wall = 0;
-    render::Accuracy worst;
-    bool have_worst = false;
-    for (size_t f = 0; f < r.frames.size(); ++f) {
-      const golden::Result g = golden::render(s, golden::Options{}, static_cast<int>(f));
-      golden_wall += g.wall_seconds;
-      const render::Accuracy acc = render::judge(r.frames[f], g.image, g.counts.pixels_drawn, s.state.color_format == scene::ColorFormat::RGB565, g.ambiguous);
-      nlohmann::json jf = to_json(acc.cmp);
-      jf["within_bound"] = acc.within_bound;
-      jf["golden_pixels_drawn"] = acc.reference_pixels;
-      jf["masked_depth_ties"] = acc.masked_pixels;
-      frames.push_back(jf);
-      if (!have_worst || acc.cmp.max_abs_error > worst.cmp.max_abs_error || !acc.within_bound) {
-        worst = acc;
-        have_worst = true;
-      }
-      if (a.diff && f + 1 == r.frames.size()) write_png(*a.diff, diff_heat_map(r.frames[f], g.image));
-    }
+    if (a.diff) write_png(*a.diff, diff_heat_map(r.frames.back(), last_golden));
     ok = worst.within_bound;
     nlohmann::json err = to_json(worst.cmp);
     err["golden_mode"] = "spec";
     err["within_bound"] = worst.within_bound;
     err["verdict"] = worst.verdict;
-    err["per_frame"] = frames;
+    err["per_frame"] = per_frame;
     rep["error"] = err;
     rep["golden_wall_seconds"] = golden_wall;
     char line[512];
@@ -152,8 +179,9 @@ int render_command(const RenderArgs& a, std::ostream& out) {
                 (unsigned long long)counter(r, "z_failed"), (unsigned long long)counter(r, "samples_written"),
                 (unsigned long long)counter(r, "spans"));
   out << line;
-  std::snprintf(line, sizeof line, "  driver     %llu MMIO writes, %llu state writes skipped (unchanged), %llu reads\n",
-                (unsigned long long)r.driver.writes, (unsigned long long)r.driver.writes_skipped,
+  std::snprintf(line, sizeof line, "  driver     %llu MMIO writes, %llu state writes, %llu skipped (unchanged), %llu reads\n",
+                (unsigned long long)r.driver.writes, (unsigned long long)r.driver.state_writes,
+                (unsigned long long)r.driver.writes_skipped,
                 (unsigned long long)r.driver.reads);
   out << line;
   if (r.timing) {
@@ -166,6 +194,12 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   out << line;
 
   if (a.report) write_json(*a.report, rep);
+  if (a.stats) {
+    if (!r.timing) throw std::invalid_argument("--stats needs a timed fidelity (--fidelity approx): functional has no time");
+    std::ofstream f(*a.stats);
+    f << render::stats_text(*r.timing);
+    if (!f) throw std::runtime_error("cannot write " + *a.stats);
+  }
   return (a.check && !ok) ? 2 : 0;
 }
 
@@ -180,6 +214,7 @@ Subcommand add_render(CLI::App& app) {
                     "; default: all)");
   r->add_option("--out", a->out, "PNG of the last frame (frame-numbered files with --all-frames)");
   r->add_flag("--all-frames", a->all_frames, "Write every frame: OUT becomes NAME_0000.png, ...");
+  r->add_flag("--validate", a->validate, "Check every bus access against rg1_regs.json; stop at the first violation (docs/driver.md)");
   r->add_option("--report", a->report, "JSON report file");
   r->add_option("--diff", a->diff, "Heat map of chip vs golden (PNG)");
   r->add_flag("--no-golden", a->no_golden, "Skip the golden model and the comparison");
@@ -187,6 +222,9 @@ Subcommand add_render(CLI::App& app) {
   r->add_option("--capture", a->capture, "Record every host access into a .rg1cap file (rg1 replay, rg1 dump)");
   r->add_option("--trace", a->trace, "approx: write a Chrome/Perfetto JSON trace of the counters (docs/timing.md)");
   r->add_option("--trace-csv", a->trace_csv, "approx: write the counter samples as CSV, one row per sample, cumulative counters");
+  r->add_option("--trace-select", a->trace_select,
+                "approx: keep only the counter tracks / CSV columns starting with these (comma-separated: tnl,memory,bandwidth)");
+  r->add_option("--stats", a->stats, "approx: per-frame and per-draw statistics as text (gem5 stats.txt style)");
   r->add_option("--trace-interval", a->trace_interval, "approx: cycles between trace counter samples")->default_val(1000);
   r->add_option("--swap-interval", a->swap_interval, "Override the scene's swap interval (0: flip at once, for benchmarks)");
   add_chip_options(r, std::shared_ptr<ChipArgs>(a, &a->chip));

@@ -12,6 +12,7 @@
 #include "driver/device.h"
 #include "rtl_model/sc/timed_unit.h"
 #include "rtl_model/sc/timing_config.h"
+#include "rtl_model/sc/region_stats.h"
 #include "rtl_model/sc/timing_snapshot.h"
 #include "sim/compare/image.h"
 #include "sim/scene/scene.h"
@@ -29,15 +30,23 @@ struct RenderOptions {
   uint32_t vertex_cache_entries = 16;  // post-T&L cache; changes work and time, not the image
   int fault_color_bias_lsb = 0;  // fault injection, for tests of the error bound
   std::string capture_path;      // non-empty: record every host access into this .rg1cap file
+  bool validate = false;         // a driver::ValidatingMmio between driver and chip (rg1 render --validate)
   std::optional<int> swap_interval;  // overrides the scene's (0: benchmarks measure busy time alone)
   sc::TimingConfig timing;       // approx: clock, FIFOs, cost models, memory, bus, display
   std::string trace_path;        // approx: non-empty: write a Chrome/Perfetto JSON trace here
   std::string csv_path;          // approx: non-empty: write the counter samples as CSV here
+  std::string trace_select;      // approx: comma-separated track / column prefixes (empty: all)
   // rtl: the RTL units to run inside approx, by name (sim/render/rtl_units.h); empty: all.
   std::vector<std::string> rtl_units;
   // approx: unit implementations that keep their own time, in place of C++ cores and of their
   // units' cost models (not owned). The rtl fidelity fills it from rtl_units.
   std::vector<sc::TimedUnit*> timed_units;
+  // Each frame scanout showed, in order, as it is shown: on the caller's stack, never inside
+  // the SystemC kernel, so it may throw, compare with the golden model or write files.
+  std::function<void(int frame, const Image&)> on_frame;
+  // false: RenderResult::frames keeps only the last frame, so memory stays flat however many
+  // frames a scene has (a 640x480 frame is 1.2 MB); per-frame work goes through on_frame.
+  bool keep_frames = true;
 };
 
 // What the approx fidelity measured. Times are simulated unless named wall.
@@ -48,13 +57,16 @@ struct TimingResult {
   double real_time_factor = 0;   // chip_seconds / wall_seconds
   sc::TimingSnapshot end;        // every timing counter at that moment, 64-bit
   std::vector<sc::FlipRecord> flips;
+  std::vector<sc::TimingSnapshot> flip_snapshots;  // every counter at each flip
+  std::vector<sc::RegionRecord> regions;           // per draw, clear, resolve and swap
   uint64_t host_bus_ps = 0;      // time the host spent on bus transfers
   uint64_t trace_events = 0;
   double wall_seconds = 0;       // the timed run's, as RenderResult::wall_seconds
 };
 
 struct RenderResult {
-  std::vector<Image> frames;                   // what scanout showed after each swap
+  std::vector<Image> frames;                   // what scanout showed after each swap (the last only without keep_frames)
+  size_t frame_count = 0;                      // swaps scanout showed, kept or not
   std::map<std::string, uint64_t> counters;    // chip counters by name, read over the bus
   driver::DriverStats driver;
   uint32_t bus_errors = 0;

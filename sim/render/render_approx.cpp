@@ -1,34 +1,113 @@
 #include "sim/render/render_approx.h"
 
+#include <pthread.h>
+
 #include <chrono>
+#include <cstddef>
+#include <deque>
+#include <exception>
 #include <memory>
 
+#include "platform/approx_board.h"
 #include "rtl_model/sc/approx_chip.h"
 #include "rtl_model/sc/host_cpu.h"
 #include "rtl_model/sc/kernel.h"
+#include "driver/validator.h"
 #include "sim/capture/capture.h"
 #include "sim/render/scene_player.h"
 #include "traces/chrome_trace.h"
 #include "traces/csv_trace.h"
+#include "traces/trace_files.h"
+
+// AddressSanitizer's fiber interface, declared weak as libsystemc declares it: present only
+// when the program links the ASan runtime, null (and never called) otherwise.
+extern "C" {
+void __sanitizer_start_switch_fiber(void** fake_stack_save, const void* bottom, size_t size) __attribute__((weak));
+void __sanitizer_finish_switch_fiber(void* fake_stack_save, const void** bottom_old, size_t* size_old) __attribute__((weak));
+}
 
 namespace rg1::render {
 
 namespace {
 
-// What scanout showed: the new front buffer at each flip (a debug port, no bus time).
+// libsystemc 2.3.4 tells ASan about each switch between its QuickThreads coroutines (weak
+// __sanitizer_*_switch_fiber calls), but when the kernel hands control back to sc_start's
+// caller, ASan is left believing that the main thread runs on the last coroutine's stack. The
+// first throw (or longjmp) on the main stack afterwards then asks ASan to unpoison "from here
+// to the stack top" with a top on the heap: ASan refuses ("ignoring requested
+// __asan_handle_no_return"), the unwound frames stay poisoned, and the next throw reports a
+// stack-buffer-overflow in its own sigaltstack call, hiding the tool's message
+// (docs/robustness.md). Announcing a switch to the main thread's real stack puts ASan's record
+// right again; it is called on the main stack each time sc_start returns.
+void tell_asan_we_are_on_the_main_stack() {
+  if (__sanitizer_start_switch_fiber == nullptr || __sanitizer_finish_switch_fiber == nullptr) return;
+  pthread_attr_t attr;
+  if (pthread_getattr_np(pthread_self(), &attr) != 0) return;
+  void* bottom = nullptr;
+  size_t size = 0;
+  const bool ok = pthread_attr_getstack(&attr, &bottom, &size) == 0;
+  pthread_attr_destroy(&attr);
+  if (!ok) return;
+  void* fake_stack = nullptr;
+  __sanitizer_start_switch_fiber(&fake_stack, bottom, size);
+  __sanitizer_finish_switch_fiber(fake_stack, nullptr, nullptr);
+}
+
+// sc_start on the caller's (main) stack, with ASan's view of that stack restored afterwards.
+void run_kernel() {
+  sc_core::sc_start();
+  tell_asan_we_are_on_the_main_stack();
+}
+
+// What scanout showed: the new front buffer at each flip (a debug port, no bus time). Frames
+// for a sink wait in `pending` while the kernel pauses (sc_pause at the end of this delta
+// cycle), so the sink runs on the caller's stack and the simulation resumes where it was; a
+// pause changes no simulated time.
 class FrameGrabber final : public sc::TimingObserver {
  public:
-  FrameGrabber(const sc::ApproxChip& chip, std::vector<Image>& frames) : chip_(chip), frames_(frames) {}
+  FrameGrabber(const sc::ApproxChip& chip, const RenderOptions& opt, RenderResult& r) : chip_(chip), opt_(opt), r_(r) {}
   void on_flip(const sc::FlipRecord&) override {
     Image img;
     const chip::CommandProcessor& cp = chip_.processor();
     img.rgba = chip::read_display_buffer(cp, cp.front_buffer(), img.width, img.height);
-    frames_.push_back(std::move(img));
+    if (opt_.on_frame) {
+      pending.push_back(std::move(img));
+      sc_core::sc_pause();
+    } else {
+      keep(std::move(img));
+    }
   }
 
+  // Hands the waiting frames to the sink, in order; true if there were any.
+  bool drain() {
+    const bool any = !pending.empty();
+    while (!pending.empty()) {
+      Image img = std::move(pending.front());
+      pending.pop_front();
+      const auto s0 = std::chrono::steady_clock::now();
+      opt_.on_frame(static_cast<int>(r_.frame_count), img);
+      sink_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+      keep(std::move(img));
+    }
+    return any;
+  }
+
+  double sink_seconds = 0;  // the sink's time (a golden comparison, a PNG) is not the render's
+
  private:
+  void keep(Image img) {
+    if (opt_.keep_frames || r_.frames.empty()) {
+      r_.frames.push_back(std::move(img));
+    } else {
+      r_.frames.back() = std::move(img);
+    }
+    ++r_.frame_count;
+  }
+
   const sc::ApproxChip& chip_;
-  std::vector<Image>& frames_;
+  const RenderOptions& opt_;
+  RenderResult& r_;
+  std::deque<Image> pending;
 };
 
 }  // namespace
@@ -41,16 +120,17 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   sc::fresh_kernel();
   sc::ApproxChip chip("rg1", opt.timing, {memory_bytes, opt.fault_color_bias_lsb, opt.vertex_cache_entries});
   if (!opt.timed_units.empty()) chip.use_units(opt.timed_units);
-  FrameGrabber grabber(chip, r.frames);
+  FrameGrabber grabber(chip, opt, r);
   chip.add_observer(&grabber);
   std::unique_ptr<traces::ChromeTrace> trace;
   if (!opt.trace_path.empty()) {
-    trace = std::make_unique<traces::ChromeTrace>(opt.trace_path, "RG-1 approx: " + title);
+    trace = std::make_unique<traces::ChromeTrace>(opt.trace_path, "RG-1 approx: " + title,
+                                                  traces::split_select(opt.trace_select));
     chip.add_observer(trace.get());
   }
   std::unique_ptr<traces::CsvTrace> csv;
   if (!opt.csv_path.empty()) {
-    csv = std::make_unique<traces::CsvTrace>(opt.csv_path);
+    csv = std::make_unique<traces::CsvTrace>(opt.csv_path, traces::split_select(opt.trace_select));
     chip.add_observer(csv.get());
   }
   capture::Capture cap;
@@ -58,22 +138,39 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   size_t run_records = 0;
 
   sc::HostCpu host("host", opt.timing.bus, [&](sc::HostBus& hb) {
-    capture::Recorder recorder(hb, cap, [&hb] { return hb.now_ps(); });
-    driver::Mmio& bus = opt.capture_path.empty() ? static_cast<driver::Mmio&>(hb) : recorder;
+    platform::ApproxMmio chip_bus(hb, chip);
+    capture::Recorder recorder(chip_bus, cap, [&hb] { return hb.now_ps(); });
+    driver::Mmio& recorded = opt.capture_path.empty() ? static_cast<driver::Mmio&>(chip_bus) : recorder;
+    driver::ValidatingMmio validator(recorded);
+    driver::Mmio& bus = opt.validate ? static_cast<driver::Mmio&>(validator) : recorded;
     program(bus, [&hb] { return hb.now_ps(); }, r);
     // The run ends when the chip has nothing left to do. The tool watches for that without a
     // bus access, so any host program issuing the same accesses (a replay) ends at the same
     // cycle.
     hb.wait_until(chip.quiet_event(), [&chip] { return chip.quiet(); });
     t.end = chip.snapshot();
+    chip.detach_observers();  // the traces end with this snapshot, not with the bookkeeping after it
     run_records = cap.records.size();
     t.host_bus_ps = hb.bus_ps();
-    read_counters(hb, r);
+    read_counters(chip_bus, r);
   });
   host.socket.bind(chip.socket());
-  sc_core::sc_start();
-  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  // The kernel returns for a frame the sink should see (a pause) or at the end of the run (the
+  // host's sc_stop, or nothing left to do). A sink that throws ends the run.
+  std::exception_ptr sink_error;
+  for (;;) {
+    run_kernel();
+    try {
+      if (!grabber.drain()) break;
+    } catch (...) {
+      sink_error = std::current_exception();
+      break;
+    }
+    if (sc_core::sc_get_status() != sc_core::SC_PAUSED) break;
+  }
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - grabber.sink_seconds;
   if (host.error()) std::rethrow_exception(host.error());
+  if (sink_error) std::rethrow_exception(sink_error);
 
   // The capture ends with the last frame, as in the functional fidelity: what follows is the
   // tool's bookkeeping, not the scene.
@@ -93,6 +190,8 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   t.chip_seconds = static_cast<double>(t.end.time_ps) * 1e-12;
   t.real_time_factor = r.wall_seconds > 0 ? t.chip_seconds / r.wall_seconds : 0;
   t.flips = chip.flips();
+  t.flip_snapshots = chip.flip_snapshots();
+  t.regions = chip.regions();
   r.timing = t;
   return r;
 }
