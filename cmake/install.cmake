@@ -12,7 +12,7 @@ set(RG1_KIT_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/RG1)
 # they depend on; rg1_options travels along only as a link-only entry of the others.
 set(RG1_KIT_TARGETS
   rg1_driver:driver rg1_functional:functional rg1_approx:approx
-  rg1_regs:regs rg1_core:core rg1_sc:sc rg1_traces:traces rg1_options:options)
+  rg1_regs:regs rg1_core:core rg1_sc:sc rg1_sc_costs:sc_costs rg1_traces:traces rg1_options:options)
 set(RG1_KIT_LIBS "")
 foreach(entry ${RG1_KIT_TARGETS})
   string(REPLACE ":" ";" pair ${entry})
