@@ -1,6 +1,7 @@
 #include "platform/approx_board.h"
 
 #include <stdexcept>
+#include <utility>
 
 #include "rtl_model/sc/kernel.h"
 #include "traces/chrome_trace.h"
@@ -25,6 +26,21 @@ bool ApproxMmio::wait_interrupt(uint64_t timeout_ps) {
   return bus_.wait_until(chip_.irq_event(), [this] { return chip_.irq(); }, timeout_ps);
 }
 
+namespace {
+// A Z unit with its own clock, as ApproxChip::use_units takes it.
+class ClockedZUnit final : public sc::TimedUnit {
+ public:
+  ClockedZUnit(core::ZUnit* z, std::function<uint64_t()> clocks) : z_(z), clocks_(std::move(clocks)) {}
+  sc::Unit unit() const override { return sc::kZunit; }
+  void install(core::PixelUnits& slots) override { slots.zunit = z_; }
+  uint64_t clocks() const override { return clocks_ ? clocks_() : 0; }
+
+ private:
+  core::ZUnit* z_;
+  std::function<uint64_t()> clocks_;
+};
+}  // namespace
+
 struct ApproxBoard::Trace {
   traces::ChromeTrace chrome;
   Trace(const std::string& path) : chrome(path, "RG-1 approx") {}
@@ -33,7 +49,10 @@ struct ApproxBoard::Trace {
 ApproxBoard::ApproxBoard(const ApproxBoardConfig& cfg) : cfg_(cfg) {
   sc::fresh_kernel();
   chip_ = std::make_unique<sc::ApproxChip>("rg1", cfg_.timing, cfg_.chip);
-  if (cfg_.zunit) chip_->use_zunit(cfg_.zunit, cfg_.zunit_clocks);
+  if (cfg_.zunit) {
+    zunit_ = std::make_unique<ClockedZUnit>(cfg_.zunit, cfg_.zunit_clocks);
+    chip_->use_units({zunit_.get()});
+  }
   if (!cfg_.trace_path.empty()) {
     trace_ = std::make_unique<Trace>(cfg_.trace_path);
     chip_->add_observer(&trace_->chrome);

@@ -55,6 +55,7 @@ class ApproxBoard final : public Board {
  private:
   struct Trace;
   ApproxBoardConfig cfg_;
+  std::unique_ptr<sc::TimedUnit> zunit_;  // cfg_.zunit and its clocks, as the chip takes units
   std::unique_ptr<sc::ApproxChip> chip_;
   std::unique_ptr<Trace> trace_;
   bool ran_ = false;
