@@ -12,6 +12,7 @@
 #include "rtl_model/core/counters.h"
 #include "rtl_model/core/memory.h"
 #include "rtl_model/core/pixel_pipe.h"
+#include "rtl_model/core/raster_if.h"
 #include "rtl_model/core/samples.h"
 #include "rtl_model/core/setup.h"
 #include "rtl_model/core/tnl.h"
@@ -95,6 +96,7 @@ class CommandProcessor {
   uint32_t memory_faults_ = 0;
   int color_bias_lsb_ = 0;  // fault injection (core::PixelState::color_bias_lsb)
   core::PixelUnits units_;
+  std::vector<core::RasterSpan> raster_spans_;  // one triangle's spans from units_.raster (reused)
   WorkObserver* observer_ = nullptr;
   VertexCache vertex_cache_;
 };
