@@ -44,6 +44,11 @@ void ApproxChip::use_units(const std::vector<TimedUnit*>& units) {
   st_.cp.set_units(slots);
 }
 
+void ApproxChip::use_memory(mem::MemCtlModel* model) {
+  st_.mem.use_model(model);
+  cp_.recorder().record_bursts(model ? &model->config() : nullptr);
+}
+
 void ApproxChip::batch_done(const WorkBatch& b) {
   if (b.last && b.draw > 0) {
     const uint64_t begin = st_.draw_begin_ps[b.draw - 1];
@@ -81,6 +86,8 @@ TimingSnapshot ApproxChip::snapshot() const {
   }
   s.mem_busy_cycles = st_.cycles(st_.mem.busy_ps());
   s.row_misses = st_.mem.row_misses();
+  s.mem_busy_estimate_cycles = st_.cycles(st_.mem.estimate_busy_ps());
+  s.row_misses_estimate = st_.mem.estimate_row_misses();
   for (int c = 0; c < kClientCount; ++c) s.mem_bytes[c] = st_.mem.bytes(c);
   s.vsyncs = st_.vsyncs - st_.vsyncs_at_reset;
   s.frames = st_.cp.counters().get(Counter::FRAMES);

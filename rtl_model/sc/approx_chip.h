@@ -12,6 +12,7 @@
 #include <tlm>
 
 #include "rtl_model/chip/functional_chip.h"
+#include "rtl_model/mem/memctl_if.h"
 #include "rtl_model/sc/chip_state.h"
 #include "rtl_model/sc/command_unit.h"
 #include "rtl_model/sc/host_target.h"
@@ -35,6 +36,10 @@ class ApproxChip : public sc_core::sc_module, private chip::ImmediateSource, pri
   // each one's clock count times its unit's spans instead of the cost model (docs/timing.md).
   // Not owned; before sc_start.
   void use_units(const std::vector<TimedUnit*>& units);
+  // A pin-level SDRAM controller (the verilated rg1_memctl or mem::SdramController) that times
+  // all memory traffic, played as bursts, in place of the cost model's arithmetic
+  // (docs/timing.md, "Memory"). Not owned; nullptr: the arithmetic. Before sc_start.
+  void use_memory(mem::MemCtlModel* model);
 
   TimingSnapshot snapshot() const;
   const std::vector<FlipRecord>& flips() const { return st_.flips; }

@@ -44,7 +44,7 @@ void CommandUnit::execute(const chip::Command& c) {
   const regs::RegInfo* r = st_.host.decode(c.addr);
   if (c.addr >= MEMORY_BASE) {
     st_.cp.execute(r, c);
-    st_.mem.request(kHost, recorder_.host_write(c.addr - MEMORY_BASE, 4));
+    st_.mem.request_range(kHost, recorder_.host_write(c.addr - MEMORY_BASE, 4), c.addr - MEMORY_BASE, true);
     return;
   }
   switch (c.addr) {

@@ -48,7 +48,7 @@ void HostTarget::b_transport(tlm::tlm_generic_payload& t, sc_time& delay) {
     if (addr >= MEMORY_BASE && addr - MEMORY_BASE < MEMORY_SIZE) {
       // Reads of video memory see every earlier write drawn, then take their turn at memory.
       wait_quiet();
-      const uint64_t done = st_.mem.request(kHost, {4, 1});
+      const uint64_t done = st_.mem.request_range(kHost, {4, 1}, addr - MEMORY_BASE, false);
       delay += sc_time::from_value(done - now_ps());
     }
     s = st_.host.read(addr, data);

@@ -20,11 +20,7 @@ void PipelineStage::run() {
     stats_.enter(kBusy);
     const uint64_t start = now_ps();
     const uint64_t compute_end = start + b.cycles[unit_] * cycle_ps_;
-    uint64_t mem_end = start;
-    for (Client c : clients_) {
-      const uint64_t done = mem_.request(c, b.mem[c]);
-      if (done > mem_end) mem_end = done;
-    }
+    const uint64_t mem_end = mem_.request_batch(clients_, b);
     if (compute_end > start) wait(sc_time::from_value(compute_end - start));
     if (mem_end > compute_end) {
       stats_.enter(kBlocked);  // the unit's own work is done; memory is not

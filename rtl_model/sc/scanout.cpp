@@ -29,7 +29,7 @@ void Scanout::fetch_line(uint32_t line) {
   // A line fetch interrupts the rendering clients, so each row it enters is opened afresh.
   const uint32_t row = st_.cfg.memory.row_bytes;
   const uint64_t rows = bytes == 0 ? 0 : (addr + bytes - 1) / row - addr / row + 1;
-  st_.mem.request_first(kScanout, {bytes, rows});
+  st_.mem.request_range(kScanout, {bytes, rows}, addr, false, true);
 }
 
 void Scanout::run() {

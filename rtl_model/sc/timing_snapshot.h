@@ -31,6 +31,9 @@ struct TimingSnapshot {
   UnitTimes unit[kUnitCount];
   FifoLevels fifo[kFifoCount];
   uint64_t mem_busy_cycles = 0, row_misses = 0;
+  // The cost model's memory charge for the same requests: equal to the two above in approx, the
+  // estimate beside the controller's counters when a pin-level memory model times the run.
+  uint64_t mem_busy_estimate_cycles = 0, row_misses_estimate = 0;
   uint64_t mem_bytes[kClientCount] = {};
   uint32_t vsyncs = 0, frames = 0, vsync_waits = 0, tearing_flips = 0;
   uint64_t vsync_wait_cycles = 0;

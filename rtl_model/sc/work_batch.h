@@ -4,6 +4,9 @@
 #pragma once
 
 #include <cstdint>
+#include <vector>
+
+#include "rtl_model/mem/traffic.h"
 
 namespace rg1::sc {
 
@@ -43,6 +46,18 @@ struct WorkBatch {
   uint32_t triangles = 0;  // input triangles
   uint64_t cycles[kUnitCount] = {};
   MemTraffic mem[kClientCount];
+  // With a pin-level memory model (MemoryController::use_model): the batch's bursts at the
+  // addresses the units touch, in the order they issue them, port = port_of(client). Empty
+  // otherwise, so the arithmetic path copies nothing.
+  std::vector<mem::Burst> bursts;
 };
+
+// The memory controller's port of each client (rg1::mem::Port): scanout is port 0.
+inline uint8_t port_of(Client c) {
+  static const uint8_t p[kClientCount] = {mem::kPortZRead,    mem::kPortZWrite, mem::kPortColorWrite,
+                                          mem::kPortColorRead, mem::kPortVertex, mem::kPortScanout,
+                                          mem::kPortHost};
+  return p[c];
+}
 
 }  // namespace rg1::sc

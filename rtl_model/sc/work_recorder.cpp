@@ -14,6 +14,15 @@ uint64_t ceil_div(uint64_t a, uint64_t b) { return (a + b - 1) / b; }
 WorkRecorder::WorkRecorder(const TimingConfig& cfg, const chip::CommandProcessor& cp)
     : cfg_(cfg), cp_(cp), pages_(cfg.memory) {}
 
+void WorkRecorder::record_bursts(const mem::MemCtlConfig* mc) {
+  bursts_ = mc != nullptr;
+  if (mc) mc_ = *mc;
+}
+
+void WorkRecorder::bursts(Client c, bool write, uint32_t addr, uint64_t bytes) {
+  mem::split_bursts(port_of(c), write, addr, static_cast<uint32_t>(bytes), mc_, cur_.bursts);
+}
+
 void WorkRecorder::start_draw(uint32_t draw_number) {
   draw_ = draw_number;
   out_.clear();
@@ -34,6 +43,8 @@ void WorkRecorder::draw_begin(const chip::DrawState& ds) {
   cb_ = core::color_bytes(ds.pixel.rgb565);
   for (int u = 0; u < kUnitCount; ++u)
     if (timed_[u]) clocks_seen_[u] = timed_[u]->clocks();
+  index_at_ = cp_.reg(IB_BASE);
+  vertex_at_ = cp_.reg(VB_BASE);
 }
 
 void WorkRecorder::span(const core::Span& s, const core::PixelState& ps, const chip::SpanWork& w) {
@@ -64,16 +75,19 @@ void WorkRecorder::span(const core::Span& s, const core::PixelState& ps, const c
     cur_.mem[kZRead].bytes += uint64_t{n} * zb_;
     cur_.mem[kZRead].row_misses += pages_.touch(zaddr, n * zb_);
     if (m.span_words) cur_.mem[kZRead].words += bus_words(m, zaddr, n * zb_);
+    if (bursts_) bursts(kZRead, false, zaddr, n * zb_);
   }
   if (w.z_writes) {
     cur_.mem[kZWrite].bytes += uint64_t{w.z_writes} * zb_;
     cur_.mem[kZWrite].row_misses += pages_.touch(zaddr, n * zb_);
     if (m.span_words) cur_.mem[kZWrite].words += bus_words(m, zaddr, n * zb_);
+    if (bursts_) bursts(kZWrite, true, zaddr, n * zb_);
   }
   if (w.written) {
     cur_.mem[kColorWrite].bytes += uint64_t{w.written} * cb_;
     cur_.mem[kColorWrite].row_misses += pages_.touch(caddr, n * cb_);
     if (m.span_words) cur_.mem[kColorWrite].words += bus_words(m, caddr, n * cb_);
+    if (bursts_) bursts(kColorWrite, true, caddr, n * cb_);
   }
 }
 
@@ -82,6 +96,7 @@ void WorkRecorder::triangle(const chip::TriangleWork& t) {
   cur_.cycles[kSetup] += setup_cycles(cfg_.cost, t, planes_);
   cur_.cycles[kRaster] += uint64_t{cfg_.cost.raster_per_triangle} * t.rasterized;
   cur_.mem[kVertex].bytes += uint64_t{t.indices} * index_bytes_ + uint64_t{t.shaded} * kVertexBytes;
+  batch_index_bytes_ += uint64_t{t.indices} * index_bytes_;
   if (++cur_.triangles >= cfg_.batch_triangles) close_batch(false);
 }
 
@@ -91,6 +106,16 @@ void WorkRecorder::close_batch(bool last) {
   // Index and vertex fetches stream through the buffers: one row opening per row's worth.
   MemTraffic& v = cur_.mem[kVertex];
   v.row_misses = ceil_div(v.bytes, cfg_.memory.row_bytes);
+  if (bursts_) {
+    // The batch's fetches as the two streams they come from, indices then vertices, each going
+    // on where the previous batch of the draw stopped.
+    const uint64_t vertex_bytes = v.bytes - batch_index_bytes_;
+    bursts(kVertex, false, index_at_, batch_index_bytes_);
+    bursts(kVertex, false, vertex_at_, vertex_bytes);
+    index_at_ += static_cast<uint32_t>(batch_index_bytes_);
+    vertex_at_ += static_cast<uint32_t>(vertex_bytes);
+  }
+  batch_index_bytes_ = 0;
   cur_.last = last;
   out_.push_back(cur_);
   cur_ = WorkBatch{};
@@ -108,11 +133,13 @@ WorkBatch WorkRecorder::clear_batch(uint32_t what) {
     const uint32_t bytes = w * core::color_bytes(ds.pixel.rgb565) * (ds.aa ? h * planes : h);
     b.mem[kColorWrite] = {bytes, pages_.touch(ds.pixel.color_base, bytes)};
     b.cycles[kColor] = ceil_div(bytes, cfg_.memory.bus_bytes);
+    if (bursts_) mem::split_bursts(mem::kPortColorWrite, true, ds.pixel.color_base, bytes, mc_, b.bursts);
   }
   if (cmd_clear::DEPTH.get(what)) {
     const uint32_t bytes = w * core::depth_bytes(ds.pixel.z24) * h * planes;
     b.mem[kZWrite] = {bytes, pages_.touch(ds.pixel.depth_base, bytes)};
     b.cycles[kZunit] = ceil_div(bytes, cfg_.memory.bus_bytes);
+    if (bursts_) mem::split_bursts(mem::kPortZWrite, true, ds.pixel.depth_base, bytes, mc_, b.bursts);
   }
   return b;
 }
@@ -130,6 +157,19 @@ bool WorkRecorder::resolve_batch(const chip::WorkItem& w, WorkBatch& b) {
   b.mem[kColorRead] = {samples * cb, ceil_div(samples * cb, cfg_.memory.row_bytes)};
   const uint64_t out = uint64_t{w.resolved_pixels} * cb;
   b.mem[kColorWrite] = {out, ceil_div(out, cfg_.memory.row_bytes)};
+  if (bursts_) {
+    // Row by row: each sample plane's run of the row, then the resolved row, written to the
+    // buffer the swap shows (the one the processor resolved into).
+    const uint32_t w_px = static_cast<uint32_t>(ds.setup.width), h = static_cast<uint32_t>(ds.setup.height);
+    const uint32_t out_base = cp_.reg(COLOR_BASE + 4 * cp_.front_buffer()), out_pitch = cp_.reg(COLOR_STRIDE);
+    for (uint32_t y = 0; y < h; ++y) {
+      for (int s = 0; s < ds.pattern.count; ++s)
+        mem::split_bursts(mem::kPortColorRead, false,
+                          ds.pixel.color_base + static_cast<uint32_t>(s) * ds.color_plane_bytes + y * ds.pixel.color_pitch,
+                          w_px * cb, mc_, b.bursts);
+      mem::split_bursts(mem::kPortColorWrite, true, out_base + y * out_pitch, w_px * cb, mc_, b.bursts);
+    }
+  }
   return true;
 }
 

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "rtl_model/chip/command_processor.h"
+#include "rtl_model/mem/memctl_if.h"
 #include "rtl_model/sc/dram_pages.h"
 #include "rtl_model/sc/timed_unit.h"
 #include "rtl_model/sc/timing_config.h"
@@ -33,6 +34,9 @@ class WorkRecorder final : public chip::WorkObserver {
   // replaces that unit's span cost model. Clears and resolves stay on the cost model. Not owned;
   // nullptr returns the unit to the cost model.
   void use_unit_clocks(Unit u, const TimedUnit* t) { timed_[u] = t; }
+  // With a pin-level memory model: every batch also carries its bursts (WorkBatch::bursts), cut
+  // for `mc` (copied; nullptr: none, the arithmetic path's default).
+  void record_bursts(const mem::MemCtlConfig* mc);
 
   void draw_begin(const chip::DrawState& ds) override;
   void span(const core::Span& s, const core::PixelState& ps, const chip::SpanWork& w) override;
@@ -41,6 +45,7 @@ class WorkRecorder final : public chip::WorkObserver {
 
  private:
   void close_batch(bool last);
+  void bursts(Client c, bool write, uint32_t addr, uint64_t bytes);
 
   const TimingConfig& cfg_;
   const chip::CommandProcessor& cp_;
@@ -55,6 +60,12 @@ class WorkRecorder final : public chip::WorkObserver {
   uint32_t zb_ = 2, cb_ = 4;
   std::array<const TimedUnit*, kUnitCount> timed_{};
   std::array<uint64_t, kUnitCount> clocks_seen_{};
+  // Bursts (record_bursts): the controller's geometry, and where the draw's index and vertex
+  // streams have got to (the recorder sees fetch counts, not addresses).
+  bool bursts_ = false;
+  mem::MemCtlConfig mc_;
+  uint32_t index_at_ = 0, vertex_at_ = 0;
+  uint64_t batch_index_bytes_ = 0;
 };
 
 }  // namespace rg1::sc

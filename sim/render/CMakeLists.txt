@@ -7,4 +7,4 @@ target_link_libraries(rg1_player PUBLIC rg1_driver rg1_scene PkgConfig::GLM PRIV
 add_library(rg1_render STATIC render.cpp render_approx.cpp rtl_units.cpp timing_report.cpp accuracy.cpp quality.cpp sweep.cpp)
 target_link_libraries(rg1_render PUBLIC rg1_player rg1_driver rg1_scene rg1_compare rg1_golden PkgConfig::GLM
   nlohmann_json::nlohmann_json
-  PRIVATE rg1_core rg1_sc rg1_traces rg1_capture rg1_rtl_zunit rg1_rtl_color rg1_options)
+  PRIVATE rg1_core rg1_sc rg1_traces rg1_capture rg1_rtl_zunit rg1_rtl_color rg1_rtl_memctl rg1_mem rg1_options)

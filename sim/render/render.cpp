@@ -55,6 +55,7 @@ RenderResult render_rtl(const scene::Scene& s, const RenderOptions& opt) {
   RenderOptions o = opt;
   o.fidelity = Fidelity::Approx;
   o.timed_units = units.pointers();
+  o.memory_model = units.memory.get();
   RenderResult r = render_approx(s, o);
   r.rtl_units = units.names;
   RenderOptions a = opt;
@@ -63,6 +64,7 @@ RenderResult render_rtl(const scene::Scene& s, const RenderOptions& opt) {
   a.trace_path.clear();
   a.csv_path.clear();
   a.timed_units.clear();
+  a.memory_model = nullptr;
   r.approx_reference = render_approx(s, a).timing;
   return r;
 }

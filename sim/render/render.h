@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "driver/device.h"
+#include "rtl_model/mem/memctl_if.h"
 #include "rtl_model/sc/timed_unit.h"
 #include "rtl_model/sc/timing_config.h"
 #include "rtl_model/sc/timing_snapshot.h"
@@ -37,6 +38,9 @@ struct RenderOptions {
   // approx: unit implementations that keep their own time, in place of C++ cores and of their
   // units' cost models (not owned). The rtl fidelity fills it from rtl_units.
   std::vector<sc::TimedUnit*> timed_units;
+  // approx: a pin-level SDRAM controller that times the memory traffic in place of the memory
+  // cost model (not owned; null: the cost model). The rtl fidelity sets it for "memory".
+  mem::MemCtlModel* memory_model = nullptr;
 };
 
 // What the approx fidelity measured. Times are simulated unless named wall.

@@ -2,7 +2,9 @@
 
 #include <stdexcept>
 
+#include "rtl_model/mem/sdram_controller.h"
 #include "rtl_model/rtl/color_rtl.h"
+#include "rtl_model/rtl/memctl_rtl.h"
 #include "rtl_model/rtl/zunit_rtl.h"
 
 namespace rg1::render {
@@ -23,6 +25,11 @@ class RtlUnit final : public sc::TimedUnit {
 
 template <class T>
 std::unique_ptr<sc::TimedUnit> make() {
+  return std::make_unique<T>();
+}
+
+template <class T>
+std::unique_ptr<mem::MemCtlModel> make_memory() {
   return std::make_unique<T>();
 }
 
@@ -50,34 +57,63 @@ const RtlUnitInfo* find_rtl_unit(const std::string& name) {
   return nullptr;
 }
 
+const std::vector<RtlMemoryInfo>& rtl_memory_table() {
+  // The verilated controller and its cycle-exact C++ reference time the same bursts to the
+  // same cycle (Rtl.MemCtl* lockstep tests); the reference is the cheap way to the same numbers.
+  static const std::vector<RtlMemoryInfo> t = {
+      {"memory", "SDRAM controller (rg1_memctl.sv)", &make_memory<rtl::MemCtlRtl>},
+      {"memory-model", "SDRAM controller, its C++ reference (mem::SdramController)",
+       &make_memory<mem::SdramController>},
+  };
+  return t;
+}
+
+const RtlMemoryInfo* find_rtl_memory(const std::string& name) {
+  for (const RtlMemoryInfo& m : rtl_memory_table())
+    if (name == m.name) return &m;
+  return nullptr;
+}
+
 std::string rtl_unit_names() {
   std::string s;
   for (const RtlUnitInfo& u : rtl_unit_table()) s += (s.empty() ? "" : ", ") + std::string(u.name);
+  for (const RtlMemoryInfo& m : rtl_memory_table()) s += (s.empty() ? "" : ", ") + std::string(m.name);
   return s;
 }
 
 std::vector<std::string> parse_rtl_units(const std::string& list) {
   const std::vector<RtlUnitInfo>& table = rtl_unit_table();
-  std::vector<bool> want(table.size(), false);
+  const std::vector<RtlMemoryInfo>& memories = rtl_memory_table();
+  std::vector<bool> want(table.size(), false), want_memory(memories.size(), false);
   const std::string whole = trim(list);
   if (whole.empty() || whole == "all") {
     want.assign(table.size(), true);
+    want_memory[0] = true;
   } else {
     for (size_t pos = 0;;) {
       const size_t comma = list.find(',', pos);
       const std::string name = trim(list.substr(pos, comma == std::string::npos ? std::string::npos : comma - pos));
       const RtlUnitInfo* u = find_rtl_unit(name);
-      if (!u)
+      const RtlMemoryInfo* m = find_rtl_memory(name);
+      if (!u && !m)
         throw std::invalid_argument("unknown RTL unit '" + name + "' in --rtl (choose from: " + rtl_unit_names() +
                                     ", or all)");
-      want[static_cast<size_t>(u - table.data())] = true;
+      if (u) want[static_cast<size_t>(u - table.data())] = true;
+      if (m) want_memory[static_cast<size_t>(m - memories.data())] = true;
       if (comma == std::string::npos) break;
       pos = comma + 1;
     }
   }
+  size_t memory_rows = 0;
+  for (const bool w : want_memory) memory_rows += w;
+  if (memory_rows > 1)
+    throw std::invalid_argument("--rtl takes one memory model: " + std::string(memories[0].name) + " or " +
+                                memories[1].name);
   std::vector<std::string> names;
   for (size_t i = 0; i < table.size(); ++i)
     if (want[i]) names.push_back(table[i].name);
+  for (size_t i = 0; i < memories.size(); ++i)
+    if (want_memory[i]) names.push_back(memories[i].name);
   return names;
 }
 
@@ -89,12 +125,14 @@ std::vector<sc::TimedUnit*> RtlUnitSet::pointers() const {
 
 RtlUnitSet make_rtl_units(const std::vector<std::string>& names) {
   RtlUnitSet set;
-  if (names.empty()) {
-    for (const RtlUnitInfo& u : rtl_unit_table()) set.names.push_back(u.name);
-  } else {
-    set.names = names;
-  }
+  set.names = names.empty() ? parse_rtl_units("all") : names;
   for (const std::string& n : set.names) {
+    if (const RtlMemoryInfo* m = find_rtl_memory(n)) {
+      if (set.memory)
+        throw std::invalid_argument("RTL memory '" + n + "' asked for beside another memory model (choose one)");
+      set.memory = m->make();
+      continue;
+    }
     const RtlUnitInfo* u = find_rtl_unit(n);
     if (!u) throw std::invalid_argument("unknown RTL unit '" + n + "' (choose from: " + rtl_unit_names() + ")");
     for (const auto& have : set.units)

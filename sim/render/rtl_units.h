@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "rtl_model/mem/memctl_if.h"
 #include "rtl_model/sc/timed_unit.h"
 #include "rtl_model/sc/work_batch.h"
 
@@ -23,8 +24,21 @@ struct RtlUnitInfo {
 const std::vector<RtlUnitInfo>& rtl_unit_table();
 // The row of `name`, or nullptr.
 const RtlUnitInfo* find_rtl_unit(const std::string& name);
-// "zunit, color" into names in table order, each once; "" and "all" are every unit. Throws
-// std::invalid_argument naming the unknown unit and the choices.
+
+// The second kind: the memory controller is not a TimedUnit (it times no unit's spans but
+// every unit's memory traffic), so its rows build a pin-level model that ApproxChip::use_memory
+// takes in place of the memory cost model's arithmetic. The first row is the one "all" means.
+struct RtlMemoryInfo {
+  const char* name;  // "memory", "memory-model"
+  const char* what;
+  std::unique_ptr<mem::MemCtlModel> (*make)();
+};
+const std::vector<RtlMemoryInfo>& rtl_memory_table();
+const RtlMemoryInfo* find_rtl_memory(const std::string& name);
+
+// "zunit, color, memory" into names in table order (units, then memory), each once; "" and
+// "all" are every unit and the first memory row. Throws std::invalid_argument naming the unknown
+// unit and the choices, or when two memory rows are asked for.
 std::vector<std::string> parse_rtl_units(const std::string& list);
 // "zunit, color": the table's names, for messages and --help.
 std::string rtl_unit_names();
@@ -33,9 +47,10 @@ std::string rtl_unit_names();
 struct RtlUnitSet {
   std::vector<std::string> names;
   std::vector<std::unique_ptr<sc::TimedUnit>> units;
+  std::unique_ptr<mem::MemCtlModel> memory;  // null: the memory cost model times memory
   std::vector<sc::TimedUnit*> pointers() const;
 };
-// Builds the named units; empty is every unit. Throws std::invalid_argument for an unknown name.
+// Builds the named units and memory model; empty is what "all" means. Throws std::invalid_argument for an unknown name.
 RtlUnitSet make_rtl_units(const std::vector<std::string>& names);
 
 }  // namespace rg1::render

@@ -116,9 +116,13 @@ RtlComparison compare_rtl(const RenderResult& r) {
   const TimingResult& t = *r.timing;
   const TimingResult& a = *r.approx_reference;
   for (const std::string& name : r.rtl_units) {
-    const RtlUnitInfo* u = find_rtl_unit(name);
-    if (!u) continue;
-    c.units.push_back(row(name, t.end.unit[u->unit].busy, a.end.unit[u->unit].busy));
+    if (const RtlUnitInfo* u = find_rtl_unit(name)) {
+      c.units.push_back(row(name, t.end.unit[u->unit].busy, a.end.unit[u->unit].busy));
+    } else if (find_rtl_memory(name)) {
+      // The controller's busy cycles against the cost model's charge for the same requests in
+      // the same run (scanout's share depends on the run's length, so not the approx run's).
+      c.units.push_back(row(name, t.end.mem_busy_cycles, t.end.mem_busy_estimate_cycles));
+    }
   }
   c.total = row("frame", t.total_cycles, a.total_cycles);
   c.rtl_wall_seconds = t.wall_seconds;
@@ -144,14 +148,14 @@ nlohmann::json to_json(const RtlComparison& c) {
 
 void print_rtl_comparison(std::ostream& out, const RtlComparison& c) {
   char line[256];
-  std::snprintf(line, sizeof line, "  rtl/approx %-8s %14s %14s %9s\n", "unit", "rtl busy", "approx busy", "error");
+  std::snprintf(line, sizeof line, "  rtl/approx %-12s %14s %14s %9s\n", "unit", "rtl busy", "approx busy", "error");
   out << line;
   for (const RtlComparison::Row& u : c.units) {
-    std::snprintf(line, sizeof line, "             %-8s %14llu %14llu %+8.2f%%\n", u.unit.c_str(),
+    std::snprintf(line, sizeof line, "             %-12s %14llu %14llu %+8.2f%%\n", u.unit.c_str(),
                   static_cast<unsigned long long>(u.rtl), static_cast<unsigned long long>(u.approx), u.error_pct);
     out << line;
   }
-  std::snprintf(line, sizeof line, "             %-8s %14llu %14llu %+8.2f%%  (total cycles)\n", c.total.unit.c_str(),
+  std::snprintf(line, sizeof line, "             %-12s %14llu %14llu %+8.2f%%  (total cycles)\n", c.total.unit.c_str(),
                 static_cast<unsigned long long>(c.total.rtl), static_cast<unsigned long long>(c.total.approx),
                 c.total.error_pct);
   out << line;

@@ -50,7 +50,7 @@ TEST(Rtl, FidelityRendersTheDemoIdentically) {
   const render::RenderResult f = render_as(s, render::Fidelity::Functional, o);
   const render::RenderResult r = render_as(s, render::Fidelity::Rtl, o);  // every RTL unit
   EXPECT_EQ(f.frames.back(), r.frames.back());
-  EXPECT_EQ(r.rtl_units, (std::vector<std::string>{"zunit", "color"}));
+  EXPECT_EQ(r.rtl_units, (std::vector<std::string>{"zunit", "color", "memory"}));
   expect_rtl_timed(r, {sc::kZunit, sc::kColor});
   // Deterministic: the same cycles again.
   const render::RenderResult again = render_as(s, render::Fidelity::Rtl, o);
@@ -95,8 +95,8 @@ TEST(Rtl, FidelityWithEachUnitAloneRendersIdentically) {
 }
 
 TEST(Rtl, UnitListIsParsedAgainstTheTable) {
-  EXPECT_EQ(render::parse_rtl_units(""), (std::vector<std::string>{"zunit", "color"}));
-  EXPECT_EQ(render::parse_rtl_units("all"), (std::vector<std::string>{"zunit", "color"}));
+  EXPECT_EQ(render::parse_rtl_units(""), (std::vector<std::string>{"zunit", "color", "memory"}));
+  EXPECT_EQ(render::parse_rtl_units("all"), (std::vector<std::string>{"zunit", "color", "memory"}));
   EXPECT_EQ(render::parse_rtl_units("color, zunit"), (std::vector<std::string>{"zunit", "color"}));
   EXPECT_EQ(render::parse_rtl_units("color,color"), (std::vector<std::string>{"color"}));
   EXPECT_THROW(render::parse_rtl_units("zunit,fog"), std::invalid_argument);
