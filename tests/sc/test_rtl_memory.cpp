@@ -67,14 +67,20 @@ TEST(Rtl, MemoryTimesEverySceneAndRendersIdentically) {
     const sc::TimingSnapshot& e = r.timing->end;
     // Every rendering client's bytes are the approx run's: the same traffic, timed otherwise
     // (scanout's depends on how long the run is).
-    for (int c = 0; c < sc::kClientCount; ++c)
-      if (c != sc::kScanout) EXPECT_EQ(e.mem_bytes[c], r.approx_reference->end.mem_bytes[c]) << name << " " << c;
+    for (int c = 0; c < sc::kClientCount; ++c) {
+      if (c != sc::kScanout) {
+        EXPECT_EQ(e.mem_bytes[c], r.approx_reference->end.mem_bytes[c]) << name << " " << c;
+      }
+    }
     EXPECT_GT(e.mem_busy_cycles, 0u) << name;
     EXPECT_GT(e.row_misses, 0u) << name;
     EXPECT_GT(e.mem_busy_estimate_cycles, 0u) << name;
-    // The counters the host reads are the controller's.
-    EXPECT_EQ(r.counters.at("MEM_BUSY_CYCLES"), e.mem_busy_cycles & 0xFFFFFFFFu) << name;
-    EXPECT_EQ(r.counters.at("MEM_ROW_MISSES"), e.row_misses & 0xFFFFFFFFu) << name;
+    // The counters the host reads are the controller's: read after the run's end, so later
+    // scanout lines and the reads themselves have added a little.
+    EXPECT_GE(r.counters.at("mem_busy_cycles"), e.mem_busy_cycles) << name;
+    EXPECT_LE(r.counters.at("mem_busy_cycles"), e.mem_busy_cycles + 1000) << name;
+    EXPECT_GE(r.counters.at("mem_row_misses"), e.row_misses) << name;
+    EXPECT_LE(r.counters.at("mem_row_misses"), e.row_misses + 10) << name;
     // The controller serves one request at a time, so its busy time is words plus 6 per miss,
     // of the words the cost model also counts (per-batch byte rounding aside): close, not equal.
     EXPECT_NEAR(static_cast<double>(e.mem_busy_cycles), static_cast<double>(e.mem_busy_estimate_cycles),
