@@ -38,6 +38,7 @@ struct MemoryParams {
   uint32_t row_bytes = 2048;
   uint32_t banks = 4;
   uint32_t row_miss_cycles = 6;    // precharge (tRP 2) + activate (tRCD 2) + CAS bubble (2)
+  uint32_t burst_length = 1;       // bus beats per access: a transfer occupies whole bursts
   // Charge each span's Z and colour bursts in the whole bus words they cover, the span's full run
   // for a write with any sample written (byte strobes mask the rest), as the SDRAM controller RTL
   // moves them (docs/rtl.md, "Memory controller"). Off: the batch's bytes at the bus width.
@@ -61,6 +62,7 @@ struct ScanoutParams {
 
 struct TimingConfig {
   double core_clock_hz = 100.0e6;
+  double memory_clock_hz = 0;        // SDRAM clock; 0: the core clock (the default board)
   uint32_t pixel_pipes = 1;          // pixels owned by screen position, so the image is unchanged
   uint32_t cmd_fifo_entries = 512;
   uint32_t batch_triangles = 8;      // input triangles per unit of work between pipeline units
