@@ -48,10 +48,10 @@ int run_replay(const ReplayArgs& a) {
       // hit each one, which is what makes its cycle count the original's.
       const bool timed = !cap.records.empty() && cap.records.back().time_ps != 0;
       render::RtlUnitSet units;
-      render::RenderOptions opt;
       if (fid == render::Fidelity::Rtl) {
         units = render::make_rtl_units({});  // every RTL unit, as rg1 render's default
         opt.timed_units = units.pointers();
+        opt.memory_model = units.memory.get();
       }
       const render::RenderResult r = render::run_approx(
           opt, a.file, cap.memory_bytes, [&](driver::Mmio& bus, const std::function<uint64_t()>& now, render::RenderResult&) {
