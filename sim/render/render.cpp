@@ -56,6 +56,7 @@ RenderResult render_rtl(const scene::Scene& s, const RenderOptions& opt) {
   RenderOptions o = opt;
   o.fidelity = Fidelity::Approx;
   o.timed_units = units.pointers();
+  o.memory_model = units.memory.get();
   RenderResult r = render_approx(s, o);
   r.rtl_units = units.names;
   RenderOptions a = opt;
@@ -66,6 +67,7 @@ RenderResult render_rtl(const scene::Scene& s, const RenderOptions& opt) {
   a.timed_units.clear();
   a.on_frame = {};  // the reference run is for its timing only
   a.keep_frames = false;
+  a.memory_model = nullptr;
   r.approx_reference = render_approx(s, a).timing;
   return r;
 }
