@@ -2,8 +2,6 @@
 # wrapper classes that implement the same interfaces as the C++ cores (docs/rtl.md).
 find_package(verilator REQUIRED HINTS /usr/share/verilator)
 
-option(RG1_RTL_TRACE "Verilate the RTL with FST tracing (ZUnitRtl::trace_to, ColorUnitRtl::trace_to)" OFF)
-
 # verilate() runs Verilator at configure time to learn which C++ files it will generate, so the
 # generated register package the RTL imports has to exist then, not only at build time. Same
 # script, same spec as rtl_model/regs, into a folder of our own; a spec edit reconfigures.
@@ -38,19 +36,14 @@ function(rg1_rtl_unit name)
   endif()
   add_library(rg1_rtl_${name}_model STATIC)
   string(REGEX REPLACE "^rg1_" "Vrg1_" prefix ${U_TOP})
-  if(RG1_RTL_TRACE)
-    verilate(rg1_rtl_${name}_model TRACE_FST PREFIX ${prefix} TOP_MODULE ${U_TOP}
-      SOURCES ${U_SV} VERILATOR_ARGS ${RG1_RTL_VERILATE_ARGS})
-  else()
-    verilate(rg1_rtl_${name}_model PREFIX ${prefix} TOP_MODULE ${U_TOP}
-      SOURCES ${U_SV} VERILATOR_ARGS ${RG1_RTL_VERILATE_ARGS})
-  endif()
+  # FST tracing is always compiled in and off until a wrapper's trace_to() (rg1 render --wave).
+  verilate(rg1_rtl_${name}_model TRACE_FST PREFIX ${prefix} TOP_MODULE ${U_TOP}
+    SOURCES ${U_SV} VERILATOR_ARGS ${RG1_RTL_VERILATE_ARGS})
   set_target_properties(rg1_rtl_${name}_model PROPERTIES SYSTEM ON)
 
   add_library(rg1_rtl_${name} STATIC ${U_WRAPPER})
   target_link_libraries(rg1_rtl_${name} PUBLIC ${U_LINKS} PRIVATE rg1_rtl_${name}_model rg1_options)
   target_include_directories(rg1_rtl_${name} PUBLIC ${PROJECT_SOURCE_DIR})
-  target_compile_definitions(rg1_rtl_${name} PRIVATE RG1_RTL_TRACE=$<BOOL:${RG1_RTL_TRACE}>)
 
   add_test(NAME ${U_LINT}
     COMMAND ${VERILATOR_BIN} --lint-only -Wall ${RG1_RTL_WAIVERS} ${U_SV} --top-module ${U_TOP})

@@ -8,9 +8,7 @@
 
 #include "Vrg1_color.h"
 #include "verilated.h"
-#if RG1_RTL_TRACE
-#include "verilated_fst_c.h"
-#endif
+#include "rtl_model/rtl/fst_wave.h"
 
 namespace rg1::rtl {
 
@@ -26,9 +24,6 @@ struct ColorUnitRtl::Impl {
   explicit Impl(const ColorRtlEnv& e) : env(e), rng(e.seed) {
     ctx.debug(0);
     ctx.randReset(0);
-#if RG1_RTL_TRACE
-    ctx.traceEverOn(true);  // before the model exists, so it allocates its trace hooks
-#endif
     current();
     top = std::make_unique<Vrg1_color>(&ctx, "color");
     top->rst_ni = 0;
@@ -41,9 +36,7 @@ struct ColorUnitRtl::Impl {
     top->eval();
   }
   ~Impl() {
-#if RG1_RTL_TRACE
-    if (fst) fst->close();
-#endif
+    wave.close();
     current();
     top->final();
     top.reset();
@@ -57,17 +50,8 @@ struct ColorUnitRtl::Impl {
   void tick() {
     top->clk_i = 0;
     top->eval();
-    dump();
     top->clk_i = 1;
     top->eval();
-    dump();
-  }
-
-  void dump() {
-#if RG1_RTL_TRACE
-    if (fst) fst->dump(trace_time);
-    ++trace_time;
-#endif
   }
 
   void drive(const ColorSample& x) {
@@ -102,7 +86,7 @@ struct ColorUnitRtl::Impl {
 
       top->clk_i = 0;
       top->eval();
-      dump();
+      wave.low(cycle);
 
       // Handshakes of this cycle, seen before the edge.
       bool progress = false;
@@ -119,7 +103,7 @@ struct ColorUnitRtl::Impl {
 
       top->clk_i = 1;
       top->eval();
-      dump();
+      wave.high(cycle);
       ++cycle;
       if (progress) {
         last_progress = cycle;
@@ -138,10 +122,7 @@ struct ColorUnitRtl::Impl {
   StallRng rng;
   std::vector<ColorSample> scratch;  // process_span's samples, kept to avoid an allocation per span
   uint64_t cycle = 0;
-#if RG1_RTL_TRACE
-  std::unique_ptr<VerilatedFstC> fst;
-  uint64_t trace_time = 0;
-#endif
+  FstWave wave;  // off until trace_to
 };
 
 ColorUnitRtl::ColorUnitRtl(const ColorRtlEnv& env) : impl_(std::make_unique<Impl>(env)) {}
@@ -188,16 +169,9 @@ bool ColorUnitRtl::process_span(const core::ColorSpan& s, core::VideoMemory& mem
   return true;
 }
 
-bool ColorUnitRtl::trace_to(const std::string& path) {
-#if RG1_RTL_TRACE
-  impl_->fst = std::make_unique<VerilatedFstC>();
-  impl_->top->trace(impl_->fst.get(), 99);
-  impl_->fst->open(path.c_str());
-  return impl_->fst->isOpen();
-#else
-  (void)path;
-  return false;
-#endif
+void ColorUnitRtl::trace_to(const std::string& path) {
+  impl_->current();
+  impl_->wave.open(impl_->ctx, *impl_->top, path);
 }
 
 }  // namespace rg1::rtl

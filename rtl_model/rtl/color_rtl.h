@@ -60,8 +60,9 @@ class ColorUnitRtl final : public core::ColorUnit {
 
   uint64_t cycles() const;  // clocks since construction, reset excluded
 
-  // Writes an FST waveform of every following cycle. False when built without RG1_RTL_TRACE.
-  bool trace_to(const std::string& path);
+  // Writes an FST waveform of every following cycle into `path`, time in this unit's clocks
+  // (rtl_model/rtl/fst_wave.h). Throws std::runtime_error naming the path if it cannot be written.
+  void trace_to(const std::string& path);
 
  private:
   struct Impl;

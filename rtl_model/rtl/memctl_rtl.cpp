@@ -4,9 +4,7 @@
 
 #include "Vrg1_memctl.h"
 #include "verilated.h"
-#if RG1_RTL_TRACE
-#include "verilated_fst_c.h"
-#endif
+#include "rtl_model/rtl/fst_wave.h"
 
 namespace rg1::rtl {
 
@@ -14,9 +12,6 @@ struct MemCtlRtl::Impl {
   Impl() {
     ctx.debug(0);
     ctx.randReset(0);
-#if RG1_RTL_TRACE
-    ctx.traceEverOn(true);  // before the model exists, so it allocates its trace hooks
-#endif
     current();
     top = std::make_unique<Vrg1_memctl>(&ctx, "memctl");
     top->rst_ni = 0;
@@ -37,9 +32,7 @@ struct MemCtlRtl::Impl {
     top->eval();
   }
   ~Impl() {
-#if RG1_RTL_TRACE
-    if (fst) fst->close();
-#endif
+    wave.close();
     current();
     top->final();
     top.reset();
@@ -48,13 +41,6 @@ struct MemCtlRtl::Impl {
   // Each model has its own context; make it Verilator's thread-current one before evaluating or
   // destroying (zunit_rtl.cpp explains why several units in one process need this).
   void current() { Verilated::threadContextp(&ctx); }
-
-  void dump() {
-#if RG1_RTL_TRACE
-    if (fst) fst->dump(trace_time);
-    ++trace_time;
-#endif
-  }
 
   void step(const mem::MemCtlIn& in, mem::MemCtlOut& out) {
     const uint32_t n = cfg.clients;
@@ -74,7 +60,7 @@ struct MemCtlRtl::Impl {
     // Low phase: the combinational outputs settle on this cycle's inputs.
     top->clk_i = 0;
     top->eval();
-    dump();
+    wave.low(cycle);
     for (uint32_t c = 0; c < n; ++c) {
       mem::ClientOut& o = out.c[c];
       o.req_ready = top->req_ready_o[c];
@@ -95,7 +81,7 @@ struct MemCtlRtl::Impl {
     // Rising edge.
     top->clk_i = 1;
     top->eval();
-    dump();
+    wave.high(cycle);
     ++cycle;
   }
 
@@ -103,10 +89,7 @@ struct MemCtlRtl::Impl {
   VerilatedContext ctx;
   std::unique_ptr<Vrg1_memctl> top;
   uint64_t cycle = 0;
-#if RG1_RTL_TRACE
-  std::unique_ptr<VerilatedFstC> fst;
-  uint64_t trace_time = 0;
-#endif
+  FstWave wave;  // off until trace_to
 };
 
 mem::MemCtlConfig MemCtlRtl::verilated_config() { return mem::MemCtlConfig{}; }
@@ -128,16 +111,9 @@ void MemCtlRtl::step(const mem::MemCtlIn& in, mem::MemCtlOut& out) {
 }
 uint64_t MemCtlRtl::cycles() const { return impl_->cycle; }
 
-bool MemCtlRtl::trace_to(const std::string& path) {
-#if RG1_RTL_TRACE
-  impl_->fst = std::make_unique<VerilatedFstC>();
-  impl_->top->trace(impl_->fst.get(), 99);
-  impl_->fst->open(path.c_str());
-  return impl_->fst->isOpen();
-#else
-  (void)path;
-  return false;
-#endif
+void MemCtlRtl::trace_to(const std::string& path) {
+  impl_->current();
+  impl_->wave.open(impl_->ctx, *impl_->top, path);
 }
 
 }  // namespace rg1::rtl

@@ -30,8 +30,9 @@ class MemCtlRtl final : public mem::MemCtlModel {
   void step(const mem::MemCtlIn& in, mem::MemCtlOut& out) override;
   uint64_t cycles() const override;
 
-  // Writes an FST waveform of every following cycle. False when built without RG1_RTL_TRACE.
-  bool trace_to(const std::string& path);
+  // Writes an FST waveform of every following cycle into `path`, time in this unit's clocks
+  // (rtl_model/rtl/fst_wave.h). Throws std::runtime_error naming the path if it cannot be written.
+  void trace_to(const std::string& path);
 
  private:
   struct Impl;

@@ -6,9 +6,7 @@
 #include "Vrg1_raster.h"
 #include "rtl_model/rtl/sim_env.h"
 #include "verilated.h"
-#if RG1_RTL_TRACE
-#include "verilated_fst_c.h"
-#endif
+#include "rtl_model/rtl/fst_wave.h"
 
 namespace rg1::rtl {
 
@@ -42,9 +40,6 @@ struct RasterRtl::Impl {
   explicit Impl(const RasterRtlEnv& e) : env(e), rng(e.seed) {
     ctx.debug(0);
     ctx.randReset(0);
-#if RG1_RTL_TRACE
-    ctx.traceEverOn(true);  // before the model exists, so it allocates its trace hooks
-#endif
     current();
     top = std::make_unique<Vrg1_raster>(&ctx, "raster");
     top->rst_ni = 0;
@@ -56,9 +51,7 @@ struct RasterRtl::Impl {
     top->eval();
   }
   ~Impl() {
-#if RG1_RTL_TRACE
-    if (fst) fst->close();
-#endif
+    wave.close();
     current();
     top->final();
     top.reset();
@@ -71,17 +64,8 @@ struct RasterRtl::Impl {
   void tick() {  // a reset clock, not counted
     top->clk_i = 0;
     top->eval();
-    dump();
     top->clk_i = 1;
     top->eval();
-    dump();
-  }
-
-  void dump() {
-#if RG1_RTL_TRACE
-    if (fst) fst->dump(trace_time);
-    ++trace_time;
-#endif
   }
 
   // Puts the job on the input port; it stays there until its handshake. The plane values at the
@@ -138,7 +122,7 @@ struct RasterRtl::Impl {
 
       top->clk_i = 0;
       top->eval();
-      dump();
+      wave.low(cycle);
 
       bool progress = false;
       if (offered && top->in_ready_o) {
@@ -189,7 +173,7 @@ struct RasterRtl::Impl {
 
       top->clk_i = 1;
       top->eval();
-      dump();
+      wave.high(cycle);
       ++cycle;
       if (progress) {
         last_progress = cycle;
@@ -207,10 +191,7 @@ struct RasterRtl::Impl {
   RasterRtlEnv env;
   StallRng rng;
   uint64_t cycle = 0;
-#if RG1_RTL_TRACE
-  std::unique_ptr<VerilatedFstC> fst;
-  uint64_t trace_time = 0;
-#endif
+  FstWave wave;  // off until trace_to
 };
 
 RasterRtl::RasterRtl(const RasterRtlEnv& env) : impl_(std::make_unique<Impl>(env)) {}
@@ -235,16 +216,9 @@ void RasterRtl::walk(const core::RasterJob* jobs, size_t n, std::vector<core::Ra
   r.cycles = impl_->run(jobs, n, out, nullptr).cycles;
 }
 
-bool RasterRtl::trace_to(const std::string& path) {
-#if RG1_RTL_TRACE
-  impl_->fst = std::make_unique<VerilatedFstC>();
-  impl_->top->trace(impl_->fst.get(), 99);
-  impl_->fst->open(path.c_str());
-  return impl_->fst->isOpen();
-#else
-  (void)path;
-  return false;
-#endif
+void RasterRtl::trace_to(const std::string& path) {
+  impl_->current();
+  impl_->wave.open(impl_->ctx, *impl_->top, path);
 }
 
 }  // namespace rg1::rtl

@@ -8,9 +8,7 @@
 
 #include "Vrg1_zunit.h"
 #include "verilated.h"
-#if RG1_RTL_TRACE
-#include "verilated_fst_c.h"
-#endif
+#include "rtl_model/rtl/fst_wave.h"
 
 namespace rg1::rtl {
 
@@ -33,9 +31,6 @@ struct ZUnitRtl::Impl {
   explicit Impl(const ZRtlEnv& e) : env(e), rng(e.seed) {
     ctx.debug(0);
     ctx.randReset(0);
-#if RG1_RTL_TRACE
-    ctx.traceEverOn(true);  // before the model exists, so it allocates its trace hooks
-#endif
     current();
     top = std::make_unique<Vrg1_zunit>(&ctx, "zunit");
     top->rst_ni = 0;
@@ -48,9 +43,7 @@ struct ZUnitRtl::Impl {
     top->eval();
   }
   ~Impl() {
-#if RG1_RTL_TRACE
-    if (fst) fst->close();
-#endif
+    wave.close();
     current();
     top->final();
     top.reset();
@@ -66,18 +59,9 @@ struct ZUnitRtl::Impl {
   void tick(bool count) {
     top->clk_i = 0;
     top->eval();
-    dump();
     top->clk_i = 1;
     top->eval();
-    dump();
     if (count) ++cycle;
-  }
-
-  void dump() {
-#if RG1_RTL_TRACE
-    if (fst) fst->dump(trace_time);
-    ++trace_time;
-#endif
   }
 
   ZRtlStats run(const ZSample* s, size_t n, core::VideoMemory& mem, uint8_t* pass) {
@@ -118,7 +102,7 @@ struct ZUnitRtl::Impl {
 
       top->clk_i = 0;
       top->eval();
-      dump();
+      wave.low(cycle);
 
       // Handshakes of this cycle, seen before the edge.
       bool progress = false;
@@ -153,7 +137,7 @@ struct ZUnitRtl::Impl {
 
       top->clk_i = 1;
       top->eval();
-      dump();
+      wave.high(cycle);
       ++cycle;
       if (progress) {
         last_progress = cycle;
@@ -174,10 +158,7 @@ struct ZUnitRtl::Impl {
   std::deque<PendingRead> reads;
   std::vector<ZSample> scratch;  // process_span's samples, kept to avoid an allocation per span
   uint64_t cycle = 0;
-#if RG1_RTL_TRACE
-  std::unique_ptr<VerilatedFstC> fst;
-  uint64_t trace_time = 0;
-#endif
+  FstWave wave;  // off until trace_to
 };
 
 ZUnitRtl::ZUnitRtl(const ZRtlEnv& env) : impl_(std::make_unique<Impl>(env)) {}
@@ -213,16 +194,9 @@ bool ZUnitRtl::process_span(const core::ZSpan& s, core::VideoMemory& mem, uint8_
   return true;
 }
 
-bool ZUnitRtl::trace_to(const std::string& path) {
-#if RG1_RTL_TRACE
-  impl_->fst = std::make_unique<VerilatedFstC>();
-  impl_->top->trace(impl_->fst.get(), 99);
-  impl_->fst->open(path.c_str());
-  return impl_->fst->isOpen();
-#else
-  (void)path;
-  return false;
-#endif
+void ZUnitRtl::trace_to(const std::string& path) {
+  impl_->current();
+  impl_->wave.open(impl_->ctx, *impl_->top, path);
 }
 
 }  // namespace rg1::rtl

@@ -21,6 +21,7 @@
 #include "rtl_model/core/color_unit.h"
 #include "rtl_model/core/pixel_pipe.h"
 #include "rtl_model/rtl/color_rtl.h"
+#include "tests/rtl/fst_check.h"
 #include "rtl_model/rtl/zunit_rtl.h"
 #include "sim/render/functional_bus.h"
 #include "sim/render/scene_player.h"
@@ -443,22 +444,21 @@ TEST(Rtl, ColorThroughputIsOneSamplePerClock) {
   std::printf("cycles/sample (%u samples): %.5f\n", n, static_cast<double>(st.cycles) / n);
 }
 
-TEST(Rtl, ColorTraceWritesAnFstWhenBuiltWithIt) {
+TEST(Rtl, ColorTraceWritesAnFstWithItsSignals) {
   const std::string path = ::testing::TempDir() + "rg1_color_trace.fst";
   std::remove(path.c_str());
+  uint64_t clocks = 0;
   {
     ColorUnitRtl rtl;
-    if (!rtl.trace_to(path)) GTEST_SKIP() << "built without RG1_RTL_TRACE";
+    rtl.trace_to(path);
     VideoMemory mem(64);
     std::vector<ColorSample> v(16);
     for (uint32_t i = 0; i < 16; ++i) v[i].addr = 4 * i;
     rtl.run(v.data(), v.size(), mem);
+    clocks = rtl.cycles();
   }
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  ASSERT_NE(f, nullptr);
-  std::fseek(f, 0, SEEK_END);
-  EXPECT_GT(std::ftell(f), 0L);
-  std::fclose(f);
+  // Always compiled in: every run can record, and the time is the unit's own clock count.
+  rg1::rtl::test::expect_fst(path, clocks, {"clk_i", "in_valid_i", "in_rgb_i", "mem_wr_valid_o", "mem_wr_data_o"});
 }
 
 // Whole scenes through the functional chip: the C++ cores against the verilated colour unit,

@@ -18,6 +18,7 @@
 #include "rtl_model/mem/sdram_controller.h"
 #include "rtl_model/mem/traffic.h"
 #include "rtl_model/rtl/memctl_rtl.h"
+#include "tests/rtl/fst_check.h"
 #include "rtl_model/sc/cost_model.h"
 #include "rtl_model/sc/dram_pages.h"
 #include "sim/scene/loader.h"
@@ -398,18 +399,17 @@ TEST(Rtl, MemCtlBusWordsCountTheWordsABurstCovers) {
   EXPECT_EQ(rg1::sc::memory_cycles(mp, t), 1u + 6u);
 }
 
-TEST(Rtl, MemCtlTraceWritesAnFstWhenBuiltWithIt) {
+TEST(Rtl, MemCtlTraceWritesAnFstWithItsSignals) {
   const std::string path = ::testing::TempDir() + "rg1_memctl_trace.fst";
   std::remove(path.c_str());
+  uint64_t clocks = 0;
   {
     MemCtlRtl rtl;
-    if (!rtl.trace_to(path)) GTEST_SKIP() << "built without RG1_RTL_TRACE";
+    rtl.trace_to(path);
     WordArray a(16 * kRowWords);
     rg1::mem::drive(rtl, {burst(3, true, at(1, 0), 16), burst(1, false, at(1, 0), 16)}, a);
+    clocks = rtl.cycles();
   }
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  ASSERT_NE(f, nullptr);
-  std::fseek(f, 0, SEEK_END);
-  EXPECT_GT(std::ftell(f), 0L);
-  std::fclose(f);
+  // Always compiled in: every run can record, and the time is the unit's own clock count.
+  rg1::rtl::test::expect_fst(path, clocks, {"clk_i", "req_valid_i[0]", "req_ready_o[0]", "mem_en_o", "mem_addr_o"});
 }

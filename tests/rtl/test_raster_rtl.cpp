@@ -21,6 +21,7 @@
 #include "rtl_model/core/samples.h"
 #include "rtl_model/core/setup.h"
 #include "rtl_model/rtl/raster_rtl.h"
+#include "tests/rtl/fst_check.h"
 
 namespace {
 
@@ -539,23 +540,22 @@ TEST(Rtl, RasterLatencyAndThroughputAreAsDocumented) {
 
 namespace {
 
-TEST(Rtl, RasterTraceWritesAnFstWhenBuiltWithIt) {
+TEST(Rtl, RasterTraceWritesAnFstWithItsSignals) {
   const std::string path = ::testing::TempDir() + "rg1_raster_trace.fst";
   std::remove(path.c_str());
+  uint64_t clocks = 0;
   {
     RasterRtl rtl;
-    if (!rtl.trace_to(path)) GTEST_SKIP() << "built without RG1_RTL_TRACE";
+    rtl.trace_to(path);
     const Triangle t = box(0, 0, 4, 3);
     std::vector<RasterSpan> out;
     const RasterJob j{&t, 8, 8};
     rtl.run(&j, 1, out);
     EXPECT_EQ(out.size(), 3u);
+    clocks = rtl.cycles();
   }
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  ASSERT_NE(f, nullptr);
-  std::fseek(f, 0, SEEK_END);
-  EXPECT_GT(std::ftell(f), 0L);
-  std::fclose(f);
+  // Always compiled in: every run can record, and the time is the unit's own clock count.
+  rg1::rtl::test::expect_fst(path, clocks, {"clk_i", "in_valid_i", "in_x0_i", "out_valid_o", "out_x_o"});
 }
 
 }  // namespace

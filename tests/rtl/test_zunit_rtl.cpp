@@ -8,12 +8,14 @@
 #include <cstring>
 #include <limits>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "rtl_model/core/pixel_pipe.h"
 #include "rtl_model/core/zunit_if.h"
 #include "rtl_model/rtl/zunit_rtl.h"
+#include "tests/rtl/fst_check.h"
 
 namespace {
 
@@ -416,23 +418,22 @@ TEST(Rtl, ZUnitThroughputIsOneSamplePerClock) {
   EXPECT_NEAR(slow_cps, 16.0 / 8.0, 0.01);
 }
 
-TEST(Rtl, ZUnitTraceWritesAnFstWhenBuiltWithIt) {
+TEST(Rtl, ZUnitTraceWritesAnFstWithItsSignals) {
   const std::string path = ::testing::TempDir() + "rg1_zunit_trace.fst";
   std::remove(path.c_str());
+  uint64_t clocks = 0;
   {
     ZUnitRtl rtl;
-    if (!rtl.trace_to(path)) GTEST_SKIP() << "built without RG1_RTL_TRACE";
+    rtl.trace_to(path);
     VideoMemory mem(64);
     std::vector<ZSample> v(16);
     for (uint32_t i = 0; i < 16; ++i) v[i] = {4 * i, plane_of(i), DepthFunc::Less, true, true, true};
     std::vector<uint8_t> pass(v.size());
     rtl.run(v.data(), v.size(), mem, pass.data());
+    clocks = rtl.cycles();
   }
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  ASSERT_NE(f, nullptr);
-  std::fseek(f, 0, SEEK_END);
-  EXPECT_GT(std::ftell(f), 0L);
-  std::fclose(f);
+  // Always compiled in: every run can record, and the time is the unit's own clock count.
+  rg1::rtl::test::expect_fst(path, clocks, {"clk_i", "in_valid_i", "mem_rd_req_valid_o", "mem_wr_data_o", "out_pass_o"});
 }
 
 // Printed last so the figure covers every test that ran in this process.
@@ -445,3 +446,19 @@ class VectorCount : public ::testing::Environment {
 [[maybe_unused]] const auto* const g_env = ::testing::AddGlobalTestEnvironment(new VectorCount);
 
 }  // namespace
+
+TEST(Rtl, TraceToAnUnwritablePathSaysWhich) {
+  ZUnitRtl rtl;
+  const std::string path = "/nonexistent-rg1-dir/z.fst";
+  try {
+    rtl.trace_to(path);
+    FAIL() << "trace_to an unwritable path did not throw";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find(path), std::string::npos) << e.what();
+  }
+  // The unit still runs, untraced.
+  VideoMemory mem(64);
+  const ZSample s{0, plane_of(1), DepthFunc::Always, true, true, true};
+  uint8_t pass = 0;
+  EXPECT_GT(rtl.run(&s, 1, mem, &pass).cycles, 0u);
+}
