@@ -9,6 +9,6 @@ target_include_directories(rg1_sc_costs PUBLIC ${PROJECT_SOURCE_DIR})
 
 add_library(rg1_sc STATIC
   approx_chip.cpp chip_state.cpp command_unit.cpp host_cpu.cpp host_target.cpp
-  kernel.cpp pipeline_stage.cpp sampler.cpp scanout.cpp timing_counters.cpp)
+  kernel.cpp pipeline_stage.cpp sampler.cpp scanout.cpp timing_counters.cpp vcd_trace.cpp)
 target_link_libraries(rg1_sc PUBLIC rg1_core rg1_sc_costs PkgConfig::SystemC PRIVATE rg1_options)
 target_include_directories(rg1_sc PUBLIC ${PROJECT_SOURCE_DIR})

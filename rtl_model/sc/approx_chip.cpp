@@ -44,6 +44,16 @@ void ApproxChip::use_units(const std::vector<TimedUnit*>& units) {
   st_.cp.set_units(slots);
 }
 
+void ApproxChip::record_vcd(const std::string& path) {
+  vcd_ = std::make_unique<VcdTrace>("vcd", path, st_.cycle_ps, [this](VcdProbe& p) {
+    p.state[kCp] = cp_.stats().state();
+    for (int i = 0; i < kStageCount; ++i) p.state[kFirstStage + i] = stages_[static_cast<size_t>(i)]->stats().state();
+    p.fifo[0] = st_.cmd.size();
+    for (int i = 0; i < kStageCount; ++i) p.fifo[1 + i] = st_.into[static_cast<size_t>(i)]->size();
+    p.mem_busy_ps = st_.mem.busy_ps();
+  });
+}
+
 void ApproxChip::batch_done(const WorkBatch& b) {
   if (b.last && b.draw > 0) {
     const uint64_t begin = st_.draw_begin_ps[b.draw - 1];

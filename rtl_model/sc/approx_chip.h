@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <systemc>
@@ -21,6 +22,7 @@
 #include "rtl_model/sc/timed_unit.h"
 #include "rtl_model/sc/timing_config.h"
 #include "rtl_model/sc/timing_snapshot.h"
+#include "rtl_model/sc/vcd_trace.h"
 
 namespace rg1::sc {
 
@@ -35,6 +37,9 @@ class ApproxChip : public sc_core::sc_module, private chip::ImmediateSource, pri
   // each one's clock count times its unit's spans instead of the cost model (docs/timing.md).
   // Not owned; before sc_start.
   void use_units(const std::vector<TimedUnit*>& units);
+  // Records unit states, FIFO levels and memory busy into a VCD at `path` (vcd_trace.h). Before
+  // sc_start. Throws for a name not ending in .vcd or a file that cannot be written.
+  void record_vcd(const std::string& path);
 
   TimingSnapshot snapshot() const;
   const std::vector<FlipRecord>& flips() const { return st_.flips; }
@@ -64,6 +69,7 @@ class ApproxChip : public sc_core::sc_module, private chip::ImmediateSource, pri
   std::array<std::unique_ptr<PipelineStage>, kStageCount> stages_;
   Scanout scanout_;
   Sampler sampler_;
+  std::unique_ptr<VcdTrace> vcd_;  // only with record_vcd: an untraced run has none
 };
 
 }  // namespace rg1::sc

@@ -23,6 +23,8 @@ struct RenderArgs {
   // approx fidelity
   std::optional<std::string> trace;    // Chrome/Perfetto JSON
   std::optional<std::string> trace_csv;  // the same counter samples as CSV
+  std::optional<std::string> wave;     // rtl: FST of every RTL unit's signals, one file per unit
+  std::optional<std::string> vcd;      // approx, rtl: sc_trace VCD of unit states and FIFO levels
   uint64_t trace_interval = 1000;      // cycles between counter samples
   std::optional<int> swap_interval;    // overrides the scene's
   double clock_mhz = 100.0;

@@ -71,6 +71,16 @@ int render_command(const RenderArgs& a, std::ostream& out) {
     if (a.trace) opt.trace_path = *a.trace;
     if (a.trace_csv) opt.csv_path = *a.trace_csv;
   }
+  if (a.wave) {
+    if (opt.fidelity != render::Fidelity::Rtl)
+      throw std::invalid_argument("--wave records the verilated units' signals and needs --fidelity rtl");
+    opt.wave_path = *a.wave;
+  }
+  if (a.vcd) {
+    if (opt.fidelity == render::Fidelity::Functional)
+      throw std::invalid_argument("--vcd needs a timed fidelity (--fidelity approx or rtl): functional has no time");
+    opt.vcd_path = *a.vcd;
+  }
   const render::RenderResult r = render::render_scene(s, opt);
 
   if (a.out) {
@@ -195,6 +205,9 @@ Subcommand add_render(CLI::App& app) {
   r->add_option("--capture", a->capture, "Record every host access into a .rg1cap file (rg1 replay, rg1 dump)");
   r->add_option("--trace", a->trace, "approx: write a Chrome/Perfetto JSON trace of the counters (docs/timing.md)");
   r->add_option("--trace-csv", a->trace_csv, "approx: write the counter samples as CSV, one row per sample, cumulative counters");
+  r->add_option("--wave", a->wave,
+                "rtl: FST of each RTL unit's signals for GTKWave, FILE.fst -> FILE.UNIT.fst (docs/rtl.md)");
+  r->add_option("--vcd", a->vcd, "approx, rtl: VCD of unit states, FIFO levels, memory busy (FILE.vcd, docs/timing.md)");
   r->add_option("--trace-interval", a->trace_interval, "approx: cycles between trace counter samples")->default_val(1000);
   r->add_option("--swap-interval", a->swap_interval, "Override the scene's swap interval (0: flip at once, for benchmarks)");
   r->add_option("--clock-mhz", a->clock_mhz, "approx: core clock")->default_val(100.0);

@@ -52,6 +52,7 @@ namespace {
 // their cost models, then the same scene in approx for the cost models' error.
 RenderResult render_rtl(const scene::Scene& s, const RenderOptions& opt) {
   const RtlUnitSet units = make_rtl_units(opt.rtl_units);
+  if (!opt.wave_path.empty()) trace_rtl_units(units, opt.wave_path);
   RenderOptions o = opt;
   o.fidelity = Fidelity::Approx;
   o.timed_units = units.pointers();
@@ -62,6 +63,7 @@ RenderResult render_rtl(const scene::Scene& s, const RenderOptions& opt) {
   a.capture_path.clear();
   a.trace_path.clear();
   a.csv_path.clear();
+  a.vcd_path.clear();
   a.timed_units.clear();
   r.approx_reference = render_approx(s, a).timing;
   return r;

@@ -32,6 +32,8 @@ struct RenderOptions {
   sc::TimingConfig timing;       // approx: clock, FIFOs, cost models, memory, bus, display
   std::string trace_path;        // approx: non-empty: write a Chrome/Perfetto JSON trace here
   std::string csv_path;          // approx: non-empty: write the counter samples as CSV here
+  std::string vcd_path;          // approx, rtl: non-empty: a VCD of unit states and FIFO levels (*.vcd)
+  std::string wave_path;         // rtl: non-empty: an FST of each RTL unit's signals (rtl_units.h)
   // rtl: the RTL units to run inside approx, by name (sim/render/rtl_units.h); empty: all.
   std::vector<std::string> rtl_units;
   // approx: unit implementations that keep their own time, in place of C++ cores and of their

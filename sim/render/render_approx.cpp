@@ -41,6 +41,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   sc::fresh_kernel();
   sc::ApproxChip chip("rg1", opt.timing, {memory_bytes, opt.fault_color_bias_lsb});
   if (!opt.timed_units.empty()) chip.use_units(opt.timed_units);
+  if (!opt.vcd_path.empty()) chip.record_vcd(opt.vcd_path);
   FrameGrabber grabber(chip, r.frames);
   chip.add_observer(&grabber);
   std::unique_ptr<traces::ChromeTrace> trace;

@@ -9,13 +9,21 @@ namespace rg1::render {
 
 namespace {
 
+// What --wave needs of a built unit besides its time (every verilated wrapper has trace_to).
+class Traceable {
+ public:
+  virtual ~Traceable() = default;
+  virtual void trace_to(const std::string& path) = 0;
+};
+
 // A verilated unit as a TimedUnit: `Slot` is its place among the chip's unit implementations.
 template <class Rtl, sc::Unit kUnit, auto Slot>
-class RtlUnit final : public sc::TimedUnit {
+class RtlUnit final : public sc::TimedUnit, public Traceable {
  public:
   sc::Unit unit() const override { return kUnit; }
   void install(core::PixelUnits& slots) override { slots.*Slot = &rtl_; }
   uint64_t clocks() const override { return rtl_.cycles(); }
+  void trace_to(const std::string& path) override { rtl_.trace_to(path); }
 
  private:
   Rtl rtl_;
@@ -102,6 +110,23 @@ RtlUnitSet make_rtl_units(const std::vector<std::string>& names) {
     set.units.push_back(u->make());
   }
   return set;
+}
+
+std::string unit_wave_path(const std::string& path, const std::string& unit) {
+  const std::string ext = ".fst";
+  const bool has_ext = path.size() > ext.size() && path.compare(path.size() - ext.size(), ext.size(), ext) == 0;
+  return (has_ext ? path.substr(0, path.size() - ext.size()) : path) + "." + unit + ext;
+}
+
+void trace_rtl_units(const RtlUnitSet& set, const std::string& path) {
+  const std::string ext = ".fst";
+  if (path.size() <= ext.size() || path.compare(path.size() - ext.size(), ext.size(), ext) != 0)
+    throw std::invalid_argument("--wave needs a file name ending in .fst, not '" + path + "'");
+  for (size_t i = 0; i < set.units.size(); ++i) {
+    auto* t = dynamic_cast<Traceable*>(set.units[i].get());
+    if (!t) throw std::logic_error("RTL unit '" + set.names[i] + "' cannot record a wave");
+    t->trace_to(unit_wave_path(path, set.names[i]));
+  }
 }
 
 }  // namespace rg1::render

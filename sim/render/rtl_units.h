@@ -38,4 +38,12 @@ struct RtlUnitSet {
 // Builds the named units; empty is every unit. Throws std::invalid_argument for an unknown name.
 RtlUnitSet make_rtl_units(const std::vector<std::string>& names);
 
+// --wave: every unit of the set records its signals, from its next clock on, into an FST of its
+// own, unit_wave_path(path, name). One file per unit: each verilated model has its own context
+// and its own clock count, which is the time of its file. Throws std::invalid_argument for a
+// path not ending in .fst, std::runtime_error naming a file that cannot be written.
+void trace_rtl_units(const RtlUnitSet& set, const std::string& path);
+// "run.fst", "zunit" -> "run.zunit.fst".
+std::string unit_wave_path(const std::string& path, const std::string& unit);
+
 }  // namespace rg1::render
