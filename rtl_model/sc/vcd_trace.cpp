@@ -25,7 +25,6 @@ VcdTrace::VcdTrace(sc_core::sc_module_name name, const std::string& path, uint64
   }
   tf_ = sc_core::sc_create_vcd_trace_file(path.substr(0, path.size() - kSuffixLen).c_str());
   tf_->set_time_unit(1, sc_core::SC_PS);
-  sc_core::sc_trace(tf_, cycle_, "cycle");
   for (int u = 0; u < kUnitCount; ++u) sc_core::sc_trace(tf_, now_.state[u], std::string(unit_name(u)) + "_state");
   for (int f = 0; f < kFifoCount; ++f) sc_core::sc_trace(tf_, now_.fifo[f], std::string(fifo_name(f)) + "_fifo");
   sc_core::sc_trace(tf_, mem_busy_, "mem_busy");
@@ -42,7 +41,6 @@ void VcdTrace::run() {
     mem_busy_ = now_.mem_busy_ps != last_busy_ps_;
     last_busy_ps_ = now_.mem_busy_ps;
     wait(sc_core::sc_time::from_value(cycle_ps_));
-    ++cycle_;
   }
 }
 

@@ -43,7 +43,6 @@ class VcdTrace : public sc_core::sc_module {
   VcdProbe now_;
   uint64_t last_busy_ps_ = 0;
   bool mem_busy_ = false;  // the memory worked during the cycle that ends at this sample
-  uint64_t cycle_ = 0;     // core cycles since the start, so a cursor reads the cycle directly
 };
 
 }  // namespace rg1::sc

@@ -69,7 +69,7 @@ bool took(const Vcd& v, const std::string& name, const std::string& value) {
 
 void expect_chip_vcd(const std::string& path) {
   const Vcd v = read_vcd(path);
-  for (const char* name : {"cycle", "cp_state", "tnl_state", "setup_state", "raster_state", "zunit_state",
+  for (const char* name : {"cp_state", "tnl_state", "setup_state", "raster_state", "zunit_state",
                            "color_state", "cmd_fifo", "tnl_fifo", "zunit_fifo", "color_fifo", "mem_busy"})
     EXPECT_TRUE(v.id_of.count(name)) << path << " declares no " << name;
   EXPECT_GT(v.last_time, 0u);
