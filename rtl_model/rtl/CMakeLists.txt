@@ -40,6 +40,14 @@ function(rg1_rtl_unit name)
   verilate(rg1_rtl_${name}_model TRACE_FST PREFIX ${prefix} TOP_MODULE ${U_TOP}
     SOURCES ${U_SV} VERILATOR_ARGS ${RG1_RTL_VERILATE_ARGS})
   set_target_properties(rg1_rtl_${name}_model PROPERTIES SYSTEM ON)
+  # Verilator's trace code has UBSan findings of its own: its bundled FST writer (fstapi.c, lz4.c,
+  # compiled by verilated_fst_c.cpp) and its trace buffer (verilated_trace_imp.h, inlined into the
+  # generated Vrg1_*__Trace*.cpp) store through misaligned pointers, and lz4 forms pointers past
+  # a buffer. Under RG1_SANITIZE those two checks stay recoverable in the generated model alone,
+  # so tests/ubsan.supp can suppress them by file while every other finding still stops the test.
+  if(RG1_SANITIZE)
+    target_compile_options(rg1_rtl_${name}_model PRIVATE -fsanitize-recover=alignment,pointer-overflow)
+  endif()
 
   add_library(rg1_rtl_${name} STATIC ${U_WRAPPER})
   target_link_libraries(rg1_rtl_${name} PUBLIC ${U_LINKS} PRIVATE rg1_rtl_${name}_model rg1_options)
