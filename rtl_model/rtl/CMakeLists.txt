@@ -41,12 +41,13 @@ function(rg1_rtl_unit name)
     SOURCES ${U_SV} VERILATOR_ARGS ${RG1_RTL_VERILATE_ARGS})
   set_target_properties(rg1_rtl_${name}_model PROPERTIES SYSTEM ON)
   # Verilator's trace code has UBSan findings of its own: its bundled FST writer (fstapi.c, lz4.c,
-  # compiled by verilated_fst_c.cpp) and its trace buffer (verilated_trace_imp.h, inlined into the
-  # generated Vrg1_*__Trace*.cpp) store through misaligned pointers, and lz4 forms pointers past
-  # a buffer. Under RG1_SANITIZE those two checks stay recoverable in the generated model alone,
-  # so tests/ubsan.supp can suppress them by file while every other finding still stops the test.
+  # compiled by verilated_fst_c.cpp) and its trace buffer (verilated_trace*.h, inlined into the
+  # generated Vrg1_*__Trace*.cpp) use misaligned pointers, shift negative values and form
+  # pointers past a buffer. Under RG1_SANITIZE the generated model alone keeps UBSan's checks
+  # recoverable, so tests/ubsan.supp can suppress those by file; with halt_on_error=1 every other
+  # finding still stops the test, as -fno-sanitize-recover does everywhere else.
   if(RG1_SANITIZE)
-    target_compile_options(rg1_rtl_${name}_model PRIVATE -fsanitize-recover=alignment,pointer-overflow)
+    target_compile_options(rg1_rtl_${name}_model PRIVATE -fsanitize-recover=undefined)
   endif()
 
   add_library(rg1_rtl_${name} STATIC ${U_WRAPPER})
