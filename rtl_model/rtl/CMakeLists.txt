@@ -2,8 +2,6 @@
 # wrapper classes that implement the same interfaces as the C++ cores (docs/rtl.md).
 find_package(verilator REQUIRED HINTS /usr/share/verilator)
 
-option(RG1_RTL_TRACE "Verilate the RTL with FST tracing (ZUnitRtl::trace_to, ColorUnitRtl::trace_to)" OFF)
-
 # verilate() runs Verilator at configure time to learn which C++ files it will generate, so the
 # generated register package the RTL imports has to exist then, not only at build time. Same
 # script, same spec as rtl_model/regs, into a folder of our own; a spec edit reconfigures.
@@ -38,19 +36,23 @@ function(rg1_rtl_unit name)
   endif()
   add_library(rg1_rtl_${name}_model STATIC)
   string(REGEX REPLACE "^rg1_" "Vrg1_" prefix ${U_TOP})
-  if(RG1_RTL_TRACE)
-    verilate(rg1_rtl_${name}_model TRACE_FST PREFIX ${prefix} TOP_MODULE ${U_TOP}
-      SOURCES ${U_SV} VERILATOR_ARGS ${RG1_RTL_VERILATE_ARGS})
-  else()
-    verilate(rg1_rtl_${name}_model PREFIX ${prefix} TOP_MODULE ${U_TOP}
-      SOURCES ${U_SV} VERILATOR_ARGS ${RG1_RTL_VERILATE_ARGS})
-  endif()
+  # FST tracing is always compiled in and off until a wrapper's trace_to() (rg1 render --wave).
+  verilate(rg1_rtl_${name}_model TRACE_FST PREFIX ${prefix} TOP_MODULE ${U_TOP}
+    SOURCES ${U_SV} VERILATOR_ARGS ${RG1_RTL_VERILATE_ARGS})
   set_target_properties(rg1_rtl_${name}_model PROPERTIES SYSTEM ON)
+  # Verilator's trace code has UBSan findings of its own: its bundled FST writer (fstapi.c, lz4.c,
+  # compiled by verilated_fst_c.cpp) and its trace buffer (verilated_trace*.h, inlined into the
+  # generated Vrg1_*__Trace*.cpp) use misaligned pointers, shift negative values and form
+  # pointers past a buffer. Under RG1_SANITIZE the generated model alone keeps UBSan's checks
+  # recoverable, so tests/ubsan.supp can suppress those by file; with halt_on_error=1 every other
+  # finding still stops the test, as -fno-sanitize-recover does everywhere else.
+  if(RG1_SANITIZE)
+    target_compile_options(rg1_rtl_${name}_model PRIVATE -fsanitize-recover=undefined)
+  endif()
 
   add_library(rg1_rtl_${name} STATIC ${U_WRAPPER})
   target_link_libraries(rg1_rtl_${name} PUBLIC ${U_LINKS} PRIVATE rg1_rtl_${name}_model rg1_options)
   target_include_directories(rg1_rtl_${name} PUBLIC ${PROJECT_SOURCE_DIR})
-  target_compile_definitions(rg1_rtl_${name} PRIVATE RG1_RTL_TRACE=$<BOOL:${RG1_RTL_TRACE}>)
 
   add_test(NAME ${U_LINT}
     COMMAND ${VERILATOR_BIN} --lint-only -Wall ${RG1_RTL_WAIVERS} ${U_SV} --top-module ${U_TOP})

@@ -50,6 +50,16 @@ void ApproxChip::use_memory(mem::MemCtlModel* model) {
   cp_.recorder().record_bursts(model ? &model->config() : nullptr);
 }
 
+void ApproxChip::record_vcd(const std::string& path) {
+  vcd_ = std::make_unique<VcdTrace>("vcd", path, st_.cycle_ps, [this](VcdProbe& p) {
+    p.state[kCp] = cp_.stats().state();
+    for (int i = 0; i < kStageCount; ++i) p.state[kFirstStage + i] = stages_[static_cast<size_t>(i)]->stats().state();
+    p.fifo[0] = st_.cmd.size();
+    for (int i = 0; i < kStageCount; ++i) p.fifo[1 + i] = st_.into[static_cast<size_t>(i)]->size();
+    p.mem_busy_ps = st_.mem.busy_ps();
+  });
+}
+
 void ApproxChip::batch_done(const WorkBatch& b) {
   if (b.last) {
     const RegionRecord& r = st_.regions.close(b.region, now_ps(), st_.cycle_ps);

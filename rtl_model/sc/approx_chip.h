@@ -6,6 +6,7 @@
 #include <array>
 #include <cstdint>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <systemc>
@@ -22,6 +23,7 @@
 #include "rtl_model/sc/timed_unit.h"
 #include "rtl_model/sc/timing_config.h"
 #include "rtl_model/sc/timing_snapshot.h"
+#include "rtl_model/sc/vcd_trace.h"
 
 namespace rg1::sc {
 
@@ -42,6 +44,9 @@ class ApproxChip : public sc_core::sc_module, private chip::ImmediateSource, pri
   // all memory traffic, played as bursts, in place of the cost model's arithmetic
   // (docs/timing.md, "Memory"). Not owned; nullptr: the arithmetic. Before sc_start.
   void use_memory(mem::MemCtlModel* model);
+  // Records unit states, FIFO levels and memory busy into a VCD at `path` (vcd_trace.h). Before
+  // sc_start. Throws for a name not ending in .vcd or a file that cannot be written.
+  void record_vcd(const std::string& path);
 
   TimingSnapshot snapshot() const;
   const std::vector<FlipRecord>& flips() const { return st_.flips; }
@@ -75,6 +80,7 @@ class ApproxChip : public sc_core::sc_module, private chip::ImmediateSource, pri
   std::array<std::unique_ptr<PipelineStage>, kStageCount> stages_;
   Scanout scanout_;
   Sampler sampler_;
+  std::unique_ptr<VcdTrace> vcd_;  // only with record_vcd: an untraced run has none
 };
 
 }  // namespace rg1::sc

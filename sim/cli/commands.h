@@ -28,6 +28,8 @@ struct RenderArgs {
   std::optional<std::string> trace_csv;  // the same counter samples as CSV
   std::string trace_select;            // track / column prefixes to keep
   std::optional<std::string> stats;    // per-frame and per-region statistics, gem5 stats.txt style
+  std::optional<std::string> wave;     // rtl: FST of every RTL unit's signals, one file per unit
+  std::optional<std::string> vcd;      // approx, rtl: sc_trace VCD of unit states and FIFO levels
   uint64_t trace_interval = 1000;      // cycles between counter samples
   std::optional<int> swap_interval;    // overrides the scene's
 };

@@ -81,6 +81,16 @@ int render_command(const RenderArgs& a, std::ostream& out) {
     if (a.trace_csv) opt.csv_path = *a.trace_csv;
     opt.trace_select = a.trace_select;
   }
+  if (a.wave) {
+    if (opt.fidelity != render::Fidelity::Rtl)
+      throw std::invalid_argument("--wave records the verilated units' signals and needs --fidelity rtl");
+    opt.wave_path = *a.wave;
+  }
+  if (a.vcd) {
+    if (opt.fidelity == render::Fidelity::Functional)
+      throw std::invalid_argument("--vcd needs a timed fidelity (--fidelity approx or rtl): functional has no time");
+    opt.vcd_path = *a.vcd;
+  }
   // Every per-frame job runs as the frame is shown, so only the last frame is held and memory
   // stays flat however many frames the scene has (docs/robustness.md).
   opt.keep_frames = false;
@@ -225,6 +235,9 @@ Subcommand add_render(CLI::App& app) {
   r->add_option("--trace-select", a->trace_select,
                 "approx: keep only the counter tracks / CSV columns starting with these (comma-separated: tnl,memory,bandwidth)");
   r->add_option("--stats", a->stats, "approx: per-frame and per-draw statistics as text (gem5 stats.txt style)");
+  r->add_option("--wave", a->wave,
+                "rtl: FST of each RTL unit's signals for GTKWave, FILE.fst -> FILE.UNIT.fst (docs/rtl.md)");
+  r->add_option("--vcd", a->vcd, "approx, rtl: VCD of unit states, FIFO levels, memory busy (FILE.vcd, docs/timing.md)");
   r->add_option("--trace-interval", a->trace_interval, "approx: cycles between trace counter samples")->default_val(1000);
   r->add_option("--swap-interval", a->swap_interval, "Override the scene's swap interval (0: flip at once, for benchmarks)");
   add_chip_options(r, std::shared_ptr<ChipArgs>(a, &a->chip));

@@ -53,6 +53,7 @@ namespace {
 // their cost models, then the same scene in approx for the cost models' error.
 RenderResult render_rtl(const scene::Scene& s, const RenderOptions& opt) {
   const RtlUnitSet units = make_rtl_units(opt.rtl_units);
+  if (!opt.wave_path.empty()) trace_rtl_units(units, opt.wave_path);
   RenderOptions o = opt;
   o.fidelity = Fidelity::Approx;
   o.timed_units = units.pointers();
@@ -64,6 +65,7 @@ RenderResult render_rtl(const scene::Scene& s, const RenderOptions& opt) {
   a.capture_path.clear();
   a.trace_path.clear();
   a.csv_path.clear();
+  a.vcd_path.clear();
   a.timed_units.clear();
   a.on_frame = {};  // the reference run is for its timing only
   a.keep_frames = false;

@@ -122,6 +122,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   if (!opt.timed_units.empty()) chip.use_units(opt.timed_units);
   if (opt.memory_model) chip.use_memory(opt.memory_model);
   FrameGrabber grabber(chip, opt, r);
+  if (!opt.vcd_path.empty()) chip.record_vcd(opt.vcd_path);
   chip.add_observer(&grabber);
   std::unique_ptr<traces::ChromeTrace> trace;
   if (!opt.trace_path.empty()) {
