@@ -16,6 +16,9 @@ gtest_discover_tests(rg1_unit_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS unit)
 # Error exits of every rg1 subcommand (tests/cli, CliError.*).
 add_subdirectory(cli)
 
+# The HTML report in headless Chromium (tests/html, Html.*).
+add_subdirectory(html)
+
 # RTL units against their C++ cores (tests/rtl, Rtl.*).
 add_subdirectory(rtl)
 

@@ -28,6 +28,7 @@ struct RenderArgs {
   std::optional<std::string> trace_csv;  // the same counter samples as CSV
   std::string trace_select;            // track / column prefixes to keep
   std::optional<std::string> stats;    // per-frame and per-region statistics, gem5 stats.txt style
+  std::optional<std::string> html;     // the HTML report (sim/report/html_report.h)
   uint64_t trace_interval = 1000;      // cycles between counter samples
   std::optional<int> swap_interval;    // overrides the scene's
 };
@@ -70,8 +71,10 @@ int sweep_command(const SweepArgs& a, std::ostream& out);
 // failed and not keep_going.
 // With `pareto` a prefix, also PREFIX.csv and PREFIX.svg: the Pareto front of the error against
 // the ideal versus simulated frame time (points of a sweep run with --ideal).
+// With `html` a path, also one self-contained HTML page: the error-against-frame-time chart and
+// the points (sim/report/html_report.h).
 int sweep_merge(const std::vector<std::string>& dirs, const std::string& csv, bool keep_going, std::ostream& out,
-                const std::string& pareto = "");
+                const std::string& pareto = "", const std::string& html = "");
 
 struct DiffArgs {
   std::string a, b;

@@ -12,6 +12,7 @@
 #include "sim/cli/subcommand.h"
 #include "sim/compare/report_json.h"
 #include "sim/render/quality.h"
+#include "sim/report/html_report.h"
 #include "sim/cli/chip_options.h"
 #include "sim/scene/loader.h"
 
@@ -21,7 +22,7 @@ namespace {
 
 struct QualityArgs {
   std::string scene;
-  std::optional<std::string> report;
+  std::optional<std::string> report, html;
   int samples_per_axis = 8;
   bool no_chip = false;
   ChipArgs chip;
@@ -62,7 +63,7 @@ int run_quality(const QualityArgs& a) {
   o.on_row = print_row;
   const render::QualityTable t = render::quality_table(s, o);
   std::printf("ideal reference: %.3f s wall\n", t.ideal_wall_seconds);
-  if (a.report) {
+  if (a.report || a.html) {
     nlohmann::json rows = nlohmann::json::array();
     for (const auto& r : t.rows) {
       nlohmann::json j = {{"name", r.name}, {"golden_vs_ideal", to_json(r.golden_vs_ideal)},
@@ -80,9 +81,12 @@ int run_quality(const QualityArgs& a) {
     nlohmann::json rep = {{"scene", a.scene}, {"ideal_samples_per_axis", t.ideal_samples_per_axis},
                           {"ideal_wall_seconds", t.ideal_wall_seconds}, {"rows", rows}};
     add_provenance(rep, "scene", a.scene, o.chip);
-    std::ofstream f(*a.report);
-    f << rep.dump(2) << "\n";
-    if (!f) throw std::runtime_error("cannot write " + *a.report);
+    if (a.report) {
+      std::ofstream f(*a.report);
+      f << rep.dump(2) << "\n";
+      if (!f) throw std::runtime_error("cannot write " + *a.report);
+    }
+    if (a.html) report::write_page(*a.html, report::quality_page(rep));
   }
   return 0;
 }
@@ -94,6 +98,7 @@ Subcommand add_quality(CLI::App& app) {
   CLI::App* c = app.add_subcommand("quality", "Error against the ideal image beside run time, across shading, AA, depth, colour and fog configurations");
   c->add_option("scene", a->scene, "Scene file (JSON)")->required();
   c->add_option("--report", a->report, "JSON report file");
+  c->add_option("--html", a->html, "One self-contained HTML page: the table and the error-against-frame-time chart");
   c->add_option("--samples-per-axis", a->samples_per_axis, "Samples per pixel axis of the ideal reference")->default_val(8);
   c->add_flag("--no-chip", a->no_chip, "Golden model only (no chip runs)");
   add_chip_options(c, std::shared_ptr<ChipArgs>(a, &a->chip));

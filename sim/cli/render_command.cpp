@@ -17,12 +17,23 @@
 #include "sim/render/render.h"
 #include "sim/render/rtl_units.h"
 #include "sim/render/timing_report.h"
+#include "sim/report/html_report.h"
 #include "sim/input/limits.h"
 #include "sim/scene/loader.h"
 
 namespace rg1::cli {
 
 namespace {
+
+// The HTML report's timeline: at most this many intervals (a few hundred points per series keep
+// the page small and still show every frame of a short run), and these registry tracks.
+constexpr size_t kHtmlTimelineSamples = 400;
+std::vector<std::string> html_timeline_tracks() {
+  std::vector<std::string> v;
+  for (int u = 0; u < sc::kUnitCount; ++u) v.push_back(sc::unit_name(u));
+  v.insert(v.end(), {"memory", "bandwidth"});
+  return v;
+}
 
 std::string frame_path(const std::string& out, int f) {
   const auto dot = out.rfind('.');
@@ -73,10 +84,13 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   opt.validate = a.validate;
   opt.swap_interval = a.swap_interval;
   opt.timing.trace_interval_cycles = a.trace_interval;
+  if ((a.trace || a.trace_csv || a.html) && a.trace_interval == 0)
+    throw std::invalid_argument("--trace-interval must be at least 1 cycle");
+  // The page's timeline: at most this many intervals, whatever the run's length.
+  if (a.html) opt.keep_samples = kHtmlTimelineSamples;
   if (a.trace || a.trace_csv) {
     if (opt.fidelity == render::Fidelity::Functional)
       throw std::invalid_argument("--trace and --trace-csv need a timed fidelity (--fidelity approx): functional has no time");
-    if (a.trace_interval == 0) throw std::invalid_argument("--trace-interval must be at least 1 cycle");
     if (a.trace) opt.trace_path = *a.trace;
     if (a.trace_csv) opt.csv_path = *a.trace_csv;
     opt.trace_select = a.trace_select;
@@ -88,14 +102,15 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   double golden_wall = 0;
   render::Accuracy worst;
   bool have_worst = false;
-  Image last_golden;  // for --diff, of the last frame
+  const bool full_report = a.report || a.html;  // per-frame entries, only when a report asks for them
+  Image last_golden;  // for --diff and --html, of the last frame
   opt.on_frame = [&](int f, const Image& img) {
     if (a.out && a.all_frames) write_png(frame_path(*a.out, f), img);
     if (a.no_golden) return;
     golden::Result g = golden::render(s, golden::Options{}, f);
     golden_wall += g.wall_seconds;
     const render::Accuracy acc = render::judge(img, g, s.state.color_format == scene::ColorFormat::RGB565);
-    if (a.report) {  // one entry a frame: only when a report asks for it
+    if (full_report) {  // one entry a frame
       nlohmann::json jf = to_json(acc.cmp);
       jf["within_bound"] = acc.within_bound;
       jf["golden_pixels_drawn"] = acc.reference_pixels;
@@ -107,7 +122,7 @@ int render_command(const RenderArgs& a, std::ostream& out) {
       worst = acc;
       have_worst = true;
     }
-    if (a.diff) last_golden = std::move(g.image);
+    if (a.diff || a.html) last_golden = std::move(g.image);
   };
   render::RenderResult r;
   try {
@@ -132,7 +147,7 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   rep["bus_errors"] = r.bus_errors;
   rep["memory_used_bytes"] = r.memory_used;
   if (r.timing) {
-    if (a.report) render::add_timing_json(rep, *r.timing);  // an entry per flip: only for a report
+    if (full_report) render::add_timing_json(rep, *r.timing);  // an entry per flip: only for a report
     if (r.approx_reference) rep["rtl_vs_approx"] = render::to_json(render::compare_rtl(r));
   } else {
     rep["cycles"] = nullptr;  // the functional fidelity has no time
@@ -194,6 +209,15 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   out << line;
 
   if (a.report) write_json(*a.report, rep);
+  if (a.html) {
+    std::vector<report::PageImage> images = {{"chip", r.frames.back()}};
+    if (!a.no_golden) {
+      images.push_back({"golden (spec mode)", last_golden});
+      images.push_back({"difference (heat map)", diff_heat_map(r.frames.back(), last_golden)});
+    }
+    const traces::Timeline timeline = r.timing ? traces::timeline_of(r.timing->samples, html_timeline_tracks()) : traces::Timeline{};
+    report::write_page(*a.html, report::render_page(rep, images, timeline));
+  }
   if (a.stats) {
     if (!r.timing) throw std::invalid_argument("--stats needs a timed fidelity (--fidelity approx): functional has no time");
     std::ofstream f(*a.stats);
@@ -224,6 +248,8 @@ Subcommand add_render(CLI::App& app) {
   r->add_option("--trace-csv", a->trace_csv, "approx: write the counter samples as CSV, one row per sample, cumulative counters");
   r->add_option("--trace-select", a->trace_select,
                 "approx: keep only the counter tracks / CSV columns starting with these (comma-separated: tnl,memory,bandwidth)");
+  r->add_option("--html", a->html,
+                "One self-contained HTML page: images, timeline, frame and draw tables (docs/analysis.md)");
   r->add_option("--stats", a->stats, "approx: per-frame and per-draw statistics as text (gem5 stats.txt style)");
   r->add_option("--trace-interval", a->trace_interval, "approx: cycles between trace counter samples")->default_val(1000);
   r->add_option("--swap-interval", a->swap_interval, "Override the scene's swap interval (0: flip at once, for benchmarks)");

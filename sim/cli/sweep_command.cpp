@@ -30,6 +30,7 @@
 #include "sim/render/pareto.h"
 #include "sim/render/sweep.h"
 #include "sim/render/tunables.h"
+#include "sim/report/html_report.h"
 #include "sim/scene/loader.h"
 
 namespace rg1::cli {
@@ -306,7 +307,7 @@ void write_pareto(const std::map<size_t, nlohmann::json>& points, const std::str
 }  // namespace
 
 int sweep_merge(const std::vector<std::string>& dirs, const std::string& csv, bool keep_going, std::ostream& out,
-                const std::string& pareto) {
+                const std::string& pareto, const std::string& html) {
   std::map<size_t, nlohmann::json> points;
   size_t total = 0;
   for (const std::string& d : dirs) {
@@ -367,6 +368,12 @@ int sweep_merge(const std::vector<std::string>& dirs, const std::string& csv, bo
   out << "rg1 sweep-merge: " << points.size() << " of " << total << " points (" << points.size() - failures.size() << " ok, "
       << failures.size() << " failed) -> " << csv << "\n";
   if (!pareto.empty()) write_pareto(points, pareto, out);
+  if (!html.empty()) {
+    std::vector<nlohmann::json> in_order;
+    for (const auto& [i, j] : points) in_order.push_back(j);
+    report::write_page(html, report::sweep_page(in_order));
+    out << "rg1 sweep-merge: HTML report -> " << html << "\n";
+  }
   if (!failures.empty()) std::cerr << "rg1 sweep-merge: " << failures.size() << " points failed: " << first_few(failures) << "\n";
   if (!missing.empty()) {
     std::cerr << "rg1 sweep-merge: " << missing.size() << " points missing: " << first_few(missing) << "\n";
@@ -401,7 +408,7 @@ Subcommand add_sweep_merge(CLI::App& app) {
     std::vector<std::string> dirs;
     std::string csv;
     bool keep_going = false;
-    std::string pareto;
+    std::string pareto, html;
   };
   auto m = std::make_shared<MergeArgs>();
   CLI::App* c = app.add_subcommand("sweep-merge", "Merge the point files of one or more sweep shards into a CSV table");
@@ -410,7 +417,8 @@ Subcommand add_sweep_merge(CLI::App& app) {
   c->add_flag("--keep-going", m->keep_going, "Exit 0 even when the table holds failed points");
   c->add_option("--pareto", m->pareto,
                 "Write PREFIX.csv and PREFIX.svg: the Pareto front of error against the ideal vs frame time (sweep --ideal N)");
-  return {c, [m] { return sweep_merge(m->dirs, m->csv, m->keep_going, std::cout, m->pareto); }};
+  c->add_option("--html", m->html, "One self-contained HTML page: the error-against-frame-time chart and the points");
+  return {c, [m] { return sweep_merge(m->dirs, m->csv, m->keep_going, std::cout, m->pareto, m->html); }};
 }
 
 }  // namespace rg1::cli

@@ -247,4 +247,28 @@ void write_png(const std::string& path, const Image& img) {
   }
 }
 
+std::vector<uint8_t> encode_png(const Image& img) {
+  if (img.width <= 0 || img.height <= 0 ||
+      img.rgba.size() != static_cast<size_t>(img.width) * static_cast<size_t>(img.height) * 4) {
+    throw std::runtime_error("cannot encode a " + std::to_string(img.width) + "x" + std::to_string(img.height) +
+                             " image with " + std::to_string(img.rgba.size()) + " bytes of RGBA data as a PNG");
+  }
+  // libpng's simplified API: no setjmp, the errors come back in `message`. The first call with
+  // no buffer measures, the second writes.
+  png_image p{};
+  p.version = PNG_IMAGE_VERSION;
+  p.width = static_cast<png_uint_32>(img.width);
+  p.height = static_cast<png_uint_32>(img.height);
+  p.format = PNG_FORMAT_RGBA;
+  png_alloc_size_t size = 0;
+  if (!png_image_write_to_memory(&p, nullptr, &size, 0, img.rgba.data(), 0, nullptr))
+    throw std::runtime_error(std::string("cannot encode PNG: ") + p.message);
+  std::vector<uint8_t> bytes(size);
+  if (!png_image_write_to_memory(&p, bytes.data(), &size, 0, img.rgba.data(), 0, nullptr))
+    throw std::runtime_error(std::string("cannot encode PNG: ") + p.message);
+  bytes.resize(size);
+  png_image_free(&p);
+  return bytes;
+}
+
 }  // namespace rg1

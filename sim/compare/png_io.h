@@ -1,7 +1,9 @@
 // PNG files <-> rg1::Image (8-bit RGBA, row 0 at the top).
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "sim/compare/image.h"
 
@@ -17,6 +19,10 @@ inline constexpr long long kMaxPngPixels = 8192LL * 8192LL;
 // or zero size, rgba.size() != width * height * 4) or the file cannot be written; a partly
 // written regular file is removed (a device or other special file is left alone).
 void write_png(const std::string& path, const Image& img);
+
+// The same PNG in memory (for data: URIs in the HTML report). Throws std::runtime_error for a
+// malformed image or an encoder failure.
+std::vector<uint8_t> encode_png(const Image& img);
 
 // Reads any valid PNG (greyscale, grey+alpha, RGB, RGBA, palette; 1..16 bits; interlaced or not)
 // and converts it to 8-bit RGBA:

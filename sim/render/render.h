@@ -36,6 +36,9 @@ struct RenderOptions {
   std::string trace_path;        // approx: non-empty: write a Chrome/Perfetto JSON trace here
   std::string csv_path;          // approx: non-empty: write the counter samples as CSV here
   std::string trace_select;      // approx: comma-separated track / column prefixes (empty: all)
+  // approx: > 0 keeps up to this many counter samples of the run, evenly thinned, in
+  // TimingResult::samples (traces/timeline.h), for a whole-run timeline (rg1 render --html).
+  size_t keep_samples = 0;
   // rtl: the RTL units to run inside approx, by name (sim/render/rtl_units.h); empty: all.
   std::vector<std::string> rtl_units;
   // approx: unit implementations that keep their own time, in place of C++ cores and of their
@@ -59,6 +62,7 @@ struct TimingResult {
   std::vector<sc::FlipRecord> flips;
   std::vector<sc::TimingSnapshot> flip_snapshots;  // every counter at each flip
   std::vector<sc::RegionRecord> regions;           // per draw, clear, resolve and swap
+  std::vector<sc::TimingSnapshot> samples;         // RenderOptions::keep_samples of them, the last at `end`
   uint64_t host_bus_ps = 0;      // time the host spent on bus transfers
   uint64_t trace_events = 0;
   double wall_seconds = 0;       // the timed run's, as RenderResult::wall_seconds

@@ -2,6 +2,7 @@
 
 #include <pthread.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstddef>
 #include <deque>
@@ -17,6 +18,7 @@
 #include "sim/render/scene_player.h"
 #include "traces/chrome_trace.h"
 #include "traces/csv_trace.h"
+#include "traces/timeline.h"
 #include "traces/trace_files.h"
 
 // AddressSanitizer's fiber interface, declared weak as libsystemc declares it: present only
@@ -133,6 +135,11 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
     csv = std::make_unique<traces::CsvTrace>(opt.csv_path, traces::split_select(opt.trace_select));
     chip.add_observer(csv.get());
   }
+  std::unique_ptr<traces::SampleHistory> history;
+  if (opt.keep_samples > 0) {
+    history = std::make_unique<traces::SampleHistory>(std::max<size_t>(opt.keep_samples, 2));
+    chip.add_observer(history.get());
+  }
   capture::Capture cap;
   cap.memory_bytes = memory_bytes;
   size_t run_records = 0;
@@ -183,6 +190,10 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
     t.trace_events = trace->events();
   }
   if (csv) csv->finish(t.end);
+  if (history) {
+    history->finish(t.end);
+    t.samples = history->samples();
+  }
   r.bus_errors = chip.host().bus_errors();
   t.clock_hz = opt.timing.core_clock_hz;
   t.wall_seconds = r.wall_seconds;

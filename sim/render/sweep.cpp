@@ -192,6 +192,7 @@ nlohmann::json run_point(const scene::Scene& base, const RenderOptions& chip, co
       const Accuracy a = judge(r.frames.back(), g, s.state.color_format == scene::ColorFormat::RGB565);
       j["psnr_db"] = std::isinf(a.cmp.psnr_db) ? nlohmann::json(nullptr) : nlohmann::json(a.cmp.psnr_db);
       j["max_abs_error"] = a.cmp.max_abs_error;
+      j["mean_abs_error"] = a.cmp.mean_abs_error;
       j["differing_pixels"] = a.cmp.differing_pixels;
       j["within_bound"] = a.within_bound;
     }
