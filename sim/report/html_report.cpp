@@ -146,14 +146,16 @@ tr.frame td { background: #eef4fb; }
 //   spec: {id, title, kind: "area" (stacked steps) | "line" (steps) | "scatter", x, y (axis
 //   titles), ymax (optional), xs (shared x values of the steps: n + 1 interval bounds),
 //   series: [{label, color, y: [n values]} | {label, color, line, points: [{x, y, label}]}]}
-// The check: each chart has points, each canvas holds ink, each image decoded (naturalWidth),
-// and nothing reached window.onerror or console.error; the verdict goes into #rg1-check.
+// The check: every series of every chart drew points at finite positions, each canvas holds ink, each image decoded (naturalWidth),
+// and nothing reached window.onerror or console.error; the verdict goes into #rg1-check (and
+// to the embedding page, if any, as a message).
 const char* const kScript = R"(
 (function () {
   'use strict';
   var charts = [];
   function steps(xs, ys) {
     var pts = [];
+    if (!ys.length) return pts;
     for (var k = 0; k < xs.length; k++) pts.push({x: xs[k], y: ys[Math.min(k, ys.length - 1)]});
     return pts;
   }
@@ -187,9 +189,11 @@ const char* const kScript = R"(
   function check() {
     var problems = window.rg1Errors.slice();
     charts.forEach(function (c) {
-      var points = 0;
-      c.data.datasets.forEach(function (d, i) { points += c.getDatasetMeta(i).data.length; });
-      if (points === 0) problems.push(c.canvas.id + ': no points');
+      // Every series drew, and with numbers: a series of missing values draws only axes.
+      c.data.datasets.forEach(function (d, i) {
+        var drawn = c.getDatasetMeta(i).data.filter(function (e) { return isFinite(e.x) && isFinite(e.y); });
+        if (!drawn.length) problems.push(c.canvas.id + ' "' + d.label + '": no points drawn');
+      });
     });
     var canvases = document.querySelectorAll('canvas');
     canvases.forEach(function (cv) {
@@ -208,6 +212,10 @@ const char* const kScript = R"(
     el.setAttribute('data-images', String(images.length));
     el.textContent = problems.length ? 'page check failed: ' + problems.join('; ')
                                      : 'page check: ' + canvases.length + ' charts and ' + images.length + ' images rendered';
+    // A page that embeds this one (the browser test opens several pages at once) gets the verdict.
+    if (window.parent !== window)
+      window.parent.postMessage({rg1Check: el.getAttribute('data-status'), text: el.textContent,
+                                 charts: canvases.length, images: images.length}, '*');
   }
   try {
     JSON.parse(document.getElementById('rg1-charts').textContent).forEach(draw);

@@ -1,22 +1,42 @@
 #!/usr/bin/env python3
 """Opens rg1's HTML reports in headless Chromium and fails unless every chart and image rendered.
 
-Usage: browser_check.py RG1 OUT_DIR NAME CHARTS IMAGES -- RG1_ARGS...
-Runs `RG1 RG1_ARGS... --html OUT_DIR/NAME.html` (the arguments name the subcommand and its
-input), then loads the page with `chromium --headless --dump-dom`. It fails on any console
-message of the page (Chromium logs them as CONSOLE lines with --enable-logging=stderr), and
-unless the page's own check (sim/report/html_report.h) wrote data-status="ok" into #rg1-check:
-every chart has points and ink on its canvas, every image decoded, no script error; and unless
-the page holds CHARTS charts and IMAGES images (what the test expects of it). Exits 77
-(ctest: skipped) when no Chromium is installed; scripts/setup.sh installs Debian's `chromium`.
-Set RG1_CHROMIUM to use another binary.
+Usage: browser_check.py OUT_DIR NAME:CHARTS:IMAGES...
+Each OUT_DIR/NAME.html (written by `rg1 ... --html`) is loaded, all of them at once in one
+Chromium run (`chromium --headless --dump-dom` on an index page that holds each in an iframe:
+Chromium's start-up is most of the time). The test fails on any console message of a page
+(Chromium logs them as CONSOLE lines with --enable-logging=stderr), and unless each page's own
+check (sim/report/html_report.h) reported "ok" (every chart has points and ink on its canvas,
+every image decoded, no script error) with CHARTS charts and IMAGES images. Exits 77 (ctest:
+skipped) when no Chromium is installed; scripts/setup.sh installs Debian's `chromium`. Set
+RG1_CHROMIUM to use another binary.
 """
+import html
+import json
 import os
 import re
 import shutil
 import subprocess
 import sys
 import time
+
+INDEX = """<!DOCTYPE html>
+<html><head><meta charset="utf-8"><title>rg1 HTML report check</title></head><body>
+<pre id="verdict" data-done="no"></pre>
+{frames}
+<script>
+var names = {names}, got = {{}};
+window.addEventListener('message', function (e) {{
+  var frames = document.querySelectorAll('iframe');
+  for (var i = 0; i < frames.length; i++)
+    if (frames[i].contentWindow === e.source && e.data && e.data.rg1Check) got[names[i]] = e.data;
+  var v = document.getElementById('verdict');
+  v.textContent = JSON.stringify(got);
+  if (Object.keys(got).length === names.length) v.setAttribute('data-done', 'yes');
+}});
+</script>
+</body></html>
+"""
 
 
 def find_chromium():
@@ -27,60 +47,63 @@ def find_chromium():
 
 
 def main():
-    sep = sys.argv.index("--")
-    rg1, out_dir, name, want_charts, want_images = sys.argv[1:sep]
-    want_charts, want_images = int(want_charts), int(want_images)
-    args = sys.argv[sep + 1:]
+    out_dir = os.path.abspath(sys.argv[1])
+    pages = []
+    for spec in sys.argv[2:]:
+        name, charts, images = spec.split(":")
+        pages.append((name, int(charts), int(images)))
     browser = find_chromium()
     if not browser:
-        print("SKIP: no Chromium found (install Debian's chromium: scripts/setup.sh), so the HTML report "
-              "was not checked in a browser", flush=True)
+        print("SKIP: no Chromium found (install Debian's chromium: scripts/setup.sh), so the HTML reports "
+              "were not checked in a browser", flush=True)
         return 77
-    os.makedirs(out_dir, exist_ok=True)
-    page = os.path.abspath(os.path.join(out_dir, name + ".html"))
-    if os.path.exists(page):
-        os.remove(page)
-    t0 = time.monotonic()
-    subprocess.run([rg1, *args, "--html", page], check=True, stdout=subprocess.DEVNULL)
-    t1 = time.monotonic()
-    # A profile of its own per page, so parallel tests do not share one; no GPU or sandbox on CI
-    # machines (root in a container), and a virtual-time budget so the page's load handler has
-    # run before the DOM is dumped.
-    profile = os.path.join(out_dir, name + ".profile")
+    failed = False
+    for name, _, _ in pages:
+        path = os.path.join(out_dir, name + ".html")
+        if not os.path.exists(path):
+            print(f"FAIL: {path} was not written")
+            return 1
+        print(f"{name}.html: {os.path.getsize(path)} bytes")
+    frames = "\n".join(f'<iframe src="{html.escape(n)}.html" width="1400" height="900"></iframe>' for n, _, _ in pages)
+    index = os.path.join(out_dir, "check_index.html")
+    with open(index, "w") as f:
+        f.write(INDEX.format(frames=frames, names=json.dumps([n for n, _, _ in pages])))
+    # A profile of its own, no GPU or sandbox (CI runs as root in a container), and a virtual-time
+    # budget so every page's load handler has run before the DOM is dumped.
+    profile = os.path.join(out_dir, "chromium-profile")
     shutil.rmtree(profile, ignore_errors=True)
     cmd = [browser, "--headless", "--disable-gpu", "--no-sandbox", "--no-first-run", "--disable-extensions",
            "--user-data-dir=" + profile, "--enable-logging=stderr", "--v=0", "--window-size=1400,1000",
-           "--virtual-time-budget=10000", "--dump-dom", "file://" + page]
+           "--virtual-time-budget=5000", "--dump-dom", "file://" + index]
+    t0 = time.monotonic()
     p = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
-    t2 = time.monotonic()
+    print(f"chromium: {time.monotonic() - t0:.2f} s for {len(pages)} pages")
     shutil.rmtree(profile, ignore_errors=True)
-    console = [l for l in p.stderr.splitlines() if ":CONSOLE" in l]
-    m = re.search(r'<p id="rg1-check"([^>]*)>(.*?)</p>', p.stdout, re.S)
-    size = os.path.getsize(page)
-    print(f"{name}: {page}, {size} bytes; rg1 {t1 - t0:.2f} s, chromium {t2 - t1:.2f} s")
-    failed = False
     if p.returncode != 0:
         print(f"FAIL: chromium exited with {p.returncode}:\n{p.stderr[-3000:]}")
         failed = True
-    for line in console:
-        print("FAIL: console message: " + line)
-        failed = True
+    for line in p.stderr.splitlines():
+        if ":CONSOLE" in line:
+            print("FAIL: console message: " + line)
+            failed = True
+    m = re.search(r'<pre id="verdict" data-done="(\w+)">(.*?)</pre>', p.stdout, re.S)
     if not m:
-        print("FAIL: the page has no #rg1-check element in the DOM chromium dumped")
+        print("FAIL: no verdict in the DOM chromium dumped")
         return 1
-    status = re.search(r'data-status="(\w+)"', m.group(1))
-    print("page check: " + m.group(2).strip())
-    if not status or status.group(1) != "ok":
-        print(f"FAIL: page check status {status.group(1) if status else '?'}")
-        failed = True
-    charts = re.search(r'data-charts="(\d+)"', m.group(1))
-    images = re.search(r'data-images="(\d+)"', m.group(1))
-    if not charts or int(charts.group(1)) != want_charts:
-        print(f"FAIL: expected {want_charts} charts on the page")
-        failed = True
-    if not images or int(images.group(1)) != want_images:
-        print(f"FAIL: expected {want_images} images on the page")
-        failed = True
+    got = json.loads(html.unescape(m.group(2)) or "{}")
+    for name, charts, images in pages:
+        v = got.get(name)
+        if not v:
+            print(f"FAIL: {name}.html never reported its check (a script did not run)")
+            failed = True
+            continue
+        print(f"{name}.html: {v['text']}")
+        if v["rg1Check"] != "ok":
+            failed = True
+        if v["charts"] != charts or v["images"] != images:
+            print(f"FAIL: {name}.html has {v['charts']} charts and {v['images']} images, expected {charts} and {images}")
+            failed = True
+    print("FAILED" if failed else "ok: every page rendered every chart and image, no console message")
     return 1 if failed else 0
 
 
