@@ -216,7 +216,7 @@ int render_command(const RenderArgs& a, std::ostream& out) {
       images.push_back({"difference (heat map)", diff_heat_map(r.frames.back(), last_golden)});
     }
     const traces::Timeline timeline = r.timing ? traces::timeline_of(r.timing->samples, html_timeline_tracks()) : traces::Timeline{};
-    report::write_page(*a.html, report::render_page(rep, images, timeline));
+    report::write_page(*a.html, report::render_page(rep, images, timeline, kHtmlTimelineSamples));
   }
   if (a.stats) {
     if (!r.timing) throw std::invalid_argument("--stats needs a timed fidelity (--fidelity approx): functional has no time");

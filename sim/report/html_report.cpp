@@ -130,7 +130,8 @@ h1 { font-size: 1.5em; margin-bottom: 0.2em; } h2 { font-size: 1.2em; margin-top
 dl.facts { display: grid; grid-template-columns: max-content auto; gap: 0.1em 1em; margin: 0.5em 0; }
 dl.facts dt { color: #555; } dl.facts dd { margin: 0; }
 .images { display: flex; flex-wrap: wrap; gap: 1em; }
-figure { margin: 0; } figure img { max-width: 100%; image-rendering: pixelated; border: 1px solid #ccc; display: block; }
+figure { margin: 0; flex: 1 1 0; min-width: 240px; }
+figure img { width: 100%; height: auto; image-rendering: pixelated; border: 1px solid #ccc; display: block; }
 figcaption { color: #555; font-size: 0.9em; }
 .grid { display: grid; grid-template-columns: repeat(auto-fill, minmax(420px, 1fr)); gap: 0.5em 1.5em; }
 .chart { position: relative; height: 210px; } .chart.wide { height: 380px; grid-column: 1 / -1; }
@@ -180,7 +181,8 @@ const char* const kScript = R"(
         interaction: scatter ? {mode: 'nearest', intersect: true} : {mode: 'index', intersect: false},
         plugins: {title: {display: true, text: s.title}, legend: {position: 'right', labels: {boxWidth: 12}}, tooltip: tooltip},
         scales: {
-          x: {type: 'linear', title: {display: true, text: s.x}},
+          x: {type: 'linear', min: s.xs ? s.xs[0] : undefined, max: s.xs ? s.xs[s.xs.length - 1] : undefined,
+              title: {display: true, text: s.x}},
           y: {stacked: stacked, beginAtZero: true, max: s.ymax, title: {display: true, text: s.y}}
         }
       }
@@ -290,10 +292,12 @@ void stretch_table(Page& p, const std::vector<traces::SummaryRow>& rows, const n
     h += fmt::format("<tr class=\"{}\"><td class=\"l\">{}</td>", escape(r.kind), escape(r.label));
     if (!frames) h += fmt::format("<td>{}</td>", r.frame);
     h += fmt::format("<td>{:.3f}</td><td>{:.3f}</td><td>{}</td>", r.begin_ms, r.end_ms - r.begin_ms, r.cycles);
+    // A stretch where nothing worked (a swap waiting for nothing) has no limiter worth marking.
+    const bool limited = r.limiter_pct > 0;
     for (const std::string& u : units)
-      h += fmt::format("<td{}>{}</td>", u == r.limiter ? " class=\"lim\"" : "",
+      h += fmt::format("<td{}>{}</td>", limited && u == r.limiter ? " class=\"lim\"" : "",
                        pct(static_cast<double>(busy_of(s, u)), static_cast<double>(r.cycles)));
-    h += fmt::format("<td class=\"l lim\">{}</td><td>{:.1f}</td><td class=\"l\">{}</td>", escape(r.limiter), r.margin_pct,
+    h += fmt::format("<td class=\"l{}\">{}</td><td>{:.1f}</td><td class=\"l\">{}</td>", limited ? " lim" : "", escape(r.limiter), r.margin_pct,
                      escape(r.next));
     if (frames)
       h += fmt::format("<td>{}</td>", r.vsync_wait_cycles);
@@ -366,7 +370,8 @@ std::string ms_text(const nlohmann::json& rep) {
 
 }  // namespace
 
-std::string render_page(const nlohmann::json& rep, const std::vector<PageImage>& images, const traces::Timeline& timeline) {
+std::string render_page(const nlohmann::json& rep, const std::vector<PageImage>& images, const traces::Timeline& timeline,
+                        size_t max_intervals) {
   Page p("RG-1 render: " + rep.value("scene", std::string("?")));
   std::vector<std::pair<std::string, std::string>> f = {
       {"fidelity", rep.value("fidelity", std::string("?"))},
@@ -396,7 +401,8 @@ std::string render_page(const nlohmann::json& rep, const std::vector<PageImage>&
   if (!images.empty()) {
     p.heading("Last frame: chip, golden model, difference");
     if (images.size() > 2)
-      p.note("The heat map shows the per-pixel difference between chip and golden (black: equal; brighter: larger).");
+      p.note("The heat map is each pixel's largest channel difference between chip and golden on a log scale: black "
+             "equal, blue 1 LSB, through cyan, green and yellow to red at the frame's largest difference.");
     p.images(images);
   }
   if (!timed) {
@@ -406,9 +412,9 @@ std::string render_page(const nlohmann::json& rep, const std::vector<PageImage>&
   if (!timeline.tracks.empty() && !timeline.end_ms.empty()) {
     p.heading("Timeline");
     p.note(fmt::format("Each unit's share of its time working, starved of input, blocked by a full output FIFO and "
-                       "waiting for memory, and the memory's busy share and bandwidth per client, over {} intervals "
-                       "(the counter samples, thinned evenly to at most that many).",
-                       timeline.end_ms.size()));
+                       "waiting for memory, and the memory's busy share and bandwidth per client, in {} intervals: "
+                       "the counter samples (rg1 render --trace-interval), thinned evenly when there are more than {}.",
+                       timeline.end_ms.size(), max_intervals));
     timeline_charts(p, timeline);
   }
   const traces::Summary s = traces::summarize(rep);

@@ -24,8 +24,10 @@ struct PageImage {
 };
 
 // rg1 render: `report` is the object --report writes (with add_timing_json's fields for a timed
-// run); the images are shown side by side; the timeline's unit and bandwidth tracks are charted.
-std::string render_page(const nlohmann::json& report, const std::vector<PageImage>& images, const traces::Timeline& timeline);
+// run); the images are shown side by side; the timeline's tracks are charted (`max_intervals`:
+// the thinning limit it was kept with, for the page's note).
+std::string render_page(const nlohmann::json& report, const std::vector<PageImage>& images, const traces::Timeline& timeline,
+                        size_t max_intervals);
 
 // rg1 quality: the object its --report writes (rows of configurations with error and cycles).
 std::string quality_page(const nlohmann::json& report);
