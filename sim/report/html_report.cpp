@@ -55,14 +55,17 @@ std::string base64(const std::vector<uint8_t>& in) {
   return o;
 }
 
-// JSON inside a <script> element: "</" would end the element early; "<\/" is the same string.
+// JSON inside a <script> element: "</script" would end the element early and "<!--" changes how
+// the browser scans it. '<' only occurs inside JSON strings, where \u003c is the same character.
 std::string script_json(const nlohmann::json& j) {
-  std::string s = j.dump();
+  const std::string s = j.dump();
   std::string o;
   o.reserve(s.size());
-  for (size_t i = 0; i < s.size(); ++i) {
-    o += s[i];
-    if (s[i] == '<' && i + 1 < s.size() && s[i + 1] == '/') o += '\\';
+  for (const char c : s) {
+    if (c == '<')
+      o += "\\u003c";
+    else
+      o += c;
   }
   return o;
 }

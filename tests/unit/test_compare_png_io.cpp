@@ -230,6 +230,22 @@ TEST(PngIo, RoundTripOnePixelAndOneRow) {
   }
 }
 
+TEST(PngIo, EncodedInMemoryReadsBackExactly) {
+  TempFile f("mem.png");
+  for (const auto& [w, h] : {std::pair{37, 23}, std::pair{1, 1}, std::pair{300, 1}}) {
+    const Image img = random_image(w, h, static_cast<uint32_t>(w * 7 + h));
+    write_bytes(f.path(), encode_png(img));
+    EXPECT_TRUE(read_png(f.path()) == img) << w << "x" << h;
+  }
+}
+
+TEST(PngIo, EncodeRefusesMalformedImages) {
+  Image bad(4, 4);
+  bad.rgba.resize(10);
+  EXPECT_THROW(encode_png(bad), std::runtime_error);
+  EXPECT_THROW(encode_png(Image{}), std::runtime_error);
+}
+
 // ---- reading every colour type ---------------------------------------------------------------
 
 TEST(PngIo, ReadsRgb8WithOpaqueAlpha) {
