@@ -34,3 +34,16 @@ set_tests_properties(Html.Page_sweep PROPERTIES FIXTURES_REQUIRED rg1_html_sweep
 add_test(NAME Html.BrowserCheck
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_check.py ${RG1_HTML_OUT} ${RG1_HTML_PAGES})
 set_tests_properties(Html.BrowserCheck PROPERTIES FIXTURES_REQUIRED rg1_html_pages LABELS html SKIP_RETURN_CODE 77)
+
+# A page that cannot be written is an error naming it, after the run, in every subcommand.
+set(RG1_HTML_UNWRITABLE ${PROJECT_SOURCE_DIR}/tests/cli/tiny.json/no/such.dir/x.html)
+function(rg1_html_unwritable name)
+  add_test(NAME Html.Unwritable_${name}
+    COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tests/cli/expect_exit.py 1 "cannot write the HTML report"
+            -- $<TARGET_FILE:rg1> ${ARGN} --html ${RG1_HTML_UNWRITABLE})
+  set_tests_properties(Html.Unwritable_${name} PROPERTIES LABELS html ENVIRONMENT ${RG1_HTML_ENV})
+endfunction()
+rg1_html_unwritable(render render ${PROJECT_SOURCE_DIR}/tests/cli/tiny.json)
+rg1_html_unwritable(quality quality ${PROJECT_SOURCE_DIR}/tests/cli/tiny.json --samples-per-axis 2)
+rg1_html_unwritable(sweep_merge sweep-merge ${RG1_HTML_OUT}/sweep --csv ${RG1_HTML_OUT}/sweep_unwritable.csv)
+set_tests_properties(Html.Unwritable_sweep_merge PROPERTIES FIXTURES_REQUIRED rg1_html_sweep)
