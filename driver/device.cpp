@@ -147,6 +147,7 @@ void Device::configure(const FramebufferConfig& fb) {
   for (int b = 0; b < 3; ++b) color_base_[b] = color[b];
   for (const auto& wr : writes) state(wr.first, wr.second);
   configured_ = true;
+  ++layout_;
   set_scissor(0, 0, fb.width, fb.height);
 }
 
@@ -173,6 +174,7 @@ MeshBuffer Device::upload_mesh(const std::vector<float>& vertices, const std::ve
   m.vb = static_cast<uint32_t>(vb);
   m.ib = static_cast<uint32_t>(ib);
   m.vertex_count = static_cast<uint32_t>(vcount);
+  m.layout = layout_;
   next_free_ = static_cast<uint32_t>(ib + ib_bytes);
   for (size_t i = 0; i < vertices.size(); ++i) regs_.write_memory(m.vb + 4 * static_cast<uint32_t>(i), bits(vertices[i]));
   if (m.u32) {
@@ -308,6 +310,8 @@ void Device::clear(bool color, bool depth, uint32_t rgba, uint32_t depth_value) 
 }
 
 void Device::check_mesh(const MeshBuffer& m) const {
+  if (m.layout != layout_)
+    throw DriverError("mesh: uploaded before the last configure(), which laid video memory out anew (over it); upload it again");
   const uint64_t vb_end = uint64_t{m.vb} + uint64_t{m.vertex_count} * 24;
   const uint64_t ib_end = uint64_t{m.ib} + uint64_t{m.index_count} * (m.u32 ? 4 : 2);
   if (m.vb % 4 != 0 || m.ib % 4 != 0 || vb_end > memory_bytes_ || ib_end > memory_bytes_)
@@ -326,6 +330,7 @@ void Device::draw(const MeshBuffer& m, uint32_t first, uint32_t count) {
                       str(m.index_count) + " indices)");
   if (!m.u32 && first % 2 != 0) throw DriverError("draw first " + str(first) + " must be even for 16-bit indices (IB_BASE is 4-byte aligned)");
   if (count == 0) return;
+  regs_.bus().mark(Mmio::Mark::kDraw, draws_++);
   state(VB_BASE, m.vb);
   state(VB_STRIDE, 24);
   state(IB_BASE, m.ib + first * (m.u32 ? 4 : 2));
@@ -338,6 +343,7 @@ void Device::swap(int interval) {
   const int max = static_cast<int>(cmd_swap::INTERVAL.mask() >> cmd_swap::INTERVAL.shift);
   if (interval < 0 || interval > max)
     throw DriverError("swap interval " + std::to_string(interval) + " is outside 0.." + std::to_string(max) + " (CMD_SWAP.INTERVAL)");
+  regs_.bus().mark(Mmio::Mark::kFrame, swaps_++);
   command(CMD_SWAP, cmd_swap::INTERVAL.put(static_cast<uint32_t>(interval)));
 }
 

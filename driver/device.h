@@ -47,6 +47,9 @@ struct MeshBuffer {
   uint32_t vb = 0, ib = 0;
   uint32_t index_count = 0, vertex_count = 0;
   bool u32 = false;
+  // The configure() whose memory layout the mesh was placed in (1 for the first): configure()
+  // lays video memory out anew, over the meshes placed before, so draw() refuses those.
+  uint32_t layout = 0;
 };
 
 // Float32 light parameters in eye space.
@@ -181,6 +184,8 @@ class Device {
   std::vector<bool> shadow_valid_;
   uint32_t tnl_ctrl_ = 0;
   uint32_t fences_issued_ = 0;
+  uint32_t draws_ = 0, swaps_ = 0;
+  uint32_t layout_ = 0;  // successful configure() calls: MeshBuffer::layout  // the numbers of the debug marks (Mmio::mark)
   uint64_t skipped_ = 0, state_writes_ = 0;
 
 };

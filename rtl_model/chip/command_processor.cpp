@@ -75,6 +75,7 @@ WorkItem CommandProcessor::execute(const RegInfo* r, const Command& c) {
     case CMD_DRAW: w.kind = WorkItem::kDraw; draw(cmd_draw::COUNT.get(c.data), w); break;
     case CMD_SWAP: w.kind = WorkItem::kSwap; swap(cmd_swap::INTERVAL.get(c.data), w); break;
     case CMD_FENCE: w.kind = WorkItem::kFence; fence_done_ = c.data; break;
+    case BUFFER_COUNT: state_[c.addr / 4] = c.data; restart_flip_chain(c.data); break;
     default: state_[c.addr / 4] = c.data; break;
   }
   return w;
@@ -405,6 +406,16 @@ void CommandProcessor::resolve(WorkItem& w) {
   const uint32_t px = static_cast<uint32_t>(W * H);
   cnt_.add(Counter::RESOLVED_PIXELS, px);
   w.resolved_pixels = px;
+}
+
+void CommandProcessor::restart_flip_chain(uint32_t buffers) {
+  // The host interface lets only 2 and 3 through (BUFFER_COUNT min:2 max:3). The chain always
+  // holds back = (front + 1) % buffers, so a write of the count in force changes nothing; a new
+  // count would otherwise leave an index the new layout has not set (front or back 2 after a
+  // change from 3 to 2), and the chip would draw into and show a stale COLOR_BASE[2].
+  if (buffers < 2) return;
+  if (front_ >= buffers) front_ = 0;
+  back_ = (front_ + 1) % buffers;
 }
 
 void CommandProcessor::swap(uint32_t interval, WorkItem& w) {

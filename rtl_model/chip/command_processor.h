@@ -82,6 +82,10 @@ class CommandProcessor {
   void clear(uint32_t what, WorkItem& w);
   void draw(uint32_t count, WorkItem& w);
   void swap(uint32_t interval, WorkItem& w);
+  // A BUFFER_COUNT write renumbers the flip chain from the buffer on display: it stays on
+  // display if it is one of the new buffers (buffer 0 is shown otherwise) and drawing goes to
+  // the next one.
+  void restart_flip_chain(uint32_t buffers);
   void resolve(WorkItem& w);
   void raster_triangle(const DrawState& ds, const core::ClipVertex& a, const core::ClipVertex& b,
                        const core::ClipVertex& c, const float* flat, WorkItem& w, TriangleWork& tw);

@@ -82,6 +82,7 @@ void CommandUnit::execute(const chip::Command& c) {
     }
     case CMD_SWAP: swap(c); return;
     case CMD_FENCE: fence(c); return;
+    case BUFFER_COUNT: buffer_count(c); return;
     default: st_.cp.execute(r, c); return;
   }
 }
@@ -127,6 +128,21 @@ void CommandUnit::fence(const chip::Command& c) {
   drain();
   st_.cp.execute(st_.host.decode(c.addr), c);
   st_.raise(int_status::FENCE.mask());
+}
+
+void CommandUnit::buffer_count(const chip::Command& c) {
+  // A new count renumbers the flip chain from the buffer on display
+  // (CommandProcessor::restart_flip_chain). A flip still waiting for its vblank (triple
+  // buffering) is let through first, so the buffer on display is the command processor's front
+  // and scanout moves with it when the chain has to start again from buffer 0.
+  if (st_.flip_pending) {
+    flush();
+    stats_.enter(kBlocked);
+    while (st_.flip_pending) wait(flip_done_);
+    stats_.enter(kBusy);
+  }
+  st_.cp.execute(st_.host.decode(c.addr), c);
+  st_.displayed = st_.cp.front_buffer();
 }
 
 void CommandUnit::swap(const chip::Command& c) {

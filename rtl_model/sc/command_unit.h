@@ -27,6 +27,7 @@ class CommandUnit : public sc_core::sc_module {
   void run();
   void execute(const chip::Command& c);
   void swap(const chip::Command& c);
+  void buffer_count(const chip::Command& c);
   void fence(const chip::Command& c);
   void issue(WorkBatch b, uint32_t region);
   // The command processor's own state times, to credit a region with what it spent on it.

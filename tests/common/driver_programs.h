@@ -45,6 +45,53 @@ inline std::vector<std::vector<uint8_t>> draw_swap_read(driver::Mmio& bus, uint3
   return out;
 }
 
+// What a reconfigured chip shows: configure with `first_buffers`, draw and swap `swaps` frames,
+// configure again with `then_buffers` (same size), then draw frame `swaps` (draw_swap_read's
+// frame of that number: clear, triangle) with the depth test on and swap. Returns the front
+// buffer read back and STATUS.FRONT, so a test can hold the image to the one a chip configured
+// only once shows, and the buffer index to the new count.
+struct Reconfigured {
+  std::vector<uint8_t> image;
+  uint32_t front = 0;
+};
+inline Reconfigured reconfigure_and_draw(driver::Mmio& bus, uint32_t memory_bytes, int first_buffers, int swaps,
+                                         int then_buffers) {
+  driver::Device dev(bus, memory_bytes);
+  driver::FramebufferConfig fb;
+  fb.width = kReadbackWidth;
+  fb.height = kReadbackHeight;
+  fb.buffers = first_buffers;
+  dev.configure(fb);
+  driver::MeshBuffer tri = dev.upload_mesh({-0.5f, -0.5f, 0, 0, 0, 1, 0.5f, -0.5f, 0, 0, 0, 1, 0, 0.5f, 0, 0, 0, 1}, {0, 1, 2});
+  const float id4[16] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+  const float id3[9] = {1, 0, 0, 0, 1, 0, 0, 0, 1};
+  dev.set_matrices(id4, id4, id3);
+  dev.set_tnl({false, true, true});
+  driver::RasterState r;
+  r.cull = regs::render_ctrl::Cull::NONE;
+  dev.set_raster(r);  // depth test on: a depth buffer overwritten by a stray colour write loses the triangle
+  auto frame = [&](int k) {
+    driver::Material m;
+    m.diffuse[0] = 0.25f * static_cast<float>(k % 4);
+    m.diffuse[1] = 1.0f;
+    dev.set_material(m);
+    dev.clear(true, true, 0xFF000000u | static_cast<uint32_t>(0x10 * (k + 1)), 0xFFFF);
+    dev.draw(tri);
+    dev.swap(1);
+  };
+  for (int k = 0; k < swaps; ++k) frame(k);
+  fb.buffers = then_buffers;
+  dev.configure(fb);
+  // The new layout may lie over the mesh (a third colour buffer where it was): the driver
+  // refuses the old one, so the program uploads it again.
+  tri = dev.upload_mesh({-0.5f, -0.5f, 0, 0, 0, 1, 0.5f, -0.5f, 0, 0, 0, 1, 0, 0.5f, 0, 0, 0, 1}, {0, 1, 2});
+  frame(swaps);
+  Reconfigured out;
+  out.image = dev.read_front_buffer();
+  out.front = regs::status::FRONT.get(dev.read_status());
+  return out;
+}
+
 // RGBA8 of pixel (x, y) of a draw_swap_read image.
 inline std::vector<uint8_t> pixel(const std::vector<uint8_t>& img, int x, int y) {
   const size_t at = (static_cast<size_t>(y) * kReadbackWidth + static_cast<size_t>(x)) * 4;

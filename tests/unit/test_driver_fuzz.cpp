@@ -69,10 +69,9 @@ TEST(DriverFuzz, RandomCallsNeverCrashAndRefusedCallsWriteNothing) {
             driver::FramebufferConfig fb;
             fb.width = fz.range(-2, 700);
             fb.height = fz.range(-2, 500);
-            // A refused count (1, 4) or the seed's own: changing BUFFER_COUNT on a configured chip
-            // keeps its flip chain's index (CommandProcessor::swap), which can then name a buffer
-            // the new layout has not set; that is a known open defect, not what this test is about.
-            fb.buffers = fz.pick(4) == 0 ? static_cast<int>(1 + 3 * fz.pick(2)) : buffers;
+            // 1..4: refused counts, and changes of BUFFER_COUNT on a configured chip, which
+            // renumber its flip chain (DriverReconfigure.*).
+            fb.buffers = static_cast<int>(1 + fz.pick(4));
             fb.color = static_cast<driver::Color>(fz.pick(3));
             fb.depth = static_cast<driver::Depth>(fz.pick(4));
             fb.aa = static_cast<driver::Aa>(fz.pick(7));
