@@ -42,6 +42,16 @@ class Mmio {
   // backend without time answers at once: there, nothing the host does not cause can happen.
   virtual bool wait_interrupt(uint64_t timeout_ps) = 0;
 
+  // A debug marker from the driver: not a bus access, and ignored by every chip. A capture
+  // recorder keeps it, so rg1 dump shows where each draw and frame begins and rg1 replay can
+  // stop there (docs/capture.md). Device marks kDraw n before the writes of its n-th draw and
+  // kFrame n just before the SWAP that ends frame n; `number` counts from 0 per kind.
+  enum class Mark : uint8_t { kDraw = 1, kFrame = 2 };
+  virtual void mark(Mark kind, uint32_t number) {
+    (void)kind;
+    (void)number;
+  }
+
   // The same accesses, throwing BusFault unless they end kOk.
   void write32(uint32_t addr, uint32_t data);
   uint32_t read32(uint32_t addr);

@@ -52,6 +52,42 @@ std::string broken_rule(const RegInfo& r, uint32_t v) {
 
 }  // namespace
 
+std::string AccessRules::check_write(uint32_t addr, uint32_t data) {
+  if (addr % 4 != 0) return "write to unaligned address " + hex(addr);
+  bool fifo = false;
+  if (in_memory(addr)) {
+    fifo = true;
+  } else {
+    const RegInfo* r = find_register(addr);
+    if (!r) return "write of " + hex(data) + " to unmapped address " + hex(addr);
+    if (r->access == Access::kRO) return std::string("write of ") + hex(data) + " to " + r->name + ", which is read-only";
+    const std::string why = broken_rule(*r, data);
+    if (!why.empty()) return std::string("write of ") + hex(data) + " to " + r->name + ": " + why;
+    fifo = r->path == Path::kFifo;
+  }
+  if (fifo) {
+    if (fifo_free_ == 0)
+      return "FIFO overrun: write to " + describe_address(addr) +
+             " with no free command FIFO entry known (read STATUS.FIFO_FREE first)";
+    --fifo_free_;
+  }
+  return "";
+}
+
+std::string AccessRules::check_read(uint32_t addr) const {
+  if (addr % 4 != 0) return "read of unaligned address " + hex(addr);
+  if (!in_memory(addr)) {
+    const RegInfo* r = find_register(addr);
+    if (!r) return "read of unmapped address " + hex(addr);
+    if (r->access == Access::kWO) return std::string("read of ") + r->name + ", which is write-only";
+  }
+  return "";
+}
+
+void AccessRules::read_done(uint32_t addr, uint32_t data, BusResult result) {
+  if (addr == STATUS && result == BusResult::kOk) fifo_free_ = status::FIFO_FREE.get(data);
+}
+
 void ValidatingMmio::violation(uint32_t addr, const std::string& what) {
   const uint64_t t = inner_.now_ps();
   char at[48];
@@ -61,37 +97,17 @@ void ValidatingMmio::violation(uint32_t addr, const std::string& what) {
 
 BusResult ValidatingMmio::write(uint32_t addr, uint32_t data) {
   ++accesses_;
-  if (addr % 4 != 0) violation(addr, "write to unaligned address " + hex(addr));
-  bool fifo = false;
-  if (in_memory(addr)) {
-    fifo = true;
-  } else {
-    const RegInfo* r = find_register(addr);
-    if (!r) violation(addr, "write of " + hex(data) + " to unmapped address " + hex(addr));
-    if (r->access == Access::kRO) violation(addr, std::string("write of ") + hex(data) + " to " + r->name + ", which is read-only");
-    const std::string why = broken_rule(*r, data);
-    if (!why.empty()) violation(addr, std::string("write of ") + hex(data) + " to " + r->name + ": " + why);
-    fifo = r->path == Path::kFifo;
-  }
-  if (fifo) {
-    if (fifo_free_ == 0)
-      violation(addr, "FIFO overrun: write to " + describe_address(addr) +
-                          " with no free command FIFO entry known (read STATUS.FIFO_FREE first)");
-    --fifo_free_;
-  }
+  const std::string why = rules_.check_write(addr, data);
+  if (!why.empty()) violation(addr, why);
   return inner_.write(addr, data);
 }
 
 BusResult ValidatingMmio::read(uint32_t addr, uint32_t& data) {
   ++accesses_;
-  if (addr % 4 != 0) violation(addr, "read of unaligned address " + hex(addr));
-  if (!in_memory(addr)) {
-    const RegInfo* r = find_register(addr);
-    if (!r) violation(addr, "read of unmapped address " + hex(addr));
-    if (r->access == Access::kWO) violation(addr, std::string("read of ") + r->name + ", which is write-only");
-  }
+  const std::string why = rules_.check_read(addr);
+  if (!why.empty()) violation(addr, why);
   const BusResult s = inner_.read(addr, data);
-  if (addr == STATUS && s == BusResult::kOk) fifo_free_ = status::FIFO_FREE.get(data);
+  rules_.read_done(addr, data, s);
   return s;
 }
 

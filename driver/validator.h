@@ -23,6 +23,20 @@ struct ValidationError : DriverError {
   uint32_t addr;
 };
 
+// The validator's rules over a stream of accesses, without a bus: each check returns why the
+// access breaks a rule ("" when it does not) and keeps the FIFO credit the stream has earned.
+// ValidatingMmio uses it before every access; rg1 dump runs one over a capture to mark what the
+// validator would refuse.
+class AccessRules {
+ public:
+  std::string check_write(uint32_t addr, uint32_t data);  // spends a FIFO entry when it passes
+  std::string check_read(uint32_t addr) const;
+  void read_done(uint32_t addr, uint32_t data, BusResult result);  // a STATUS read refreshes the credit
+
+ private:
+  uint32_t fifo_free_ = 512;  // STATUS_RESET: the FIFO starts empty
+};
+
 class ValidatingMmio final : public Mmio {
  public:
   explicit ValidatingMmio(Mmio& inner) : inner_(inner) {}
@@ -30,6 +44,7 @@ class ValidatingMmio final : public Mmio {
   BusResult read(uint32_t addr, uint32_t& data) override;
   uint64_t now_ps() override { return inner_.now_ps(); }
   bool wait_interrupt(uint64_t timeout_ps) override { return inner_.wait_interrupt(timeout_ps); }
+  void mark(Mark kind, uint32_t number) override { inner_.mark(kind, number); }
 
   uint64_t accesses() const { return accesses_; }
 
@@ -37,7 +52,7 @@ class ValidatingMmio final : public Mmio {
   [[noreturn]] void violation(uint32_t addr, const std::string& what);
 
   Mmio& inner_;
-  uint32_t fifo_free_ = 512;  // STATUS_RESET: the FIFO starts empty
+  AccessRules rules_;
   uint64_t accesses_ = 0;
 };
 

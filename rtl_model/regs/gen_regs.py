@@ -208,12 +208,19 @@ def gen_table(spec, words):
         fs = field_list(reg)
         if fs:
             items = []
-            for f, shift, width in fs:
+            for fi, (f, shift, width) in enumerate(fs):
                 valid = 0
+                names = "nullptr, 0"
                 if "enum" in f:
                     for v in f["enum"].values():
                         valid |= 1 << v
-                items.append(f'{{"{f["name"]}", {shift}, {width}, 0x{valid:X}u}}')
+                    # Enum names by value (nullptr where a value is undefined), for dumps.
+                    by_value = ["nullptr"] * (max(f["enum"].values()) + 1)
+                    for n, v in f["enum"].items():
+                        by_value[v] = f'"{n}"'
+                    o.append(f"constexpr const char* kEnum{wi}_{fi}[] = {{{', '.join(by_value)}}};")
+                    names = f"kEnum{wi}_{fi}, {len(by_value)}"
+                items.append(f'{{"{f["name"]}", {shift}, {width}, 0x{valid:X}u, {names}}}')
             o.append(f"constexpr FieldInfo kFields{wi}[] = {{{', '.join(items)}}};")
         rules = []
         for r in reg.get("rules", []):

@@ -15,7 +15,14 @@ struct FieldInfo {
   uint8_t shift;
   uint8_t width;
   uint32_t valid_enum_values;  // bit v set: value v is defined; 0: any value is fine
+  const char* const* enum_names;  // enum_names[v] names value v (nullptr: undefined); nullptr without an enum
+  uint32_t enum_name_count;
 };
+
+// The name of enum value `v` of field `f`, or nullptr (no enum, or v undefined).
+inline const char* enum_name(const FieldInfo& f, uint32_t v) {
+  return f.enum_names != nullptr && v < f.enum_name_count ? f.enum_names[v] : nullptr;
+}
 
 // A check applied to a written value before it takes effect (e.g. "align:64").
 struct RuleInfo {

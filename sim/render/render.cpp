@@ -8,6 +8,7 @@
 #include "sim/render/render_approx.h"
 #include "sim/render/rtl_units.h"
 #include "sim/render/scene_player.h"
+#include "sim/render/tunables.h"
 #include "sim/render/functional_bus.h"
 
 namespace rg1::render {
@@ -23,6 +24,15 @@ Image capture(const chip::FunctionalChip& c) {
 RenderResult render_functional(const scene::Scene& s, const RenderOptions& opt);
 
 }  // namespace
+
+capture::Capture capture_header(const RenderOptions& opt, const std::string& fidelity) {
+  capture::Capture c;
+  c.memory_bytes = opt.memory_bytes;
+  c.rg1_version = capture::tool_version();
+  c.fidelity = fidelity;
+  c.config = config_json(opt);
+  return c;
+}
 
 void read_counters(driver::Mmio& bus, RenderResult& r) {
   for (uint32_t i = 0; i < regs::COUNTER_COUNT; ++i) {
@@ -56,6 +66,7 @@ RenderResult render_rtl(const scene::Scene& s, const RenderOptions& opt) {
   RenderOptions o = opt;
   o.fidelity = Fidelity::Approx;
   o.timed_units = units.pointers();
+  o.rtl_units = units.names;  // the capture header names the units that ran
   RenderResult r = render_approx(s, o);
   r.rtl_units = units.names;
   RenderOptions a = opt;
@@ -96,8 +107,7 @@ RenderResult render_functional(const scene::Scene& s, const RenderOptions& opt) 
   const auto t0 = std::chrono::steady_clock::now();
   chip::FunctionalChip chip({opt.memory_bytes, opt.fault_color_bias_lsb, opt.vertex_cache_entries});
   FunctionalBus chip_bus(chip);
-  capture::Capture cap;
-  cap.memory_bytes = opt.memory_bytes;
+  capture::Capture cap = capture_header(opt, "functional");
   capture::Recorder recorder(chip_bus, cap);
   driver::Mmio& recorded = opt.capture_path.empty() ? static_cast<driver::Mmio&>(chip_bus) : recorder;
   driver::ValidatingMmio validator(recorded);

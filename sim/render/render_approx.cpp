@@ -113,7 +113,7 @@ class FrameGrabber final : public sc::TimingObserver {
 }  // namespace
 
 RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint32_t memory_bytes,
-                        const HostProgram& program) {
+                        const HostProgram& program, const QuietInspector& at_quiet) {
   RenderResult r;
   TimingResult t;
   const auto t0 = std::chrono::steady_clock::now();
@@ -133,8 +133,10 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
     csv = std::make_unique<traces::CsvTrace>(opt.csv_path, traces::split_select(opt.trace_select));
     chip.add_observer(csv.get());
   }
-  capture::Capture cap;
-  cap.memory_bytes = memory_bytes;
+  RenderOptions header_opt = opt;
+  header_opt.memory_bytes = memory_bytes;
+  capture::Capture cap = capture_header(header_opt, opt.timed_units.empty() ? "approx" : "rtl");
+  if (!opt.timed_units.empty()) cap.config["rtl_units"] = opt.rtl_units;
   size_t run_records = 0;
 
   sc::HostCpu host("host", opt.timing.bus, [&](sc::HostBus& hb) {
@@ -149,6 +151,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
     // cycle.
     hb.wait_until(chip.quiet_event(), [&chip] { return chip.quiet(); });
     t.end = chip.snapshot();
+    if (at_quiet) at_quiet(chip.processor());
     chip.detach_observers();  // the traces end with this snapshot, not with the bookkeeping after it
     run_records = cap.records.size();
     t.host_bus_ps = hb.bus_ps();

@@ -4,7 +4,9 @@
 
 #include <gtest/gtest.h>
 
+#include "platform/approx_board.h"
 #include "sim/capture/capture.h"
+#include "tests/common/driver_programs.h"
 #include "sim/render/render_approx.h"
 #include "tests/sc/approx_test_util.h"
 
@@ -58,6 +60,37 @@ TEST(Replay, ATimingChangeIsReportedAtTheFirstAccessItMoves) {
     EXPECT_GT(m.index, 0u);
   }
   fs::remove(o.capture_path);
+}
+
+TEST(Replay, HostWaitsAreRecordedAndReplayedAtTheirTime) {
+  // draw_swap_read waits for every flip before it reads back: the host sleeps on the interrupt
+  // line, and the capture must hold those sleeps, or the replay's next access comes too early.
+  capture::Capture cap;
+  std::vector<std::vector<uint8_t>> frames;
+  {
+    platform::ApproxBoard board;
+    board.run([&](driver::Mmio& bus) {
+      capture::Recorder rec(bus, cap, [&bus] { return bus.now_ps(); });
+      frames = draw_swap_read(rec, board.memory_bytes(), 2, 1);
+    });
+  }
+  size_t waits = 0, marks = 0;
+  for (const capture::Record& r : cap.records) {
+    waits += r.op == capture::Op::Wait;
+    marks += r.op == capture::Op::Mark;
+  }
+  EXPECT_GT(waits, 0u);
+  EXPECT_EQ(marks, 4u);  // two draws, two frames
+  platform::ApproxBoard again;
+  capture::ReplayStats st;
+  again.run([&](driver::Mmio& bus) {
+    capture::ReplayOptions ro;
+    ro.check_time = true;  // every access, and every wait's start, at its recorded time
+    st = capture::replay(cap, bus, ro, [&bus] { return bus.now_ps(); });
+  });
+  EXPECT_EQ(st.waits, waits);
+  EXPECT_EQ(st.swaps, 2u);
+  EXPECT_EQ(st.bus_errors + st.bad_values, 0u);
 }
 
 }  // namespace rg1::test

@@ -10,6 +10,7 @@
 #include "rtl_model/chip/functional_chip.h"
 #include "sim/capture/capture.h"
 #include "sim/render/render.h"
+#include "sim/render/tunables.h"
 #include "sim/scene/loader.h"
 #include "sim/render/functional_bus.h"
 
@@ -146,15 +147,19 @@ TEST(Capture, FieldsDocumentedAsZeroAreChecked) {
   struct Case {
     size_t offset;
     const char* says;
+    char value = 1;
   };
-  // Header: flags at 16, reserved at 20; records from 24, 20 bytes each, padding at 1..3.
-  const Case cases[] = {{16, "header flags are 0x00000001; version 1 defines none (0)"},
-                        {20, "header reserved word is 0x00000001, must be 0"},
-                        {24 + 1, "record 0 has non-zero padding bytes (must be 0)"},
-                        {24 + 20 + 3, "record 1 has non-zero padding bytes (must be 0)"}};
+  // Header: flags at 16, the configuration's length at 20, the configuration from 24; records
+  // after it, 20 bytes each: op, bus result, padding at 2..3.
+  const size_t records = 24 + (static_cast<unsigned char>(good[20]) | static_cast<size_t>(static_cast<unsigned char>(good[21])) << 8);
+  const Case cases[] = {{16, "offset 16: header flags are 0x00000001; version 2 defines none (0)"},
+                        {records + 2, "record 0 has non-zero padding bytes (must be 0)"},
+                        {records + 20 + 3, "record 1 has non-zero padding bytes (must be 0)"},
+                        {records + 20 + 1, "record 1 has unknown bus result 7", 7},
+                        {records, "record 0 has unknown op 9", 9}};
   for (const Case& k : cases) {
     std::string bad = good;
-    bad[k.offset] = 1;
+    bad[k.offset] = k.value;
     rehash(bad);
     spit(p, bad);
     EXPECT_NE(capture_error(p).find(k.says), std::string::npos) << capture_error(p);
@@ -175,8 +180,213 @@ TEST(Capture, NonRegularFilesAreRefused) {
 TEST(Capture, ZeroRecordsReadBackAsAnEmptyCapture) {
   // Well formed; rg1 replay refuses it in every fidelity alike (tests/cli CliError.Replay_*_EmptyCapture).
   const std::string p = tmp("empty.rg1cap");
-  capture::write_capture(p, capture::Capture{});
+  capture::Capture empty;
+  empty.rg1_version = "test";  // the file in tests/cli does not change with the version
+  capture::write_capture(p, empty);
   EXPECT_TRUE(capture::read_capture(p).records.empty());
   EXPECT_EQ(slurp(p), slurp(std::string(RG1_SOURCE_DIR) + "/tests/cli/empty.rg1cap"));
   fs::remove(p);
+}
+
+TEST(Capture, OldVersionIsAClearErrorWithFileAndOffset) {
+  // A version 1 file as the rg1 before this one wrote it: 24-byte header, no configuration.
+  std::string v1 = std::string("RG1CAP\r\n", 8);
+  for (const uint32_t w : {1u, 4u << 20, 0u, 0u})
+    for (int k = 0; k < 4; ++k) v1.push_back(static_cast<char>((w >> (8 * k)) & 0xFF));
+  v1 += std::string("END!", 4) + std::string(12, '\0');
+  const std::string p = tmp("v1.rg1cap");
+  spit(p, v1);
+  EXPECT_NE(capture_error(p).find(p + ": offset 8: capture format version 1"), std::string::npos) << capture_error(p);
+  EXPECT_NE(capture_error(p).find("record it again with rg1 render --capture"), std::string::npos) << capture_error(p);
+  fs::remove(p);
+}
+
+TEST(Capture, HeaderNamesTheFidelityTheChipAndTheVersion) {
+  const scene::Scene s = scene::load_scene(std::string(RG1_SOURCE_DIR) + "/tests/cli/tiny.json");
+  render::RenderOptions o;
+  render::set_tunable(o, "clock_mhz", "66");
+  render::set_tunable(o, "pipes", "2");
+  o.capture_path = tmp("header.rg1cap");
+  render::render_scene(s, o);
+  const capture::Capture c = capture::read_capture(o.capture_path);
+  EXPECT_EQ(c.fidelity, "functional");
+  EXPECT_EQ(c.rg1_version, capture::tool_version());
+  EXPECT_EQ(c.config, render::config_json(o));
+  EXPECT_EQ(c.config["pipes"], 2);
+  EXPECT_EQ(c.config["clock_mhz"], 66.0);
+  fs::remove(o.capture_path);
+}
+
+TEST(Capture, DamageInTheHeaderConfigurationNamesItsOffset) {
+  const std::string p = tmp("json.rg1cap");
+  capture::write_capture(p, capture::Capture{});
+  std::string b = slurp(p);
+  ASSERT_EQ(b[24], '{');
+  b[24] = 'x';
+  rehash(b);
+  spit(p, b);
+  EXPECT_NE(capture_error(p).find(p + ": offset 24: the header's configuration is not JSON"), std::string::npos) << capture_error(p);
+  const size_t n = static_cast<unsigned char>(b[20]) | static_cast<size_t>(static_cast<unsigned char>(b[21])) << 8;
+  b.replace(24, n, "[]" + std::string(n - 2, ' '));  // JSON, but not an object
+  rehash(b);
+  spit(p, b);
+  EXPECT_NE(capture_error(p).find("offset 24: the header's configuration is not a JSON object"), std::string::npos) << capture_error(p);
+  fs::remove(p);
+}
+
+namespace {
+
+capture::Capture demo_capture(render::Fidelity f = render::Fidelity::Functional, int frames = 2) {
+  scene::Scene s = scene::load_scene(std::string(RG1_SOURCE_DIR) + "/scenes/demo.json");
+  s.frames = frames;
+  render::RenderOptions o;
+  o.fidelity = f;
+  o.capture_path = tmp("demo.rg1cap");
+  render::render_scene(s, o);
+  capture::Capture c = capture::read_capture(o.capture_path);
+  fs::remove(o.capture_path);
+  return c;
+}
+
+size_t count_writes(const capture::Capture& c, uint32_t addr, size_t end) {
+  size_t n = 0;
+  for (size_t i = 0; i < end; ++i) n += c.records[i].op == capture::Op::Write && c.records[i].addr == addr;
+  return n;
+}
+
+}  // namespace
+
+TEST(Capture, TheDriverMarksEveryDrawAndFrame) {
+  const capture::Capture c = demo_capture();
+  std::vector<uint32_t> draws, frames;
+  for (size_t i = 0; i < c.records.size(); ++i) {
+    const capture::Record& r = c.records[i];
+    if (r.op != capture::Op::Mark) continue;
+    (r.addr == static_cast<uint32_t>(driver::Mmio::Mark::kDraw) ? draws : frames).push_back(r.data);
+  }
+  // The demo draws 3 objects a frame; marks are numbered from 0 in order.
+  ASSERT_EQ(draws.size(), 6u);
+  ASSERT_EQ(frames.size(), 2u);
+  for (size_t k = 0; k < draws.size(); ++k) EXPECT_EQ(draws[k], k);
+  for (size_t k = 0; k < frames.size(); ++k) EXPECT_EQ(frames[k], k);
+  EXPECT_EQ(count_writes(c, regs::CMD_DRAW, c.records.size()), draws.size());
+  // A stop takes in exactly its draw's CMD_DRAW or its frame's CMD_SWAP.
+  for (uint64_t k = 0; k < 6; ++k) {
+    const size_t end = capture::stop_end(c, {capture::StopAt::Kind::kDraw, k}, "demo");
+    EXPECT_EQ(count_writes(c, regs::CMD_DRAW, end), k + 1);
+    EXPECT_EQ(c.records[end - 1].addr, regs::CMD_DRAW);
+  }
+  const size_t f0 = capture::stop_end(c, capture::parse_stop("frame:0"), "demo");
+  EXPECT_EQ(count_writes(c, regs::CMD_SWAP, f0), 1u);
+  EXPECT_EQ(c.records[f0 - 1].addr, regs::CMD_SWAP);
+  EXPECT_EQ(capture::stop_end(c, capture::parse_stop("record:17"), "demo"), 17u);
+  try {
+    capture::stop_end(c, capture::parse_stop("draw:6"), "demo");
+    FAIL();
+  } catch (const capture::CaptureError& e) {
+    EXPECT_NE(std::string(e.what()).find("there is no draw 6: the capture marks 6 draws"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(capture::parse_stop("draw:x"), std::invalid_argument);
+  EXPECT_THROW(capture::parse_stop("triangle:1"), std::invalid_argument);
+}
+
+TEST(Capture, AStopAndItsTrimLeaveTheChipAsTheFullReplayHadItThere) {
+  const capture::Capture c = demo_capture();
+  const size_t end = capture::stop_end(c, capture::parse_stop("draw:4"), "demo");  // frame 1's second draw
+  chip::FunctionalChip stopped({c.memory_bytes}), trimmed({c.memory_bytes}), whole({c.memory_bytes});
+  render::FunctionalBus stopped_bus(stopped), trimmed_bus(trimmed), whole_bus(whole);
+  capture::ReplayOptions ro;
+  ro.end = end;
+  const capture::ReplayStats st = capture::replay(c, stopped_bus, ro);
+  EXPECT_EQ(st.draws, 5u);
+  EXPECT_EQ(st.swaps, 1u);
+  const std::string p = tmp("trimmed.rg1cap");
+  capture::write_capture(p, capture::trim(c, end));
+  const capture::Capture t = capture::read_capture(p);
+  EXPECT_EQ(t.records.size(), end);
+  EXPECT_EQ(t.config, c.config);
+  capture::replay(t, trimmed_bus);
+  capture::replay(c, whole_bus);
+  auto memory = [](const chip::FunctionalChip& k) {
+    const core::VideoMemory& m = k.processor().memory();
+    return std::vector<uint8_t>(m.raw(0), m.raw(0) + m.size());
+  };
+  EXPECT_EQ(memory(stopped), memory(trimmed));
+  EXPECT_EQ(stopped.processor().counters().v, trimmed.processor().counters().v);
+  // The stop is before the end: the full replay drew one more object and swapped once more.
+  EXPECT_NE(memory(stopped), memory(whole));
+  EXPECT_EQ(whole.processor().counters().get(regs::Counter::SWAPS), 2u);
+  EXPECT_EQ(stopped.processor().counters().get(regs::Counter::SWAPS), 1u);
+  fs::remove(p);
+}
+
+TEST(Capture, AnUntimedReplayListsTimeDependentReadsAndStopsAtOthers) {
+  capture::Capture c;
+  c.records = {{capture::Op::Read, regs::STATUS, 0x1234, 0},
+               {capture::Op::Read, regs::VSYNC_COUNT, 77, 0},
+               {capture::Op::Write, regs::MEMORY_BASE, 0xCAFEF00Du, 0},
+               {capture::Op::Read, regs::MEMORY_BASE, 0xCAFEF00Du, 0},
+               {capture::Op::Read, regs::MEMORY_BASE, 0x0BADu, 0}};
+  chip::FunctionalChip strict_chip, untimed_chip;
+  render::FunctionalBus strict_bus(strict_chip), untimed_bus(untimed_chip);
+  try {
+    capture::replay(c, strict_bus);
+    FAIL();
+  } catch (const capture::ReplayMismatch& m) {
+    EXPECT_EQ(m.index, 0u);
+  }
+  capture::ReplayOptions ro;
+  ro.strict = false;
+  try {
+    capture::replay(c, untimed_bus, ro);
+    FAIL() << "video memory does not depend on time: a different word stops even an untimed replay";
+  } catch (const capture::ReplayMismatch& m) {
+    EXPECT_EQ(m.index, 4u);
+  }
+  ro.end = 4;
+  const capture::ReplayStats st = capture::replay(c, untimed_bus, ro);
+  EXPECT_EQ(st.reads_differed, 2u);
+  ASSERT_EQ(st.differences.size(), 2u);
+  EXPECT_NE(st.differences[1].find("VSYNC_COUNT"), std::string::npos) << st.differences[1];
+  EXPECT_TRUE(capture::time_dependent_read(regs::STATUS));
+  EXPECT_FALSE(capture::time_dependent_read(regs::ID));
+  EXPECT_FALSE(capture::time_dependent_read(regs::MEMORY_BASE + 64));
+}
+
+TEST(Capture, ReplayCountsAndNamesWhatTheChipRefused) {
+  const uint32_t bad_cull = regs::render_ctrl::CULL.put(3);
+  capture::Capture c;
+  c.records = {{capture::Op::Write, regs::RENDER_CTRL, bad_cull, 0, static_cast<uint8_t>(driver::BusResult::kBadValue)},
+               {capture::Op::Read, 0x0FF0, 0xFFFFFFFFu, 0, static_cast<uint8_t>(driver::BusResult::kBusError)}};
+  chip::FunctionalChip chip;
+  render::FunctionalBus bus(chip);
+  const capture::ReplayStats st = capture::replay(c, bus);
+  EXPECT_EQ(st.bad_values, 1u);
+  EXPECT_EQ(st.bus_errors, 1u);
+  ASSERT_EQ(st.refused.size(), 2u);
+  EXPECT_NE(st.refused[0].find("RENDER_CTRL"), std::string::npos) << st.refused[0];
+  EXPECT_NE(st.refused[0].find("bad value"), std::string::npos) << st.refused[0];
+  // Recorded as taken, refused in the replay: a difference, named.
+  c.records[0].result = 0;
+  chip::FunctionalChip again;
+  render::FunctionalBus again_bus(again);
+  try {
+    capture::replay(c, again_bus);
+    FAIL();
+  } catch (const capture::ReplayMismatch& m) {
+    EXPECT_NE(std::string(m.what()).find("the bus answered bad value, recorded ok"), std::string::npos) << m.what();
+  }
+}
+
+TEST(Capture, DescribeNamesEnumValuesMarksAndWaits) {
+  using namespace regs;
+  const uint32_t rc = render_ctrl::CULL.put(1) | render_ctrl::DEPTH_TEST.put(1) | render_ctrl::DEPTH_FUNC.put(3);
+  EXPECT_EQ(capture::describe(2, {capture::Op::Write, RENDER_CTRL, rc, 0}),
+            "#2 t=0.000000us W RENDER_CTRL = 0x00000069 (CULL=BACK FLAT=0 DEPTH_TEST=1 DEPTH_WRITE=0 DEPTH_FUNC=LEQUAL)");
+  EXPECT_EQ(capture::describe(5, {capture::Op::Mark, static_cast<uint32_t>(driver::Mmio::Mark::kDraw), 3, 1000000}),
+            "#5 t=1.000000us -- draw 3");
+  EXPECT_EQ(capture::describe(6, {capture::Op::Wait, 1000000000u, 0, 0, 1}),
+            "#6 t=0.000000us wait for the interrupt line (<= 1000.000us): woke");
+  EXPECT_EQ(capture::describe(7, {capture::Op::Write, RENDER_CTRL, render_ctrl::CULL.put(3), 0, 2}),
+            "#7 t=0.000000us W RENDER_CTRL = 0x00000003 (CULL=3 FLAT=0 DEPTH_TEST=0 DEPTH_WRITE=0 DEPTH_FUNC=NEVER) [bad value]");
 }
