@@ -159,6 +159,7 @@ int run_replay(const ReplayArgs& a) {
       if (fid == render::Fidelity::Rtl) {
         rtl = render::make_rtl_units(units);
         opt.timed_units = rtl.pointers();
+        opt.memory_model = rtl.memory.get();
       }
       uint32_t status_at_stop = 0;
       std::vector<uint32_t> regs_at_quiet;

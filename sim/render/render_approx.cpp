@@ -120,6 +120,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   sc::fresh_kernel();
   sc::ApproxChip chip("rg1", opt.timing, {memory_bytes, opt.fault_color_bias_lsb, opt.vertex_cache_entries});
   if (!opt.timed_units.empty()) chip.use_units(opt.timed_units);
+  if (opt.memory_model) chip.use_memory(opt.memory_model);
   FrameGrabber grabber(chip, opt, r);
   chip.add_observer(&grabber);
   std::unique_ptr<traces::ChromeTrace> trace;
@@ -135,8 +136,9 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   }
   RenderOptions header_opt = opt;
   header_opt.memory_bytes = memory_bytes;
-  capture::Capture cap = capture_header(header_opt, opt.timed_units.empty() ? "approx" : "rtl");
-  if (!opt.timed_units.empty()) cap.config["rtl_units"] = opt.rtl_units;
+  const bool rtl = !opt.timed_units.empty() || opt.memory_model != nullptr;
+  capture::Capture cap = capture_header(header_opt, rtl ? "rtl" : "approx");
+  if (rtl) cap.config["rtl_units"] = opt.rtl_units;
   size_t run_records = 0;
 
   sc::HostCpu host("host", opt.timing.bus, [&](sc::HostBus& hb) {
