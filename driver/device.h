@@ -182,7 +182,9 @@ class Device {
   uint32_t stride_ = 0;  // bytes per display row
   std::vector<uint32_t> shadow_;
   std::vector<bool> shadow_valid_;
-  uint32_t tnl_ctrl_ = 0;
+  // What TNL_CTRL holds, from its reset value (lighting, SPEC_NEEDS_NDOTL, local viewer on, as
+  // TnlFlags), so set_lights() alone does not switch lighting off.
+  uint32_t tnl_ctrl_ = regs::TNL_CTRL_RESET;
   uint32_t fences_issued_ = 0;
   uint32_t draws_ = 0, swaps_ = 0;
   uint32_t layout_ = 0;  // successful configure() calls: MeshBuffer::layout  // the numbers of the debug marks (Mmio::mark)
