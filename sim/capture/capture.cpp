@@ -295,8 +295,10 @@ bool time_dependent_read(uint32_t addr) {
 
 namespace {
 
-void note(std::vector<std::string>& list, const std::string& what) {
-  if (list.size() < kMaxListed) list.push_back(what);
+// Keeps the first few; `what` is only formatted for those (a replay off its hardware may
+// differ on every one of its 10^5 STATUS polls).
+void note(std::vector<std::string>& list, const std::function<std::string()>& what) {
+  if (list.size() < kMaxListed) list.push_back(what());
 }
 
 }  // namespace
@@ -332,7 +334,7 @@ ReplayStats replay(const Capture& c, driver::Mmio& bus, const ReplayOptions& opt
       if (v != r.data) {
         if (opt.strict || !time_dependent_read(r.addr)) throw ReplayMismatch(i, r, v);
         ++st.reads_differed;
-        note(st.differences, describe(i, r) + ": read " + hex(v));
+        note(st.differences, [&] { return describe(i, r) + ": read " + hex(v); });
       }
     } else {
       const uint64_t timeout = uint64_t{r.addr} | uint64_t{r.data} << 32;
@@ -340,18 +342,18 @@ ReplayStats replay(const Capture& c, driver::Mmio& bus, const ReplayOptions& opt
       ++st.waits;
       if (woke != (r.result != 0)) {
         if (opt.strict) throw ReplayMismatch(i, r, woke ? "the line woke the host in the replay" : "the wait timed out in the replay");
-        note(st.differences, describe(i, r) + ": " + (woke ? "woke" : "timed out") + " in the replay");
+        note(st.differences, [&] { return describe(i, r) + ": " + (woke ? "woke" : "timed out") + " in the replay"; });
       }
       continue;
     }
     if (res == driver::BusResult::kBusError) ++st.bus_errors;
     if (res == driver::BusResult::kBadValue) ++st.bad_values;
-    if (res != driver::BusResult::kOk) note(st.refused, describe(i, r) + ": " + result_name(static_cast<uint8_t>(res)));
+    if (res != driver::BusResult::kOk) note(st.refused, [&] { return describe(i, r) + ": " + result_name(static_cast<uint8_t>(res)); });
     if (static_cast<uint8_t>(res) != r.result) {
       const std::string what = std::string("the bus answered ") + result_name(static_cast<uint8_t>(res)) + ", recorded " +
                                result_name(r.result);
       if (opt.strict) throw ReplayMismatch(i, r, what);
-      note(st.differences, describe(i, r) + ": " + what);
+      note(st.differences, [&] { return describe(i, r) + ": " + what; });
     }
   }
   return st;
