@@ -14,6 +14,15 @@ namespace rg1::test {
 
 namespace fs = std::filesystem;
 
+namespace {
+// Every access must come at its recorded time.
+capture::ReplayOptions timed() {
+  capture::ReplayOptions o;
+  o.check_time = true;
+  return o;
+}
+}  // namespace
+
 TEST(Replay, EverySceneReproducesImageAndCycles) {
   int scenes = 0;
   for (const auto& e : fs::directory_iterator(std::string(RG1_SOURCE_DIR) + "/scenes")) {
@@ -29,7 +38,7 @@ TEST(Replay, EverySceneReproducesImageAndCycles) {
     render::RenderOptions ro;
     const render::RenderResult rep = render::run_approx(
         ro, "replay", cap.memory_bytes, [&](driver::Mmio& bus, const std::function<uint64_t()>& now, render::RenderResult&) {
-          capture::replay(cap, bus, {}, now);  // throws at the first access off its time
+          capture::replay(cap, bus, timed(), now);  // throws at the first access off its time
         });
     EXPECT_EQ(rep.frames.size(), r.frames.size()) << e.path();
     EXPECT_EQ(rep.frames.back(), r.frames.back()) << e.path();
@@ -52,7 +61,7 @@ TEST(Replay, ATimingChangeIsReportedAtTheFirstAccessItMoves) {
   try {
     render::run_approx(slow, "replay", cap.memory_bytes,
                        [&](driver::Mmio& bus, const std::function<uint64_t()>& now, render::RenderResult&) {
-                         capture::replay(cap, bus, {}, now);
+                         capture::replay(cap, bus, timed(), now);
                        });
     FAIL() << "a different bus must move an access";
   } catch (const capture::ReplayMismatch& m) {
