@@ -56,6 +56,16 @@ foreach(fid functional approx rtl)
 endforeach()
 rg1_error_test(Replay_approx_UnwritableReport 1 "cannot write" replay ${RG1_CLI_OUT}/tiny.rg1cap --report ${RG1_UNWRITABLE}/r.json)
 set_tests_properties(CliError.Replay_approx_UnwritableReport PROPERTIES FIXTURES_REQUIRED rg1_cli_capture)
+# The capture debugger (docs/capture.md): a stop with the state printed, hardware differences
+# named, a stop the capture does not hold, an old capture, the driver's marks in the dump.
+set(cap ${RG1_CLI_OUT}/tiny.rg1cap)
+rg1_error_test(Replay_StopAtADrawPrintsTheState 0 "DEPTH_FUNC=LEQUAL" replay ${cap} --stop-at draw:0 --print-state)
+rg1_error_test(Replay_OtherHardwareIsNamed 0 "pipes: 1 -> 2" replay ${cap} --pipes 2)
+rg1_error_test(Replay_NoSuchDraw 1 "there is no draw 99: the capture marks" replay ${cap} --stop-at draw:99)
+rg1_error_test(Dump_ShowsTheDriversMarks 0 "-- draw 0" dump ${cap})
+set_tests_properties(CliError.Replay_StopAtADrawPrintsTheState CliError.Replay_OtherHardwareIsNamed
+  CliError.Replay_NoSuchDraw CliError.Dump_ShowsTheDriversMarks PROPERTIES FIXTURES_REQUIRED rg1_cli_capture)
+rg1_error_test(Replay_OldCaptureVersion 1 "v1.rg1cap: offset 8: capture format version 1" replay ${RG1_CLI_DIR}/v1.rg1cap)
 rg1_error_test(Dump_CaptureIsADirectory 1 "the path is a directory, not a regular file" dump ${RG1_CLI_DIR})
 rg1_error_test(Dump_NotACapture 1 "not an RG-1 capture (bad magic)" dump ${tiny})
 
