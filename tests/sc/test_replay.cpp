@@ -4,13 +4,24 @@
 
 #include <gtest/gtest.h>
 
+#include "platform/approx_board.h"
 #include "sim/capture/capture.h"
+#include "tests/common/driver_programs.h"
 #include "sim/render/render_approx.h"
 #include "tests/sc/approx_test_util.h"
 
 namespace rg1::test {
 
 namespace fs = std::filesystem;
+
+namespace {
+// Every access must come at its recorded time.
+capture::ReplayOptions timed() {
+  capture::ReplayOptions o;
+  o.check_time = true;
+  return o;
+}
+}  // namespace
 
 TEST(Replay, EverySceneReproducesImageAndCycles) {
   int scenes = 0;
@@ -27,7 +38,7 @@ TEST(Replay, EverySceneReproducesImageAndCycles) {
     render::RenderOptions ro;
     const render::RenderResult rep = render::run_approx(
         ro, "replay", cap.memory_bytes, [&](driver::Mmio& bus, const std::function<uint64_t()>& now, render::RenderResult&) {
-          capture::replay(cap, bus, {}, now);  // throws at the first access off its time
+          capture::replay(cap, bus, timed(), now);  // throws at the first access off its time
         });
     EXPECT_EQ(rep.frames.size(), r.frames.size()) << e.path();
     EXPECT_EQ(rep.frames.back(), r.frames.back()) << e.path();
@@ -50,7 +61,7 @@ TEST(Replay, ATimingChangeIsReportedAtTheFirstAccessItMoves) {
   try {
     render::run_approx(slow, "replay", cap.memory_bytes,
                        [&](driver::Mmio& bus, const std::function<uint64_t()>& now, render::RenderResult&) {
-                         capture::replay(cap, bus, {}, now);
+                         capture::replay(cap, bus, timed(), now);
                        });
     FAIL() << "a different bus must move an access";
   } catch (const capture::ReplayMismatch& m) {
@@ -58,6 +69,37 @@ TEST(Replay, ATimingChangeIsReportedAtTheFirstAccessItMoves) {
     EXPECT_GT(m.index, 0u);
   }
   fs::remove(o.capture_path);
+}
+
+TEST(Replay, HostWaitsAreRecordedAndReplayedAtTheirTime) {
+  // draw_swap_read waits for every flip before it reads back: the host sleeps on the interrupt
+  // line, and the capture must hold those sleeps, or the replay's next access comes too early.
+  capture::Capture cap;
+  std::vector<std::vector<uint8_t>> frames;
+  {
+    platform::ApproxBoard board;
+    board.run([&](driver::Mmio& bus) {
+      capture::Recorder rec(bus, cap, [&bus] { return bus.now_ps(); });
+      frames = draw_swap_read(rec, board.memory_bytes(), 2, 1);
+    });
+  }
+  size_t waits = 0, marks = 0;
+  for (const capture::Record& r : cap.records) {
+    waits += r.op == capture::Op::Wait;
+    marks += r.op == capture::Op::Mark;
+  }
+  EXPECT_GT(waits, 0u);
+  EXPECT_EQ(marks, 4u);  // two draws, two frames
+  platform::ApproxBoard again;
+  capture::ReplayStats st;
+  again.run([&](driver::Mmio& bus) {
+    capture::ReplayOptions ro;
+    ro.check_time = true;  // every access, and every wait's start, at its recorded time
+    st = capture::replay(cap, bus, ro, [&bus] { return bus.now_ps(); });
+  });
+  EXPECT_EQ(st.waits, waits);
+  EXPECT_EQ(st.swaps, 2u);
+  EXPECT_EQ(st.bus_errors + st.bad_values, 0u);
 }
 
 }  // namespace rg1::test
