@@ -36,14 +36,44 @@ WindowVertex to_window(const ClipVertex& v, int width, int height) {
   return o;
 }
 
-SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1,
-                            const ClipVertex& v2, const float* flat_color, Triangle& t) {
+void setup_input(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1,
+                 const ClipVertex& v2, const float* flat_color, SetupInput& in) {
   const ClipVertex* cv[3] = {&v0, &v1, &v2};
-  WindowVertex w[3];
-  for (int i = 0; i < 3; ++i) w[i] = to_window(*cv[i], s.width, s.height);
+  for (int i = 0; i < 3; ++i) {
+    const WindowVertex w = to_window(*cv[i], s.width, s.height);
+    in.xs[i] = w.xs;
+    in.ys[i] = w.ys;
+    const ClipVertex& v = *cv[i];
+    const float* col = (s.flat && flat_color) ? flat_color : &v.a[kR];
+    in.val[kPlaneR][i] = color_fixed(col[0]);
+    in.val[kPlaneG][i] = color_fixed(col[1]);
+    in.val[kPlaneB][i] = color_fixed(col[2]);
+    in.val[kPlaneZ][i] = z_fixed(w.zw, s.z24);
+    in.val[kPlaneFog][i] = fog_fixed(v.a[kFog]);
+    in.val[kPlaneQ][i] = in.val[kPlaneDQ][i] = 0;
+  }
+  in.fog_dmax = 0;
+  if (s.fog_per_pixel) {
+    // Normalised so both planes use the 24 bits; w >= 2^-20 after clipping, d >= 0.
+    float wmin = cv[0]->a[kW], dmax = 0.0f;
+    for (int i = 0; i < 3; ++i) {
+      wmin = std::min(wmin, cv[i]->a[kW]);
+      dmax = std::max(dmax, max_nan_lo(cv[i]->a[kDist], 0.0f));
+    }
+    in.fog_dmax = dmax;
+    for (int i = 0; i < 3; ++i) {
+      const ClipVertex& v = *cv[i];
+      const float q = wmin / v.a[kW];
+      const float dn = dmax > 0.0f ? max_nan_lo(v.a[kDist], 0.0f) / dmax : 0.0f;
+      in.val[kPlaneQ][i] = std::max<int64_t>(1, static_cast<int64_t>(__builtin_floorf(q * 16777216.0f + 0.5f)));
+      in.val[kPlaneDQ][i] = static_cast<int64_t>(__builtin_floorf(dn * q * 16777216.0f + 0.5f));
+    }
+  }
+}
 
-  const int64_t signed_area = static_cast<int64_t>(w[1].xs - w[0].xs) * (w[2].ys - w[0].ys) -
-                              static_cast<int64_t>(w[2].xs - w[0].xs) * (w[1].ys - w[0].ys);
+SetupOutcome setup_fixed(const SetupState& s, const SetupInput& in, Triangle& t) {
+  const int64_t signed_area = static_cast<int64_t>(in.xs[1] - in.xs[0]) * (in.ys[2] - in.ys[0]) -
+                              static_cast<int64_t>(in.xs[2] - in.xs[0]) * (in.ys[1] - in.ys[0]);
   if (signed_area == 0) return SetupOutcome::ZeroArea;
   t.front = signed_area < 0;  // counter-clockwise in NDC (y up) is clockwise in window space
   if ((s.cull == CullFace::Back && !t.front) || (s.cull == CullFace::Front && t.front)) {
@@ -52,8 +82,8 @@ SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const Cli
   int order[3] = {0, 1, 2};
   if (signed_area < 0) std::swap(order[1], order[2]);
   for (int i = 0; i < 3; ++i) {
-    t.x[i] = w[order[i]].xs;
-    t.y[i] = w[order[i]].ys;
+    t.x[i] = in.xs[order[i]];
+    t.y[i] = in.ys[order[i]];
   }
   t.area2 = signed_area < 0 ? -signed_area : signed_area;
 
@@ -77,34 +107,8 @@ SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const Cli
     t.bias[k] = (left || top) ? 0 : 1;
   }
 
-  // Attribute values at the oriented vertices.
-  int64_t val[kPlaneCount][3];
-  for (int i = 0; i < 3; ++i) {
-    const ClipVertex& v = *cv[order[i]];
-    const float* col = (s.flat && flat_color) ? flat_color : &v.a[kR];
-    val[kPlaneR][i] = color_fixed(col[0]);
-    val[kPlaneG][i] = color_fixed(col[1]);
-    val[kPlaneB][i] = color_fixed(col[2]);
-    val[kPlaneZ][i] = z_fixed(w[order[i]].zw, s.z24);
-    val[kPlaneFog][i] = fog_fixed(v.a[kFog]);
-  }
   t.plane_count = s.fog_per_pixel ? kPlaneCount : (s.fog_per_vertex ? kPlaneFog + 1 : kPlaneZ + 1);
-  if (s.fog_per_pixel) {
-    // Normalised so both planes use the 24 bits; w >= 2^-20 after clipping, d >= 0.
-    float wmin = cv[0]->a[kW], dmax = 0.0f;
-    for (int i = 0; i < 3; ++i) {
-      wmin = std::min(wmin, cv[i]->a[kW]);
-      dmax = std::max(dmax, max_nan_lo(cv[i]->a[kDist], 0.0f));
-    }
-    t.fog_dmax = dmax;
-    for (int i = 0; i < 3; ++i) {
-      const ClipVertex& v = *cv[order[i]];
-      const float q = wmin / v.a[kW];
-      const float dn = dmax > 0.0f ? max_nan_lo(v.a[kDist], 0.0f) / dmax : 0.0f;
-      val[kPlaneQ][i] = std::max<int64_t>(1, static_cast<int64_t>(__builtin_floorf(q * 16777216.0f + 0.5f)));
-      val[kPlaneDQ][i] = static_cast<int64_t>(__builtin_floorf(dn * q * 16777216.0f + 0.5f));
-    }
-  }
+  t.fog_dmax = in.fog_dmax;
   // Vertex i's barycentric weight is the edge function of the opposite edge.
   const int opp[3] = {1, 2, 0};
   const i128 scale = static_cast<i128>(1) << kPlaneExtraBits;
@@ -112,14 +116,22 @@ SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const Cli
     Plane& pl = t.plane[p];
     pl.nx = pl.ny = pl.nc = 0;
     for (int i = 0; i < 3; ++i) {
-      pl.nx += static_cast<i128>(val[p][i]) * t.A[opp[i]];
-      pl.ny += static_cast<i128>(val[p][i]) * t.B[opp[i]];
-      pl.nc += static_cast<i128>(val[p][i]) * t.C[opp[i]];
+      const int64_t v = in.val[p][order[i]];
+      pl.nx += static_cast<i128>(v) * t.A[opp[i]];
+      pl.ny += static_cast<i128>(v) * t.B[opp[i]];
+      pl.nc += static_cast<i128>(v) * t.C[opp[i]];
     }
     pl.dx = static_cast<int64_t>(round_div<i128>(pl.nx * 16 * scale, t.area2));
     pl.dy = static_cast<int64_t>(round_div<i128>(pl.ny * 16 * scale, t.area2));
   }
   return SetupOutcome::Ok;
+}
+
+SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1,
+                            const ClipVertex& v2, const float* flat_color, Triangle& t) {
+  SetupInput in;
+  setup_input(s, v0, v1, v2, flat_color, in);
+  return setup_fixed(s, in, t);
 }
 
 int64_t plane_at(const Triangle& t, int attr, int px, int py, int ox, int oy) {

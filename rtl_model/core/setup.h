@@ -60,8 +60,27 @@ struct WindowVertex {
 
 WindowVertex to_window(const ClipVertex& v, int width, int height);
 
-// Setup of one triangle. `flat_color` is the colour of the primitive's first vertex when
-// flat shading is on.
+// Setup's integer half, what its RTL twin (rtl_model/rtl/rg1_setup.sv) takes: the snapped
+// vertices in the primitive's order and their attribute values in the plane formats above
+// (colour 8.8, Z 16.8 / 24.8, fog 0.16, Q and DQ 0.24), all in [0, 2^32]. The binary32 half
+// (window transform, snap, quantisation) is setup_input(); it stays C++ like T&L.
+struct SetupInput {
+  int32_t xs[3] = {}, ys[3] = {};        // 1/16 px, |v| <= 2^16 + 2^15 after the guard band
+  int64_t val[kPlaneCount][3] = {};      // [attribute][vertex]; Q, DQ only with per-pixel fog
+  float fog_dmax = 0;                    // carried into Triangle::fog_dmax, not computed on
+};
+
+// The binary32 half of setup: window transform, snap and the attribute values of each vertex.
+// `flat_color` is the colour of the primitive's first vertex when flat shading is on.
+void setup_input(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1,
+                 const ClipVertex& v2, const float* flat_color, SetupInput& out);
+
+// The integer half: area, culling, orientation, bounding box, edge functions, fill-rule bias
+// and the plane equations (two rounded 128-bit divisions per plane). Fields of `out` beyond
+// what the outcome needed are left as they were.
+SetupOutcome setup_fixed(const SetupState& s, const SetupInput& in, Triangle& out);
+
+// Setup of one triangle: setup_input() then setup_fixed().
 SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1,
                             const ClipVertex& v2, const float* flat_color, Triangle& out);
 

@@ -81,3 +81,11 @@ rg1_rtl_unit(raster TOP rg1_raster LINT Rtl.LintRaster WRAPPER raster_rtl.cpp SV
 rg1_rtl_unit(memctl TOP rg1_memctl LINT Rtl.LintMemCtl WRAPPER memctl_rtl.cpp LINKS rg1_mem SV
   ${CMAKE_CURRENT_SOURCE_DIR}/rg1_memctl_pkg.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rg1_memctl.sv)
+
+# Triangle setup: area, cull, orientation, bounding box, edges, attribute planes and their
+# iterative gradient dividers (rg1_setup, rg1_setup_div), the twin of core::setup_fixed.
+rg1_rtl_unit(setup TOP rg1_setup LINT Rtl.LintSetup WRAPPER setup_rtl.cpp SV
+  ${RG1_RTL_REGS_PKG}
+  ${CMAKE_CURRENT_SOURCE_DIR}/rg1_setup_pkg.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rg1_setup_div.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rg1_setup.sv)
