@@ -226,6 +226,53 @@ TEST(Rtl, SetupDirectedCornersAgreeWithTheCore) {
   print_counts("directed");
 }
 
+TEST(Rtl, SetupGradientTiesRoundHalfUp) {
+  // round_div rounds half up; a gradient lands exactly on a half only when area2 has a factor
+  // 2^21, which random triangles almost never give. (0, 0), (1024, 1), (0, 2048) has area2 =
+  // 2^21 and A = (-1, -2047, 2048), so nx = -2047 v0 + 2048 v1 - v2 is odd, a tie, whenever
+  // v0 + v2 is odd. Translations keep A, B and area2; swapping x and y moves the tie to dy.
+  std::mt19937_64 rng(21);
+  SetupRtl rtl;
+  const SetupState s = state_all_planes(CullFace::None);
+  std::vector<SetupInput> set;
+  uint64_t ties = 0;
+  for (int n = 0; n < 400; ++n) {
+    const int32_t bx[3] = {0, 1024, 0}, by[3] = {0, 1, 2048};
+    const bool swap_xy = n % 2 != 0;
+    // Anywhere the triangle still touches the 640 x 480 viewport (1/16 px).
+    const int32_t tx = static_cast<int32_t>(rng() % 10000) - 1000, ty = static_cast<int32_t>(rng() % 7000) - 1000;
+    static const int perm[6][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {2, 1, 0}, {1, 0, 2}};
+    const int* pm = perm[n % 6];
+    SetupInput in;
+    int64_t v[kPlaneCount][3];
+    for (int p = 0; p < kPlaneCount; ++p) {
+      // v0 + v2 odd: the sign of nx then follows the draw.
+      v[p][0] = static_cast<int64_t>(rng() % 65281);
+      v[p][1] = static_cast<int64_t>(rng() % 65281);
+      v[p][2] = static_cast<int64_t>(rng() % 65280);
+      if ((v[p][0] + v[p][2]) % 2 == 0) ++v[p][2];
+    }
+    for (int i = 0; i < 3; ++i) {
+      const int j = pm[i];
+      in.xs[i] = (swap_xy ? by[j] : bx[j]) + tx;
+      in.ys[i] = (swap_xy ? bx[j] : by[j]) + ty;
+      for (int p = 0; p < kPlaneCount; ++p) in.val[p][i] = v[p][j];
+    }
+    Triangle t;
+    ASSERT_EQ(setup_fixed(s, in, t), SetupOutcome::Ok);
+    ASSERT_EQ(t.area2, int64_t{1} << 21);
+    for (int p = 0; p < kPlaneCount; ++p) {
+      const i128 n2 = (swap_xy ? t.plane[p].ny : t.plane[p].nx) * (static_cast<i128>(1) << 20);
+      const i128 r = n2 - static_cast<i128>(floor_div<i128>(n2, t.area2)) * t.area2;
+      if (2 * r == t.area2) ++ties;
+    }
+    set.push_back(in);
+  }
+  EXPECT_EQ(ties, 400u * kPlaneCount);  // every gradient of the set is a tie
+  expect_same_stalled(rtl, s, set, "ties", 21);
+  print_counts("ties");
+}
+
 TEST(Rtl, SetupCullsBothFacesInBothOrders) {
   // A counter-clockwise (in NDC: negative window area, front) and a clockwise triangle, each
   // in all three rotations, against every cull mode, including the field value 3, which the
