@@ -7,6 +7,7 @@
 #include "rtl_model/core/clip.h"
 #include "rtl_model/core/color.h"
 #include "rtl_model/core/raster.h"
+#include "rtl_model/core/setup_if.h"
 
 namespace rg1::chip {
 
@@ -263,7 +264,17 @@ void CommandProcessor::raster_triangle(const DrawState& ds, const ClipVertex& a,
   cnt_.add(Counter::TRI_SETUP_IN);
   ++tw.pieces;
   core::Triangle t;
-  switch (core::setup_triangle(ds.setup, a, b, c, flat, t)) {
+  core::SetupOutcome outcome;
+  if (units_.setup) {
+    // The binary32 front (window transform, snap, quantisation) stays C++; the integer half
+    // goes through the installed unit (setup_if.h), which computes setup_fixed()'s result.
+    core::SetupInput in;
+    core::setup_input(ds.setup, a, b, c, flat, in);
+    outcome = units_.setup->setup(ds.setup, in, t);
+  } else {
+    outcome = core::setup_triangle(ds.setup, a, b, c, flat, t);
+  }
+  switch (outcome) {
     case core::SetupOutcome::CulledBack: cnt_.add(Counter::TRI_CULLED_BACK); return;
     case core::SetupOutcome::ZeroArea: cnt_.add(Counter::TRI_CULLED_ZERO_AREA); return;
     case core::SetupOutcome::Offscreen: cnt_.add(Counter::TRI_CULLED_OFFSCREEN); return;

@@ -14,14 +14,16 @@
 namespace rg1::core {
 
 class Rasterizer;  // rtl_model/core/raster_if.h
+class SetupUnit;   // rtl_model/core/setup_if.h
 
-// The unit implementations shade_span() runs, and the interpolator the command processor walks
-// triangles with; nullptr is the C++ core. The rtl fidelity installs verilated twins
+// The unit implementations shade_span() runs, and the setup and interpolator the command
+// processor sets up and walks triangles with; nullptr is the C++ core. The rtl fidelity installs verilated twins
 // (sim/render/rtl_units.h). Not owned.
 struct PixelUnits {
   ZUnit* zunit = nullptr;
   ColorUnit* color = nullptr;
   Rasterizer* raster = nullptr;
+  SetupUnit* setup = nullptr;  // setup's integer half (setup_fixed); the binary32 front stays C++
 };
 
 struct PixelState {

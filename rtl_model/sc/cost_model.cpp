@@ -28,10 +28,14 @@ uint64_t tnl_cycles(const CostParams& p, const chip::TriangleWork& t, uint32_t p
   return uint64_t{p.tnl_per_index} * t.indices + uint64_t{per_vertex} * t.shaded;
 }
 
+uint64_t clip_cycles(const CostParams& p, const chip::TriangleWork& t) {
+  if (!t.assembled) return 0;
+  return p.setup_per_triangle + (t.clipped ? uint64_t{p.setup_per_clipped} : 0);
+}
+
 uint64_t setup_cycles(const CostParams& p, const chip::TriangleWork& t, int planes) {
   if (!t.assembled) return 0;
-  uint64_t c = p.setup_per_triangle;
-  if (t.clipped) c += p.setup_per_clipped;
+  uint64_t c = clip_cycles(p, t);
   c += uint64_t{p.setup_per_piece} * t.pieces;
   c += uint64_t{p.setup_per_plane} * static_cast<uint64_t>(planes) * t.rasterized;
   return c;

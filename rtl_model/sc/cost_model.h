@@ -17,6 +17,9 @@ namespace rg1::sc {
 uint32_t vertex_cycles(const CostParams& p, const core::TnlState& s);
 
 uint64_t tnl_cycles(const CostParams& p, const chip::TriangleWork& t, uint32_t per_vertex);
+// The clipper's share of setup_cycles(): the clip test and, for a cut triangle, clipping. With
+// an RTL setup unit the pieces' work is its clocks and only this stays a cost model.
+uint64_t clip_cycles(const CostParams& p, const chip::TriangleWork& t);
 uint64_t setup_cycles(const CostParams& p, const chip::TriangleWork& t, int planes);
 
 // Samples spread over the pixel pipes: the busiest pipe sets the time.

@@ -81,7 +81,14 @@ void WorkRecorder::span(const core::Span& s, const core::PixelState& ps, const c
 
 void WorkRecorder::triangle(const chip::TriangleWork& t) {
   cur_.cycles[kTnl] += tnl_cycles(cfg_.cost, t, per_vertex_);
-  cur_.cycles[kSetup] += setup_cycles(cfg_.cost, t, planes_);
+  if (const TimedUnit* su = timed_[kSetup]) {
+    // The clipper stays C++ and keeps its cost model's share; the pieces take the RTL's clocks.
+    const uint64_t now = su->clocks();
+    cur_.cycles[kSetup] += clip_cycles(cfg_.cost, t) + (now - clocks_seen_[kSetup]);
+    clocks_seen_[kSetup] = now;
+  } else {
+    cur_.cycles[kSetup] += setup_cycles(cfg_.cost, t, planes_);
+  }
   if (const TimedUnit* r = timed_[kRaster]) {
     // The RTL's clocks for every piece's walks, covered samples or not.
     const uint64_t now = r->clocks();

@@ -4,6 +4,7 @@
 
 #include "rtl_model/rtl/color_rtl.h"
 #include "rtl_model/rtl/raster_rtl.h"
+#include "rtl_model/rtl/setup_rtl.h"
 #include "rtl_model/rtl/zunit_rtl.h"
 
 namespace rg1::render {
@@ -43,6 +44,8 @@ const std::vector<RtlUnitInfo>& rtl_unit_table() {
        &make<RtlUnit<rtl::ZUnitRtl, sc::kZunit, &core::PixelUnits::zunit>>},
       {"color", sc::kColor, "colour write (rg1_color.sv)",
        &make<RtlUnit<rtl::ColorUnitRtl, sc::kColor, &core::PixelUnits::color>>},
+      {"setup", sc::kSetup, "triangle setup (rg1_setup.sv)",
+       &make<RtlUnit<rtl::SetupRtl, sc::kSetup, &core::PixelUnits::setup>>},
   };
   return t;
 }

@@ -10,7 +10,7 @@ add_executable(rg1_memctl_calibrate calibrate_memctl.cpp)
 target_link_libraries(rg1_memctl_calibrate PRIVATE rg1_options rg1_memctl_calibration rg1_rtl_memctl rg1_scene)
 
 add_executable(rg1_rtl_tests test_zunit_rtl.cpp test_chip_with_rtl_zunit.cpp test_chip_with_rtl_raster.cpp test_color_rtl.cpp
-  test_raster_rtl.cpp test_memctl_rtl.cpp test_setup_rtl.cpp)
+  test_raster_rtl.cpp test_memctl_rtl.cpp test_setup_rtl.cpp test_chip_with_rtl_setup.cpp)
 target_link_libraries(rg1_rtl_tests PRIVATE rg1_options GTest::gtest GTest::gtest_main
   rg1_rtl_zunit rg1_rtl_color rg1_rtl_raster rg1_rtl_memctl rg1_rtl_setup rg1_mem rg1_memctl_calibration
   rg1_sc_costs rg1_core rg1_player rg1_scene rg1_driver)
