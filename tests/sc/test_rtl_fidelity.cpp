@@ -52,8 +52,8 @@ TEST(Rtl, FidelityRendersTheDemoIdentically) {
   const render::RenderResult f = render_as(s, render::Fidelity::Functional, o);
   const render::RenderResult r = render_as(s, render::Fidelity::Rtl, o);  // every RTL unit
   EXPECT_EQ(f.frames.back(), r.frames.back());
-  EXPECT_EQ(r.rtl_units, (std::vector<std::string>{"raster", "zunit", "color"}));
-  expect_rtl_timed(r, {sc::kRaster, sc::kZunit, sc::kColor});
+  EXPECT_EQ(r.rtl_units, (std::vector<std::string>{"raster", "zunit", "color", "setup"}));
+  expect_rtl_timed(r, {sc::kRaster, sc::kZunit, sc::kColor, sc::kSetup});
   // Deterministic: the same cycles again.
   const render::RenderResult again = render_as(s, render::Fidelity::Rtl, o);
   EXPECT_EQ(again.timing->total_cycles, r.timing->total_cycles);
@@ -173,7 +173,7 @@ TEST(Rtl, ReportHasAnInterpolatorRow) {
   s.viewport = {160, 120};
   const render::RenderResult r = render_rtl(s, {});
   const render::RtlComparison cmp = render::compare_rtl(r);
-  ASSERT_EQ(cmp.units.size(), 3u);
+  ASSERT_EQ(cmp.units.size(), 4u);
   const render::RtlComparison::Row& raster = cmp.units[0];
   EXPECT_EQ(raster.unit, "raster");
   EXPECT_EQ(raster.rtl, r.timing->end.unit[sc::kRaster].busy);
@@ -192,8 +192,9 @@ TEST(Rtl, ReportHasAnInterpolatorRow) {
 }
 
 TEST(Rtl, UnitListIsParsedAgainstTheTable) {
-  EXPECT_EQ(render::parse_rtl_units(""), (std::vector<std::string>{"raster", "zunit", "color"}));
-  EXPECT_EQ(render::parse_rtl_units("all"), (std::vector<std::string>{"raster", "zunit", "color"}));
+  EXPECT_EQ(render::parse_rtl_units(""), (std::vector<std::string>{"raster", "zunit", "color", "setup"}));
+  EXPECT_EQ(render::parse_rtl_units("all"), (std::vector<std::string>{"raster", "zunit", "color", "setup"}));
+  EXPECT_EQ(render::parse_rtl_units("setup,raster"), (std::vector<std::string>{"raster", "setup"}));
   EXPECT_EQ(render::parse_rtl_units("color, zunit"), (std::vector<std::string>{"zunit", "color"}));
   EXPECT_EQ(render::parse_rtl_units("color,raster"), (std::vector<std::string>{"raster", "color"}));
   EXPECT_EQ(render::parse_rtl_units("color,color"), (std::vector<std::string>{"color"}));
@@ -212,7 +213,10 @@ TEST(Rtl, UnitListIsParsedAgainstTheTable) {
     EXPECT_EQ(t->unit(), u.unit) << u.name;
     core::PixelUnits slots;
     t->install(slots);
-    EXPECT_EQ(int{slots.zunit != nullptr} + int{slots.color != nullptr} + int{slots.raster != nullptr}, 1) << u.name;
+    EXPECT_EQ(int{slots.zunit != nullptr} + int{slots.color != nullptr} + int{slots.raster != nullptr} +
+                  int{slots.setup != nullptr},
+              1)
+        << u.name;
     EXPECT_EQ(t->clocks(), 0u) << u.name;
   }
 }
