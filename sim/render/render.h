@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "driver/device.h"
+#include "rtl_model/mem/memctl_if.h"
 #include "rtl_model/sc/timed_unit.h"
 #include "rtl_model/sc/timing_config.h"
 #include "rtl_model/sc/region_stats.h"
@@ -47,6 +48,9 @@ struct RenderOptions {
   // false: RenderResult::frames keeps only the last frame, so memory stays flat however many
   // frames a scene has (a 640x480 frame is 1.2 MB); per-frame work goes through on_frame.
   bool keep_frames = true;
+  // approx: a pin-level SDRAM controller that times the memory traffic in place of the memory
+  // cost model (not owned; null: the cost model). The rtl fidelity sets it for "memory".
+  mem::MemCtlModel* memory_model = nullptr;
 };
 
 // What the approx fidelity measured. Times are simulated unless named wall.
