@@ -27,9 +27,13 @@ struct CostParams {
   // Interpolator.
   uint32_t raster_per_triangle = 4;  // bounding box and first-row edge values
   uint32_t raster_per_span = 2;      // edge walk to the row and plane values at its start
-  // Z unit and colour write: one sample per cycle per pixel pipe.
+  // Z unit and colour write: one sample per cycle per pixel pipe, plus a fixed cost per span
+  // each pipe sees (the pipeline filling and draining between runs of samples; fitted to the RTL
+  // by rg1 calibrate). Colour write runs only spans with a sample written.
   uint32_t z_per_sample = 1;
+  uint32_t z_per_span = 0;
   uint32_t color_per_sample = 1;
+  uint32_t color_per_span = 0;
 };
 
 // 64-bit SDRAM at the core clock.

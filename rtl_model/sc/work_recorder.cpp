@@ -56,8 +56,8 @@ void WorkRecorder::span(const core::Span& s, const core::PixelState& ps, const c
   // An interpolator that keeps its own time walks the whole triangle before its first span is
   // shaded: its clocks are read per triangle (triangle()), none here.
   if (!timed_[kRaster]) cur_.cycles[kRaster] += raster_span_cycles(cfg_.cost, n, pipes);
-  cycles[kZunit] = pipe_cycles(cfg_.cost.z_per_sample, n, pipes);
-  cycles[kColor] = pipe_cycles(cfg_.cost.color_per_sample, w.written, pipes);
+  cycles[kZunit] = cfg_.cost.z_per_span + pipe_cycles(cfg_.cost.z_per_sample, n, pipes);
+  if (w.written) cycles[kColor] = cfg_.cost.color_per_span + pipe_cycles(cfg_.cost.color_per_sample, w.written, pipes);
   for (int u = kZunit; u <= kColor; ++u) {
     if (const TimedUnit* t = timed_[u]) {
       const uint64_t now = t->clocks();

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
       rg1::cli::add_sweep_merge(app),
       rg1::cli::add_chip(app),
       rg1::cli::add_trace(app),
+      rg1::cli::add_calibrate(app),
   };
   CLI11_PARSE(app, argc, argv);
   try {

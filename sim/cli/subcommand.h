@@ -24,5 +24,6 @@ Subcommand add_sweep(CLI::App& app);    // sweep_command.cpp
 Subcommand add_sweep_merge(CLI::App& app);  // sweep_command.cpp
 Subcommand add_chip(CLI::App& app);     // chip_options.cpp
 Subcommand add_trace(CLI::App& app);    // trace_command.cpp
+Subcommand add_calibrate(CLI::App& app);  // calibrate_command.cpp
 
 }  // namespace rg1::cli

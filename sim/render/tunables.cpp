@@ -80,7 +80,10 @@ std::vector<Tunable> make_registry() {
       cost("cost_raster_per_triangle", RG1_U32(timing.cost.raster_per_triangle), "interpolator: bounding box, first row"),
       cost("cost_raster_per_span", RG1_U32(timing.cost.raster_per_span), "interpolator: per span (edge walk to the row)"),
       cost("cost_z_per_sample", RG1_U32(timing.cost.z_per_sample), "Z unit: per sample per pipe", 1),
+      cost("cost_z_per_span", RG1_U32(timing.cost.z_per_span), "Z unit: per span (pipeline fill and drain)"),
       cost("cost_color_per_sample", RG1_U32(timing.cost.color_per_sample), "colour write: per sample per pipe", 1),
+      cost("cost_color_per_span", RG1_U32(timing.cost.color_per_span),
+           "colour write: per span with a sample written (pipeline fill and drain)"),
       // The host bus.
       real("host_bus_mhz", "host bus", "MHz", 1, 533, RG1_REAL(timing.bus.clock_hz), "host bus clock (PCI: 33)", 1e6),
       u32("host_write_clocks", "host bus", "clocks", 1, 64, RG1_U32(timing.bus.write_clocks),

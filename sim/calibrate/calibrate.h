@@ -1,0 +1,62 @@
+// rg1 calibrate: fits the cost tables of the units that have an RTL twin to the RTL's busy cycles.
+//
+// Each unit's busy cycles in approx are linear in its cost parameters (the recorder charges
+// cycles = sum of parameter x work count, docs/timing.md), so one approx run per parameter with
+// that parameter one higher measures the work count it multiplies, exactly, with no extra
+// instrumentation. The fit then minimises the sum over the training scenes of the squared
+// relative error of each unit's busy cycles (every scene weighs the same, whatever its size),
+// first in real numbers, then over the whole-number neighbours of that solution (the cost
+// tables are whole cycles), so it is deterministic and reviewable.
+#pragma once
+
+#include <cstdint>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "sim/render/render.h"
+
+namespace rg1::calibrate {
+
+// The parameters one unit's cost model is fitted with, and the unit whose busy cycles they set.
+struct FitGroup {
+  const char* rtl_unit;               // name in --rtl (sim/render/rtl_units.h)
+  int unit;                           // sc::Unit
+  std::vector<const char*> params;    // tunables (sim/render/tunables.cpp)
+};
+const std::vector<FitGroup>& fit_groups();
+
+// One scene's figures under one set of parameters.
+struct SceneFigures {
+  std::string scene;
+  std::vector<uint64_t> rtl, approx;  // per fit group: busy cycles
+  uint64_t memory_rtl = 0, memory_approx = 0;  // the controller's busy cycles and the cost model's
+  uint64_t frame_rtl = 0, frame_approx = 0;    // total cycles
+};
+
+struct Calibration {
+  std::vector<std::pair<std::string, uint32_t>> before, after;  // fitted parameters' values
+  std::vector<SceneFigures> train_before, train_after, hold_before, hold_after;
+};
+
+// Runs the scenes (rtl for the ground truth, approx for the work counts) on `base` and fits.
+// Progress lines go to `log`. Throws on unreadable scenes or failed renders.
+Calibration calibrate(const std::vector<std::string>& train, const std::vector<std::string>& hold_out,
+                      const render::RenderOptions& base, std::ostream& log);
+
+// base with the fitted values applied.
+render::RenderOptions apply(const Calibration& c, render::RenderOptions base);
+
+// The chip file: every tunable that differs from the default board, the fitted ones always, and
+// the tables under "_calibration" (a comment key, chip_file.h).
+nlohmann::json chip_json(const Calibration& c, const render::RenderOptions& base, const std::string& name);
+
+// The per-unit error tables, before and after, training then held-out scenes.
+void print_tables(std::ostream& out, const Calibration& c);
+
+// (approx - rtl) / rtl in %, 0 when rtl is 0.
+double error_pct(uint64_t approx, uint64_t rtl);
+
+}  // namespace rg1::calibrate
