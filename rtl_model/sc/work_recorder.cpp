@@ -39,6 +39,8 @@ void WorkRecorder::draw_begin(const chip::DrawState& ds) {
   // NEVER and ALWAYS decide without the stored depth, so the Z unit does not read it.
   depth_read_ = ds.pixel.depth_test && ds.pixel.depth_func != core::DepthFunc::Never &&
                 ds.pixel.depth_func != core::DepthFunc::Always;
+  // The interpolator walks each piece once per sample offset, each walk with its own set-up.
+  walks_ = ds.aa ? static_cast<uint32_t>(ds.pattern.count) : 1;
   zb_ = core::depth_bytes(ds.pixel.z24);
   cb_ = core::color_bytes(ds.pixel.rgb565);
   for (int u = 0; u < kUnitCount; ++u)
@@ -102,7 +104,7 @@ void WorkRecorder::triangle(const chip::TriangleWork& t) {
     cur_.cycles[kRaster] += now - clocks_seen_[kRaster];
     clocks_seen_[kRaster] = now;
   } else {
-    cur_.cycles[kRaster] += uint64_t{cfg_.cost.raster_per_triangle} * t.rasterized;
+    cur_.cycles[kRaster] += uint64_t{cfg_.cost.raster_per_triangle} * t.rasterized * walks_;
   }
   cur_.mem[kVertex].bytes += uint64_t{t.indices} * index_bytes_ + uint64_t{t.shaded} * kVertexBytes;
   batch_index_bytes_ += uint64_t{t.indices} * index_bytes_;

@@ -58,6 +58,7 @@ class WorkRecorder final : public chip::WorkObserver {
   uint32_t index_bytes_ = 2;
   bool depth_read_ = true;
   uint32_t zb_ = 2, cb_ = 4;
+  uint32_t walks_ = 1;  // interpolator walks per piece: the sample offsets under AA
   std::array<const TimedUnit*, kUnitCount> timed_{};
   std::array<uint64_t, kUnitCount> clocks_seen_{};
   // Bursts (record_bursts): the controller's geometry, and where the draw's index and vertex

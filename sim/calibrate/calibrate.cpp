@@ -82,12 +82,7 @@ bool solve(std::vector<std::vector<double>>& m, std::vector<double>& b) {
   return true;
 }
 
-// One unit's fit. rows: per training scene, the RTL's busy cycles, approx's under theta0 and the
-// work count of each parameter. Returns the whole-number parameters.
-struct Row {
-  double rtl, base;
-  std::vector<double> work;
-};
+}  // namespace
 
 std::vector<uint32_t> fit_unit(const std::vector<Row>& rows, const std::vector<uint32_t>& theta0,
                                const std::vector<const render::Tunable*>& t) {
@@ -166,6 +161,8 @@ std::vector<uint32_t> fit_unit(const std::vector<Row>& rows, const std::vector<u
   }
   return best;
 }
+
+namespace {
 
 void print_scene(std::ostream& out, const SceneFigures& b, const SceneFigures& a) {
   char line[256];

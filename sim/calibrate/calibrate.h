@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "sim/render/render.h"
+#include "sim/render/tunables.h"
 
 namespace rg1::calibrate {
 
@@ -27,6 +28,18 @@ struct FitGroup {
   std::vector<const char*> params;    // tunables (sim/render/tunables.cpp)
 };
 const std::vector<FitGroup>& fit_groups();
+
+// One unit on one training scene: the RTL's busy cycles, approx's under the current parameters
+// theta0 and the work count each parameter multiplies.
+struct Row {
+  double rtl, base;
+  std::vector<double> work;
+};
+// The whole-number parameters (within each tunable's range) that minimise the worst relative
+// error over the rows, near the real least-squares solution; parameters no row has work for, or
+// that cannot be told apart from another (collinear work), keep their theta0.
+std::vector<uint32_t> fit_unit(const std::vector<Row>& rows, const std::vector<uint32_t>& theta0,
+                               const std::vector<const render::Tunable*>& t);
 
 // One scene's figures under one set of parameters.
 struct SceneFigures {
