@@ -71,3 +71,10 @@ foreach(fid functional approx)
   set_tests_properties(CliMemory.RenderHoldsMemoryFlatOverFrames_${fid} PROPERTIES LABELS cli
     ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
 endforeach()
+
+# rg1 calibrate end to end: fit on two scenes, check the file and load it (tests/cli/calibrate_fit.py).
+add_test(NAME CliCalibrate.FitsZAndColourToTheRtl
+  COMMAND ${Python3_EXECUTABLE} ${RG1_CLI_DIR}/calibrate_fit.py $<TARGET_FILE:rg1> ${RG1_CLI_OUT}/calibrate
+          ${PROJECT_SOURCE_DIR}/scenes/spin.json ${PROJECT_SOURCE_DIR}/scenes/aa_edges.json)
+set_tests_properties(CliCalibrate.FitsZAndColourToTheRtl PROPERTIES LABELS cli
+  ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
