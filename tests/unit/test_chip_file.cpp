@@ -81,7 +81,7 @@ TEST(ChipFile, UnknownPresetListsThePresets) {
 }
 
 TEST(ChipFile, PresetsLoadByNameAndTheDefaultPresetIsTheDefault) {
-  ASSERT_EQ(render::chip_presets(), (std::vector<std::string>{"rg1-100", "rg1-125-4p", "rg1-50"}));
+  ASSERT_EQ(render::chip_presets(), (std::vector<std::string>{"rg1-100", "rg1-100-calibrated", "rg1-125-4p", "rg1-50"}));
   render::RenderOptions def;
   render::load_chip("rg1-100", def);
   EXPECT_EQ(render::config_json(def), render::config_json(render::RenderOptions{}));
