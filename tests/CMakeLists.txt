@@ -48,6 +48,12 @@ add_test(NAME Tunables.DocsUpToDate
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_tunables_doc.py $<TARGET_FILE:rg1>
           ${PROJECT_SOURCE_DIR}/docs/exploration.md)
 
+# The fog unit's exp2 table is described once, by its generator; the checked-in C++ and SV views
+# must be what it writes.
+add_test(NAME Fog.TableFilesMatchTheirGenerator
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/rtl_model/core/gen_fog_table.py --check
+          --root ${PROJECT_SOURCE_DIR})
+
 # The contract documents name the tests that hold each row; those tests must exist.
 add_test(NAME Contract.NamedTestsExist
   COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_contract.py

@@ -18,7 +18,7 @@ enum class FogPath { kNone, kVertex, kPixel };
 template <FogPath kFog>
 class ColorStepper {
  public:
-  ColorStepper(const Span& s, const Triangle& t, const PixelState& ps) : t_(t), ps_(ps) {
+  ColorStepper(const Span& s, const Triangle& t, const PixelState& ps) : t_(t) {
     r_ = s.start[kPlaneR];
     g_ = s.start[kPlaneG];
     b_ = s.start[kPlaneB];
@@ -26,21 +26,17 @@ class ColorStepper {
     if constexpr (kFog == FogPath::kPixel) {
       q_ = s.start[kPlaneQ];
       dq_ = s.start[kPlaneDQ];
+      // Setup's per-triangle constants; cheap enough to form per span.
+      coeffs_ = fog_coeffs(ps.fog_kind, true, ps.fog_start, ps.fog_end, ps.fog_density, t.fog_dmax);
     }
   }
   // This sample's 8-bit colour, R | G << 8 | B << 16.
   uint32_t rgb() const { return color_from_plane(r_) | color_from_plane(g_) << 8 | color_from_plane(b_) << 16; }
   // This sample's fog amount f9 in 1/256 steps, 0..256.
   uint32_t fog() const {
-    int64_t fa = 0;
-    if constexpr (kFog == FogPath::kPixel) {
-      const float d = q_ > 0 ? t_.fog_dmax * (static_cast<float>(dq_) / static_cast<float>(q_)) : 0.0f;
-      const float amount = fog_amount(ps_.fog_kind, ps_.fog_start, ps_.fog_end, ps_.fog_density, d);
-      fa = static_cast<int64_t>(__builtin_floorf(amount * 256.0f + 0.5f));
-    } else if constexpr (kFog == FogPath::kVertex) {
-      fa = (f_ + (int64_t{1} << 23)) >> 24;
-    }
-    return static_cast<uint32_t>(fa < 0 ? 0 : (fa > int64_t{kFogFull} ? int64_t{kFogFull} : fa));
+    if constexpr (kFog == FogPath::kPixel) return fog_f9(coeffs_, dq_, q_);
+    if constexpr (kFog == FogPath::kVertex) return fog_f9_vertex(f_);
+    return 0;
   }
   void step() {
     r_ += t_.plane[kPlaneR].dx;
@@ -55,7 +51,7 @@ class ColorStepper {
 
  private:
   const Triangle& t_;
-  const PixelState& ps_;
+  FogCoeffs coeffs_;
   int64_t r_ = 0, g_ = 0, b_ = 0, f_ = 0, q_ = 0, dq_ = 0;
 };
 
@@ -109,13 +105,32 @@ void color_inputs(const Span& s, const Triangle& t, const PixelState& ps, uint32
   }
 }
 
-// The colour half through an installed ColorUnit. False when the unit refuses the row.
+// The span's fog amounts through an installed FogUnit: every sample of the span, since the fog
+// unit works beside Z, before it is known which samples pass.
+void fog_span_unit(const Span& s, const Triangle& t, const PixelState& ps, uint32_t n, uint16_t* fog) {
+  FogSpan fs;
+  fs.count = n;
+  fs.c = fog_coeffs(ps.fog_kind, ps.fog_per_pixel, ps.fog_start, ps.fog_end, ps.fog_density, t.fog_dmax);
+  const int v = ps.fog_per_pixel ? kPlaneDQ : kPlaneFog;
+  fs.v = s.start[v];
+  fs.dv = t.plane[v].dx;
+  if (ps.fog_per_pixel) {
+    fs.q = s.start[kPlaneQ];
+    fs.dq = t.plane[kPlaneQ].dx;
+  }
+  FogSpanResult r;
+  ps.units.fog->process_span(fs, fog, r);
+}
+
+// The colour half through the installed units (the C++ colour core when only the fog unit is
+// installed). False when the colour unit refuses the row.
 bool color_span_unit(const Span& s, const Triangle& t, const PixelState& ps, const uint8_t* pass, uint32_t caddr,
                      uint32_t n, VideoMemory& mem, uint32_t& written) {
   uint32_t rgb[kMaxSpan];
   uint16_t fog[kMaxSpan];
-  if (!ps.fog) {
+  if (!ps.fog || ps.units.fog) {
     color_inputs<FogPath::kNone>(s, t, ps, n, rgb, fog);
+    if (ps.fog) fog_span_unit(s, t, ps, n, fog);
   } else if (ps.fog_per_pixel) {
     color_inputs<FogPath::kPixel>(s, t, ps, n, rgb, fog);
   } else {
@@ -134,7 +149,9 @@ bool color_span_unit(const Span& s, const Triangle& t, const PixelState& ps, con
   for (int k = 0; k < 3; ++k) cs.fog_rgb[k] = ps.fog_rgb[k];
   cs.bias_lsb = ps.color_bias_lsb;
   ColorSpanResult r;
-  if (!ps.units.color->process_span(cs, mem, r)) return false;
+  static ColorUnitCore core_color;
+  ColorUnit& cu = ps.units.color ? *ps.units.color : core_color;
+  if (!cu.process_span(cs, mem, r)) return false;
   written = r.written;
   return true;
 }
@@ -163,7 +180,7 @@ bool shade_span(const Span& s, const Triangle& t, const PixelState& ps, VideoMem
   }
   uint32_t written = 0;
   uint8_t* crow = mem.raw(caddr);
-  if (ps.units.color) {
+  if (ps.units.color || (ps.fog && ps.units.fog)) {
     // Z has already written: a colour unit refusing the row is a fault, as a bad Z row is.
     if (!color_span_unit(s, t, ps, pass, caddr, n, mem, written)) return false;
   } else if (!ps.fog) {

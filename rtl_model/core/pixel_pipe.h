@@ -5,6 +5,7 @@
 
 #include "rtl_model/core/color_unit.h"
 #include "rtl_model/core/counters.h"
+#include "rtl_model/core/fog.h"
 #include "rtl_model/core/memory.h"
 #include "rtl_model/core/raster.h"
 #include "rtl_model/core/tnl.h"
@@ -21,6 +22,7 @@ class Rasterizer;  // rtl_model/core/raster_if.h
 struct PixelUnits {
   ZUnit* zunit = nullptr;
   ColorUnit* color = nullptr;
+  FogUnit* fog = nullptr;
   Rasterizer* raster = nullptr;
 };
 
@@ -34,7 +36,7 @@ struct PixelState {
   bool fog = false;            // blend with fog_rgb by the fog plane
   uint8_t fog_rgb[3] = {0, 0, 0};
   // Per-pixel fog: the fog amount is computed at every sample from the perspective-correct eye
-  // distance, with the T&L unit's fog function and these parameters.
+  // distance, with the fog unit's fixed-point function of these parameters (fog.h).
   bool fog_per_pixel = false;
   FogKind fog_kind = FogKind::Off;
   float fog_start = 0, fog_end = 1, fog_density = 1;
