@@ -21,7 +21,8 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
 
 set(RG1_RTL_WAIVERS ${CMAKE_CURRENT_SOURCE_DIR}/lint_waivers.vlt)
 # -O3 and fast X handling keep the models quick; --assert keeps the RTL's own checks live.
-set(RG1_RTL_VERILATE_ARGS -O3 --x-assign fast --x-initial fast --assert ${RG1_RTL_WAIVERS})
+# -I: the RTL's own folder, for generated tables it includes (rg1_fog_table.svh).
+set(RG1_RTL_VERILATE_ARGS -O3 --x-assign fast --x-initial fast --assert -I${CMAKE_CURRENT_SOURCE_DIR} ${RG1_RTL_WAIVERS})
 
 # One RTL unit: its verilated model, its hand-written wrapper and its lint gate.
 #   rg1_rtl_unit(NAME TOP top_module SV files... WRAPPER files... LINT test_name
@@ -53,7 +54,8 @@ function(rg1_rtl_unit name)
   target_compile_definitions(rg1_rtl_${name} PRIVATE RG1_RTL_TRACE=$<BOOL:${RG1_RTL_TRACE}>)
 
   add_test(NAME ${U_LINT}
-    COMMAND ${VERILATOR_BIN} --lint-only -Wall ${RG1_RTL_WAIVERS} ${U_SV} --top-module ${U_TOP})
+    COMMAND ${VERILATOR_BIN} --lint-only -Wall -I${CMAKE_CURRENT_SOURCE_DIR} ${RG1_RTL_WAIVERS} ${U_SV}
+      --top-module ${U_TOP})
   set_tests_properties(${U_LINT} PROPERTIES LABELS rtl FAIL_REGULAR_EXPRESSION "%Warning|%Error")
 endfunction()
 
@@ -81,3 +83,9 @@ rg1_rtl_unit(raster TOP rg1_raster LINT Rtl.LintRaster WRAPPER raster_rtl.cpp SV
 rg1_rtl_unit(memctl TOP rg1_memctl LINT Rtl.LintMemCtl WRAPPER memctl_rtl.cpp LINKS rg1_mem SV
   ${CMAKE_CURRENT_SOURCE_DIR}/rg1_memctl_pkg.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rg1_memctl.sv)
+
+# The fog unit: per-vertex rounding, per-pixel divider, linear, exp and exp2 (rg1_fog).
+rg1_rtl_unit(fog TOP rg1_fog LINT Rtl.LintFog WRAPPER fog_rtl.cpp SV
+  ${RG1_RTL_REGS_PKG}
+  ${CMAKE_CURRENT_SOURCE_DIR}/rg1_fog_pkg.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rg1_fog.sv)

@@ -1,0 +1,194 @@
+#include "rtl_model/rtl/fog_rtl.h"
+
+#include <stdexcept>
+#include <vector>
+
+#include "rtl_model/rtl/sim_env.h"
+
+#include "Vrg1_fog.h"
+#include "verilated.h"
+#if RG1_RTL_TRACE
+#include "verilated_fst_c.h"
+#endif
+
+namespace rg1::rtl {
+
+namespace {
+
+// Cycles without any handshake after which run() gives up: only a hung pipeline (or a colour
+// write that never takes a result) gets there.
+constexpr uint64_t kWatchdogCycles = 100000;
+
+// FOG_CTRL.MODE values (rg1_regs.json) and the unit's decode inputs for each core::FogFunc.
+struct PortFunc {
+  uint8_t mode;
+  bool per_pixel, step;
+};
+PortFunc port_func(core::FogFunc f) {
+  switch (f) {
+    case core::FogFunc::Off: return {0, false, false};
+    case core::FogFunc::Vertex: return {1, false, false};
+    case core::FogFunc::Linear: return {1, true, false};
+    case core::FogFunc::Step: return {1, true, true};
+    case core::FogFunc::Exp: return {2, true, false};
+    case core::FogFunc::Exp2: return {3, true, false};
+  }
+  return {0, false, false};
+}
+
+constexpr uint64_t kSlopeMask = (uint64_t{1} << 37) - 1;  // in_g_i is 37 bits
+
+}  // namespace
+
+struct FogUnitRtl::Impl {
+  explicit Impl(const FogRtlEnv& e) : env(e), rng(e.seed) {
+    ctx.debug(0);
+    ctx.randReset(0);
+#if RG1_RTL_TRACE
+    ctx.traceEverOn(true);  // before the model exists, so it allocates its trace hooks
+#endif
+    current();
+    top = std::make_unique<Vrg1_fog>(&ctx, "fog");
+    top->rst_ni = 0;
+    top->clk_i = 0;
+    top->in_valid_i = 0;
+    top->out_ready_i = 0;
+    for (int i = 0; i < 2; ++i) tick();
+    top->rst_ni = 1;
+    top->eval();
+  }
+  ~Impl() {
+#if RG1_RTL_TRACE
+    if (fst) fst->close();
+#endif
+    current();
+    top->final();
+    top.reset();
+  }
+
+  // Each unit has its own context; Verilator reaches it through a thread-local "current" one
+  // (see ZUnitRtl), so every entry point makes this one current first.
+  void current() { Verilated::threadContextp(&ctx); }
+
+  void tick() {  // a reset clock: not counted
+    top->clk_i = 0;
+    top->eval();
+    dump();
+    top->clk_i = 1;
+    top->eval();
+    dump();
+  }
+
+  void dump() {
+#if RG1_RTL_TRACE
+    if (fst) fst->dump(trace_time);
+    ++trace_time;
+#endif
+  }
+
+  void drive(const FogSample& x) {
+    const PortFunc pf = port_func(x.c.func);
+    top->in_mode_i = pf.mode;
+    top->in_per_pixel_i = pf.per_pixel;
+    top->in_step_i = pf.step;
+    top->in_v_i = static_cast<uint64_t>(x.v);
+    top->in_q_i = static_cast<uint64_t>(x.q);
+    top->in_a_i = static_cast<uint64_t>(x.c.a);
+    top->in_g_i = static_cast<uint64_t>(x.c.g) & kSlopeMask;
+  }
+
+  FogRtlStats run(const FogSample* s, size_t n, uint16_t* f9) {
+    current();
+    FogRtlStats st;
+    const uint64_t start = cycle;
+    size_t next_in = 0, next_out = 0;
+    bool in_offered = false;
+    uint64_t last_progress = cycle;
+
+    while (next_in < n || !top->idle_o) {
+      // A valid, once raised, stays up until its handshake.
+      if (!in_offered && next_in < n && !rng.chance(env.in_stall)) in_offered = true;
+      top->in_valid_i = in_offered;
+      if (in_offered) drive(s[next_in]);
+      const bool out_ready = !rng.chance(env.out_stall);
+      top->out_ready_i = out_ready;
+
+      top->clk_i = 0;
+      top->eval();
+      dump();
+
+      // Handshakes of this cycle, seen before the edge.
+      bool progress = false;
+      if (in_offered && top->in_ready_o) {
+        ++next_in;
+        in_offered = false;
+        progress = true;
+      }
+      if (top->out_valid_o && out_ready) {
+        if (next_out >= n) throw std::runtime_error("FogUnitRtl: more results than samples");
+        f9[next_out++] = static_cast<uint16_t>(top->out_f9_o);
+        progress = true;
+      }
+
+      top->clk_i = 1;
+      top->eval();
+      dump();
+      ++cycle;
+      if (progress) {
+        last_progress = cycle;
+      } else if (cycle - last_progress > kWatchdogCycles) {
+        throw std::runtime_error("FogUnitRtl: no handshake for too long (output never ready?)");
+      }
+    }
+    if (next_out != n) throw std::runtime_error("FogUnitRtl: fewer results than samples");
+    st.cycles = cycle - start;
+    return st;
+  }
+
+  VerilatedContext ctx;
+  std::unique_ptr<Vrg1_fog> top;
+  FogRtlEnv env;
+  StallRng rng;
+  std::vector<FogSample> scratch;  // process_span's samples, kept to avoid an allocation per span
+  uint64_t cycle = 0;
+#if RG1_RTL_TRACE
+  std::unique_ptr<VerilatedFstC> fst;
+  uint64_t trace_time = 0;
+#endif
+};
+
+FogUnitRtl::FogUnitRtl(const FogRtlEnv& env) : impl_(std::make_unique<Impl>(env)) {}
+FogUnitRtl::~FogUnitRtl() = default;
+
+void FogUnitRtl::set_env(const FogRtlEnv& env) {
+  impl_->env = env;
+  impl_->rng = StallRng(env.seed);
+}
+const FogRtlEnv& FogUnitRtl::env() const { return impl_->env; }
+uint64_t FogUnitRtl::cycles() const { return impl_->cycle; }
+
+FogRtlStats FogUnitRtl::run(const FogSample* s, size_t n, uint16_t* f9) { return impl_->run(s, n, f9); }
+
+void FogUnitRtl::process_span(const core::FogSpan& s, uint16_t* f9, core::FogSpanResult& r) {
+  std::vector<FogSample>& v = impl_->scratch;
+  v.resize(s.count);
+  int64_t pv = s.v, pq = s.q;
+  for (uint32_t i = 0; i < s.count; ++i, pv += s.dv, pq += s.dq) v[i] = FogSample{s.c, pv, pq};
+  r = core::FogSpanResult{};
+  if (v.empty()) return;
+  r.cycles = impl_->run(v.data(), v.size(), f9).cycles;
+}
+
+bool FogUnitRtl::trace_to(const std::string& path) {
+#if RG1_RTL_TRACE
+  impl_->fst = std::make_unique<VerilatedFstC>();
+  impl_->top->trace(impl_->fst.get(), 99);
+  impl_->fst->open(path.c_str());
+  return impl_->fst->isOpen();
+#else
+  (void)path;
+  return false;
+#endif
+}
+
+}  // namespace rg1::rtl
