@@ -40,7 +40,11 @@ void ApproxChip::use_units(const std::vector<TimedUnit*>& units) {
   core::PixelUnits slots;
   for (TimedUnit* t : units) {
     t->install(slots);
-    cp_.recorder().use_unit_clocks(t->unit(), t);
+    if (t->beside()) {
+      cp_.recorder().use_fog_clocks(t);
+    } else {
+      cp_.recorder().use_unit_clocks(t->unit(), t);
+    }
   }
   st_.cp.set_units(slots);
 }

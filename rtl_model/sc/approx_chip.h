@@ -39,6 +39,8 @@ class ApproxChip : public sc_core::sc_module, private chip::ImmediateSource, pri
   void use_units(const std::vector<TimedUnit*>& units);
 
   TimingSnapshot snapshot() const;
+  // Cycles the fog unit (beside the Z unit, no stage of its own) was busy so far.
+  uint64_t fog_busy_cycles() const { return cp_.recorder().fog_busy(); }
   const std::vector<FlipRecord>& flips() const { return st_.flips; }
   // Every counter at each flip, in flip order (per-frame figures are their differences).
   const std::vector<TimingSnapshot>& flip_snapshots() const { return st_.flip_snapshots; }

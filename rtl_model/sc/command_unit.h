@@ -22,6 +22,7 @@ class CommandUnit : public sc_core::sc_module {
   const UnitStats& stats() const { return stats_; }
   UnitStats& stats() { return stats_; }
   WorkRecorder& recorder() { return recorder_; }
+  const WorkRecorder& recorder() const { return recorder_; }
 
  private:
   void run();

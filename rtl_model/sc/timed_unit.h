@@ -20,6 +20,10 @@ class TimedUnit {
   virtual void install(core::PixelUnits& slots) = 0;
   // Clocks since construction: only differences are used.
   virtual uint64_t clocks() const = 0;
+  // True for a unit that works beside unit() on the same samples, in the same stage (the fog
+  // unit beside the Z unit): the stage then takes the longer of the two per span, and the unit
+  // keeps its own busy count (WorkRecorder::fog_busy()).
+  virtual bool beside() const { return false; }
 };
 
 }  // namespace rg1::sc

@@ -8,6 +8,7 @@ using namespace rg1::regs;
 
 namespace {
 constexpr uint32_t kVertexBytes = 24;  // position and normal, float32 each
+constexpr uint32_t kFogPerSample = 1;  // the fog unit's cost model: one sample a clock per pipe
 uint64_t ceil_div(uint64_t a, uint64_t b) { return (a + b - 1) / b; }
 }  // namespace
 
@@ -34,6 +35,7 @@ void WorkRecorder::draw_begin(const chip::DrawState& ds) {
   cb_ = core::color_bytes(ds.pixel.rgb565);
   for (int u = 0; u < kUnitCount; ++u)
     if (timed_[u]) clocks_seen_[u] = timed_[u]->clocks();
+  if (fog_timed_) fog_seen_ = fog_timed_->clocks();
 }
 
 void WorkRecorder::span(const core::Span& s, const core::PixelState& ps, const chip::SpanWork& w) {
@@ -53,8 +55,21 @@ void WorkRecorder::span(const core::Span& s, const core::PixelState& ps, const c
       cycles[u] = now - clocks_seen_[u];
       clocks_seen_[u] = now;
     }
-    cur_.cycles[u] += cycles[u];
   }
+  // The fog unit computes every sample's amount beside the Z unit, in its stage: a sample a
+  // clock per pipe in the cost model, which Z's own charge (z_per_sample >= 1) already covers;
+  // with its RTL, the stage takes the longer of the two.
+  if (ps.fog) {
+    uint64_t fog = pipe_cycles(kFogPerSample, n, pipes);
+    if (fog_timed_) {
+      const uint64_t now = fog_timed_->clocks();
+      fog = now - fog_seen_;
+      fog_seen_ = now;
+    }
+    fog_busy_ += fog;
+    if (fog > cycles[kZunit]) cycles[kZunit] = fog;
+  }
+  for (int u = kZunit; u <= kColor; ++u) cur_.cycles[u] += cycles[u];
   // The span's bursts in the order the back end issues them: read the Z run, write it back,
   // write the colour run. Writes of a partly failing span still open the span's rows.
   const uint32_t y = static_cast<uint32_t>(s.y), x0 = static_cast<uint32_t>(s.x0);

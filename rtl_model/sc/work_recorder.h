@@ -33,6 +33,10 @@ class WorkRecorder final : public chip::WorkObserver {
   // (the interpolator's around each input triangle), replaces that unit's cost model. Clears and resolves stay on the cost model. Not owned;
   // nullptr returns the unit to the cost model.
   void use_unit_clocks(Unit u, const TimedUnit* t) { timed_[u] = t; }
+  // The fog unit's, which works beside the Z unit (TimedUnit::beside()); nullptr: its cost model.
+  void use_fog_clocks(const TimedUnit* t) { fog_timed_ = t; }
+  // Cycles the fog unit was busy (its clocks or its cost model), summed over every fogged span.
+  uint64_t fog_busy() const { return fog_busy_; }
 
   void draw_begin(const chip::DrawState& ds) override;
   void span(const core::Span& s, const core::PixelState& ps, const chip::SpanWork& w) override;
@@ -55,6 +59,8 @@ class WorkRecorder final : public chip::WorkObserver {
   uint32_t zb_ = 2, cb_ = 4;
   std::array<const TimedUnit*, kUnitCount> timed_{};
   std::array<uint64_t, kUnitCount> clocks_seen_{};
+  const TimedUnit* fog_timed_ = nullptr;
+  uint64_t fog_seen_ = 0, fog_busy_ = 0;
 };
 
 }  // namespace rg1::sc

@@ -62,6 +62,7 @@ struct TimingResult {
   uint64_t host_bus_ps = 0;      // time the host spent on bus transfers
   uint64_t trace_events = 0;
   double wall_seconds = 0;       // the timed run's, as RenderResult::wall_seconds
+  uint64_t fog_busy_cycles = 0;  // the fog unit's, which works beside the Z unit (no stage of its own)
 };
 
 struct RenderResult {

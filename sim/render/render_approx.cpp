@@ -149,6 +149,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
     // cycle.
     hb.wait_until(chip.quiet_event(), [&chip] { return chip.quiet(); });
     t.end = chip.snapshot();
+    t.fog_busy_cycles = chip.fog_busy_cycles();
     chip.detach_observers();  // the traces end with this snapshot, not with the bookkeeping after it
     run_records = cap.records.size();
     t.host_bus_ps = hb.bus_ps();

@@ -3,6 +3,7 @@
 #include <stdexcept>
 
 #include "rtl_model/rtl/color_rtl.h"
+#include "rtl_model/rtl/fog_rtl.h"
 #include "rtl_model/rtl/raster_rtl.h"
 #include "rtl_model/rtl/zunit_rtl.h"
 
@@ -10,11 +11,13 @@ namespace rg1::render {
 
 namespace {
 
-// A verilated unit as a TimedUnit: `Slot` is its place among the chip's unit implementations.
-template <class Rtl, sc::Unit kUnit, auto Slot>
+// A verilated unit as a TimedUnit: `Slot` is its place among the chip's unit implementations;
+// kBeside marks a unit that works beside kUnit in its stage (the fog unit beside Z).
+template <class Rtl, sc::Unit kUnit, auto Slot, bool kBeside = false>
 class RtlUnit final : public sc::TimedUnit {
  public:
   sc::Unit unit() const override { return kUnit; }
+  bool beside() const override { return kBeside; }
   void install(core::PixelUnits& slots) override { slots.*Slot = &rtl_; }
   uint64_t clocks() const override { return rtl_.cycles(); }
 
@@ -41,6 +44,8 @@ const std::vector<RtlUnitInfo>& rtl_unit_table() {
        &make<RtlUnit<rtl::RasterRtl, sc::kRaster, &core::PixelUnits::raster>>},
       {"zunit", sc::kZunit, "Z unit (rg1_zunit.sv)",
        &make<RtlUnit<rtl::ZUnitRtl, sc::kZunit, &core::PixelUnits::zunit>>},
+      {"fog", sc::kZunit, "fog unit, beside the Z unit (rg1_fog.sv)",
+       &make<RtlUnit<rtl::FogUnitRtl, sc::kZunit, &core::PixelUnits::fog, true>>, true},
       {"color", sc::kColor, "colour write (rg1_color.sv)",
        &make<RtlUnit<rtl::ColorUnitRtl, sc::kColor, &core::PixelUnits::color>>},
   };
@@ -101,7 +106,7 @@ RtlUnitSet make_rtl_units(const std::vector<std::string>& names) {
     const RtlUnitInfo* u = find_rtl_unit(n);
     if (!u) throw std::invalid_argument("unknown RTL unit '" + n + "' (choose from: " + rtl_unit_names() + ")");
     for (const auto& have : set.units)
-      if (have->unit() == u->unit) throw std::invalid_argument("RTL unit '" + n + "' asked for twice");
+      if (have->unit() == u->unit && have->beside() == u->beside) throw std::invalid_argument("RTL unit '" + n + "' asked for twice");
     set.units.push_back(u->make());
   }
   return set;

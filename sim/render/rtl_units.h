@@ -17,6 +17,7 @@ struct RtlUnitInfo {
   sc::Unit unit;      // the pipeline unit whose span cycles its clocks replace
   const char* what;   // for --help and reports
   std::unique_ptr<sc::TimedUnit> (*make)();
+  bool beside = false;  // works beside `unit` in its stage (TimedUnit::beside()): the fog unit
 };
 
 // Every RTL unit that exists, in pipeline order.

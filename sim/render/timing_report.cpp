@@ -140,7 +140,11 @@ RtlComparison compare_rtl(const RenderResult& r) {
   for (const std::string& name : r.rtl_units) {
     const RtlUnitInfo* u = find_rtl_unit(name);
     if (!u) continue;
-    c.units.push_back(row(name, t.end.unit[u->unit].busy, a.end.unit[u->unit].busy));
+    if (u->beside) {
+      c.units.push_back(row(name, t.fog_busy_cycles, a.fog_busy_cycles));
+    } else {
+      c.units.push_back(row(name, t.end.unit[u->unit].busy, a.end.unit[u->unit].busy));
+    }
   }
   c.total = row("frame", t.total_cycles, a.total_cycles);
   c.rtl_wall_seconds = t.wall_seconds;

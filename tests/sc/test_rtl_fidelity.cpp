@@ -52,7 +52,7 @@ TEST(Rtl, FidelityRendersTheDemoIdentically) {
   const render::RenderResult f = render_as(s, render::Fidelity::Functional, o);
   const render::RenderResult r = render_as(s, render::Fidelity::Rtl, o);  // every RTL unit
   EXPECT_EQ(f.frames.back(), r.frames.back());
-  EXPECT_EQ(r.rtl_units, (std::vector<std::string>{"raster", "zunit", "color"}));
+  EXPECT_EQ(r.rtl_units, (std::vector<std::string>{"raster", "zunit", "fog", "color"}));
   expect_rtl_timed(r, {sc::kRaster, sc::kZunit, sc::kColor});
   // Deterministic: the same cycles again.
   const render::RenderResult again = render_as(s, render::Fidelity::Rtl, o);
@@ -132,6 +132,50 @@ TEST(Rtl, FidelityWithTheRtlInterpolatorRendersEverySceneIdentically) {
   }
 }
 
+// The fog unit as RTL (--rtl fog), every fog function per pixel and per vertex: the image and
+// the work are functional's, and the fog row compares its clocks with its cost model: one
+// sample a clock against the RTL's n + 16 per span (its 16-deep pipeline fills and drains).
+TEST(Rtl, FidelityWithTheRtlFogUnitRendersFogIdentically) {
+  const scene::FogMode modes[] = {scene::FogMode::Linear, scene::FogMode::Exp, scene::FogMode::Exp2};
+  for (const scene::FogMode mode : modes) {
+    for (const bool per_pixel : {true, false}) {
+      scene::Scene s = scene_file("scenes/fog.json");
+      s.viewport = {160, 120};
+      s.fog.mode = mode;
+      s.fog.per_pixel = per_pixel;
+      s.fog.density = 0.08;
+      const std::string what = "fog mode " + std::to_string(static_cast<int>(mode)) + (per_pixel ? " per pixel" : " per vertex");
+      render::RenderOptions o;
+      o.swap_interval = 0;
+      const render::RenderResult f = render_as(s, render::Fidelity::Functional, o);
+      const render::RenderResult r = render_rtl(s, {"fog"});
+      expect_same_work(f, r, what);
+      ASSERT_TRUE(r.timing && r.approx_reference) << what;
+      const uint64_t samples = r.counters.at("samples_rasterized"), spans = r.counters.at("spans");
+      EXPECT_EQ(r.approx_reference->fog_busy_cycles, samples) << what;
+      EXPECT_EQ(r.timing->fog_busy_cycles, samples + 16 * spans) << what;
+      const render::RtlComparison cmp = render::compare_rtl(r);
+      ASSERT_EQ(cmp.units.size(), 1u) << what;
+      EXPECT_EQ(cmp.units[0].unit, "fog");
+      EXPECT_EQ(cmp.units[0].rtl, r.timing->fog_busy_cycles);
+      EXPECT_EQ(cmp.units[0].approx, samples);
+      EXPECT_LT(cmp.units[0].error_pct, 0.0) << what;
+      // The fog unit works beside Z: the Z stage takes the longer of the two, so it is busier
+      // than with the cost model alone, and the RTL Z unit and the RTL fog unit can run together.
+      EXPECT_GT(r.timing->end.unit[sc::kZunit].busy, r.approx_reference->end.unit[sc::kZunit].busy) << what;
+      const render::RenderResult zf = render_rtl(s, {"zunit", "fog"});
+      expect_same_work(f, zf, what + " with the Z unit");
+      EXPECT_EQ(zf.timing->fog_busy_cycles, r.timing->fog_busy_cycles) << what;
+    }
+  }
+  // A scene without fog never starts the unit.
+  scene::Scene d = scene_file("scenes/demo.json");
+  d.viewport = {160, 120};
+  const render::RenderResult r = render_rtl(d, {"fog"});
+  EXPECT_EQ(r.timing->fog_busy_cycles, 0u);
+  EXPECT_EQ(r.approx_reference->fog_busy_cycles, 0u);
+}
+
 // Every clock the RTL interpolator runs is charged to the interpolator, triangles with no
 // covered sample included, and nothing else is: its busy cycles are the RTL's clock count.
 TEST(Rtl, FidelityChargesTheInterpolatorItsRtlClocks) {
@@ -173,7 +217,7 @@ TEST(Rtl, ReportHasAnInterpolatorRow) {
   s.viewport = {160, 120};
   const render::RenderResult r = render_rtl(s, {});
   const render::RtlComparison cmp = render::compare_rtl(r);
-  ASSERT_EQ(cmp.units.size(), 3u);
+  ASSERT_EQ(cmp.units.size(), 4u);
   const render::RtlComparison::Row& raster = cmp.units[0];
   EXPECT_EQ(raster.unit, "raster");
   EXPECT_EQ(raster.rtl, r.timing->end.unit[sc::kRaster].busy);
@@ -192,18 +236,19 @@ TEST(Rtl, ReportHasAnInterpolatorRow) {
 }
 
 TEST(Rtl, UnitListIsParsedAgainstTheTable) {
-  EXPECT_EQ(render::parse_rtl_units(""), (std::vector<std::string>{"raster", "zunit", "color"}));
-  EXPECT_EQ(render::parse_rtl_units("all"), (std::vector<std::string>{"raster", "zunit", "color"}));
+  EXPECT_EQ(render::parse_rtl_units(""), (std::vector<std::string>{"raster", "zunit", "fog", "color"}));
+  EXPECT_EQ(render::parse_rtl_units("all"), (std::vector<std::string>{"raster", "zunit", "fog", "color"}));
+  EXPECT_EQ(render::parse_rtl_units("fog,zunit"), (std::vector<std::string>{"zunit", "fog"}));
   EXPECT_EQ(render::parse_rtl_units("color, zunit"), (std::vector<std::string>{"zunit", "color"}));
   EXPECT_EQ(render::parse_rtl_units("color,raster"), (std::vector<std::string>{"raster", "color"}));
   EXPECT_EQ(render::parse_rtl_units("color,color"), (std::vector<std::string>{"color"}));
-  EXPECT_THROW(render::parse_rtl_units("zunit,fog"), std::invalid_argument);
+  EXPECT_THROW(render::parse_rtl_units("zunit,setup"), std::invalid_argument);
   EXPECT_THROW(render::parse_rtl_units("zunit,"), std::invalid_argument);
   try {
-    render::parse_rtl_units("fog");
-    ADD_FAILURE() << "fog is not an RTL unit yet";
+    render::parse_rtl_units("setup");
+    ADD_FAILURE() << "setup is not an RTL unit yet";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("raster, zunit, color"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("raster, zunit, fog, color"), std::string::npos) << e.what();
   }
   EXPECT_THROW(render::make_rtl_units({"nope"}), std::invalid_argument);
   // One row per unit, each one building the unit it names.
@@ -212,7 +257,11 @@ TEST(Rtl, UnitListIsParsedAgainstTheTable) {
     EXPECT_EQ(t->unit(), u.unit) << u.name;
     core::PixelUnits slots;
     t->install(slots);
-    EXPECT_EQ(int{slots.zunit != nullptr} + int{slots.color != nullptr} + int{slots.raster != nullptr}, 1) << u.name;
+    EXPECT_EQ(int{slots.zunit != nullptr} + int{slots.color != nullptr} + int{slots.raster != nullptr} +
+                  int{slots.fog != nullptr},
+              1)
+        << u.name;
+    EXPECT_EQ(t->beside(), u.beside) << u.name;
     EXPECT_EQ(t->clocks(), 0u) << u.name;
   }
 }
