@@ -49,6 +49,11 @@ void ApproxChip::use_units(const std::vector<TimedUnit*>& units) {
   st_.cp.set_units(slots);
 }
 
+void ApproxChip::use_memory(mem::MemCtlModel* model) {
+  st_.mem.use_model(model);
+  cp_.recorder().record_bursts(model ? &model->config() : nullptr);
+}
+
 void ApproxChip::batch_done(const WorkBatch& b) {
   if (b.last) {
     const RegionRecord& r = st_.regions.close(b.region, now_ps(), st_.cycle_ps);
@@ -92,6 +97,8 @@ TimingSnapshot ApproxChip::snapshot() const {
     s.mem_bytes[c] = st_.mem.bytes(c);
     s.mem_row_misses[c] = st_.mem.row_misses(c);
   }
+  s.mem_busy_estimate_cycles = st_.cycles(st_.mem.estimate_busy_ps());
+  s.row_misses_estimate = st_.mem.estimate_row_misses();
   s.vsyncs = st_.vsyncs - st_.vsyncs_at_reset;
   s.frames = static_cast<uint32_t>(st_.flips.size()) - st_.flips_at_reset;
   s.swaps = st_.cp.counters().get(Counter::SWAPS);

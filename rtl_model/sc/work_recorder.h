@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "rtl_model/chip/command_processor.h"
+#include "rtl_model/mem/memctl_if.h"
 #include "rtl_model/sc/dram_pages.h"
 #include "rtl_model/sc/timed_unit.h"
 #include "rtl_model/sc/timing_config.h"
@@ -37,6 +38,9 @@ class WorkRecorder final : public chip::WorkObserver {
   void use_fog_clocks(const TimedUnit* t) { fog_timed_ = t; }
   // Cycles the fog unit was busy (its clocks or its cost model), summed over every fogged span.
   uint64_t fog_busy() const { return fog_busy_; }
+  // With a pin-level memory model: every batch also carries its bursts (WorkBatch::bursts), cut
+  // for `mc` (copied; nullptr: none, the arithmetic path's default).
+  void record_bursts(const mem::MemCtlConfig* mc);
 
   void draw_begin(const chip::DrawState& ds) override;
   void span(const core::Span& s, const core::PixelState& ps, const chip::SpanWork& w) override;
@@ -45,6 +49,7 @@ class WorkRecorder final : public chip::WorkObserver {
 
  private:
   void close_batch(bool last);
+  void bursts(Client c, bool write, uint32_t addr, uint64_t bytes);
 
   const TimingConfig& cfg_;
   const chip::CommandProcessor& cp_;
@@ -61,6 +66,12 @@ class WorkRecorder final : public chip::WorkObserver {
   std::array<uint64_t, kUnitCount> clocks_seen_{};
   const TimedUnit* fog_timed_ = nullptr;
   uint64_t fog_seen_ = 0, fog_busy_ = 0;
+  // Bursts (record_bursts): the controller's geometry, and where the draw's index and vertex
+  // streams have got to (the recorder sees fetch counts, not addresses).
+  bool bursts_ = false;
+  mem::MemCtlConfig mc_;
+  uint32_t index_at_ = 0, vertex_at_ = 0;
+  uint64_t batch_index_bytes_ = 0;
 };
 
 }  // namespace rg1::sc

@@ -53,6 +53,7 @@ int run_replay(const ReplayArgs& a) {
       if (fid == render::Fidelity::Rtl) {
         units = render::make_rtl_units({});  // every RTL unit, as rg1 render's default
         opt.timed_units = units.pointers();
+        opt.memory_model = units.memory.get();
       }
       const render::RenderResult r = render::run_approx(
           opt, a.file, cap.memory_bytes, [&](driver::Mmio& bus, const std::function<uint64_t()>& now, render::RenderResult&) {
