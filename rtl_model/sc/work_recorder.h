@@ -34,6 +34,10 @@ class WorkRecorder final : public chip::WorkObserver {
   // (the interpolator's around each input triangle), replaces that unit's cost model. Clears and resolves stay on the cost model. Not owned;
   // nullptr returns the unit to the cost model.
   void use_unit_clocks(Unit u, const TimedUnit* t) { timed_[u] = t; }
+  // The fog unit's, which works beside the Z unit (TimedUnit::beside()); nullptr: its cost model.
+  void use_fog_clocks(const TimedUnit* t) { fog_timed_ = t; }
+  // Cycles the fog unit was busy (its clocks or its cost model), summed over every fogged span.
+  uint64_t fog_busy() const { return fog_busy_; }
   // With a pin-level memory model: every batch also carries its bursts (WorkBatch::bursts), cut
   // for `mc` (copied; nullptr: none, the arithmetic path's default).
   void record_bursts(const mem::MemCtlConfig* mc);
@@ -61,6 +65,8 @@ class WorkRecorder final : public chip::WorkObserver {
   uint32_t walks_ = 1;  // interpolator walks per piece: the sample offsets under AA
   std::array<const TimedUnit*, kUnitCount> timed_{};
   std::array<uint64_t, kUnitCount> clocks_seen_{};
+  const TimedUnit* fog_timed_ = nullptr;
+  uint64_t fog_seen_ = 0, fog_busy_ = 0;
   // Bursts (record_bursts): the controller's geometry, and where the draw's index and vertex
   // streams have got to (the recorder sees fetch counts, not addresses).
   bool bursts_ = false;

@@ -139,7 +139,11 @@ RtlComparison compare_rtl(const RenderResult& r) {
   const TimingResult& a = *r.approx_reference;
   for (const std::string& name : r.rtl_units) {
     if (const RtlUnitInfo* u = find_rtl_unit(name)) {
-      c.units.push_back(row(name, t.end.unit[u->unit].busy, a.end.unit[u->unit].busy));
+      if (u->beside) {
+        c.units.push_back(row(name, t.fog_busy_cycles, a.fog_busy_cycles));
+      } else {
+        c.units.push_back(row(name, t.end.unit[u->unit].busy, a.end.unit[u->unit].busy));
+      }
     } else if (find_rtl_memory(name)) {
       // The controller's busy cycles against the cost model's charge for the same requests in
       // the same run (scanout's share depends on the run's length, so not the approx run's).
