@@ -1,21 +1,24 @@
 #!/bin/sh
 # Builds the libFuzzer harnesses of tests/fuzz with clang (build-fuzz/) and runs each on a copy
 # of its seed corpus (docs/robustness.md).
-# Usage: scripts/fuzz.sh [--seconds N | --runs N] [HARNESS...]
+# Usage: scripts/fuzz.sh [--seconds N] [--runs N] [HARNESS...]
 #   scripts/fuzz.sh --seconds 5                  what CI runs: every harness for 5 s
 #   scripts/fuzz.sh --runs 1000000 fuzz_obj      the campaign for one harness
+#   scripts/fuzz.sh --runs 1000000 --seconds 900 whichever comes first, harness after harness
 # A crash, leak, timeout or sanitizer finding stops with a non-zero exit and leaves the input in
 # build-fuzz/findings/HARNESS/; turn it into a regression test (docs/robustness.md).
 set -eu
 cd "$(dirname "$0")/.."
-budget="-max_total_time=5"
+seconds=""
+runs=""
 while [ $# -gt 0 ]; do
   case "$1" in
-    --seconds) budget="-max_total_time=$2"; shift 2 ;;
-    --runs) budget="-runs=$2"; shift 2 ;;
+    --seconds) seconds="-max_total_time=$2"; shift 2 ;;
+    --runs) runs="-runs=$2"; shift 2 ;;
     *) break ;;
   esac
 done
+[ -n "$seconds$runs" ] || seconds="-max_total_time=5"
 harnesses="${*:-fuzz_scene_json fuzz_obj fuzz_capture fuzz_regstream fuzz_driver}"
 
 scripts/setup.sh
@@ -43,7 +46,8 @@ for h in $harnesses; do
   mkdir -p "$work" "$findings"
   # New inputs go to the working copy; the seeds in the repo stay as they are.
   # -rss_limit_mb bounds memory like the readers' limits do; -timeout flags a hang.
-  if ! "build-fuzz/tests/fuzz/$h" "$budget" -timeout=25 -rss_limit_mb=2048 -max_len=65536 \
+  # shellcheck disable=SC2086
+  if ! "build-fuzz/tests/fuzz/$h" $seconds $runs -timeout=25 -rss_limit_mb=2048 -max_len=65536 \
       -artifact_prefix="$findings/" -print_final_stats=1 "$work" "tests/fuzz/corpus/$h" \
       >"build-fuzz/$h.log" 2>&1; then
     echo "fuzz: $h FAILED (log build-fuzz/$h.log, input in $findings/)"

@@ -133,7 +133,10 @@ void one_call(fuzz::Input& in, driver::Device& dev, std::vector<driver::MeshBuff
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   fuzz::Input in(data, size);
-  const uint32_t memory = (1u + in.pick(16)) << 20;
+  // Mostly tiny boards (4..64 KiB), one input in 16 a real one of 1..16 MiB: building the chip
+  // zero-fills its memory, and with 1..16 MiB every input that fill was most of the harness's
+  // time. Tiny boards also make the driver's out-of-memory refusals common.
+  const uint32_t memory = in.pick(16) == 0 ? (1u + in.pick(16)) << 20 : (1u + in.pick(16)) << 12;
   chip::FunctionalChip chip({memory});
   render::FunctionalBus bus(chip);
   driver::Device dev(bus, memory);

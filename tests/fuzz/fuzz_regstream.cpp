@@ -14,8 +14,13 @@ using namespace rg1::regs;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   rg1::fuzz::Input in(data, size);
-  // A small board keeps a draw from a huge render target cheap.
-  rg1::chip::FunctionalChip chip({(1u + in.pick(4)) << 20});
+  // Mostly tiny boards (4..64 KiB): building the chip zero-fills its memory, and with 1..4 MiB
+  // every input that fill (mmap, page faults, memset under ASan) was most of the harness's time,
+  // about 60 inputs/s. One input in 16 still gets a real board of 1..4 MiB. A 64 x 64 target
+  // fits a tiny board; larger ones, meshes and FB_BASE values past its end exercise the
+  // bus-error and out-of-range paths.
+  const uint32_t memory = in.pick(16) == 0 ? (1u + in.pick(4)) << 20 : (1u + in.pick(16)) << 12;
+  rg1::chip::FunctionalChip chip({memory});
   // The reset render target is 640 x 480; a small one keeps each clear and draw to microseconds,
   // so the fuzzer spends its time on decode paths rather than on filling pixels.
   chip.write32(FB_SIZE, fb_size::WIDTH.put(32) | fb_size::HEIGHT.put(24));
