@@ -9,16 +9,16 @@
 # build-fuzz/findings/HARNESS/; turn it into a regression test (docs/robustness.md).
 set -eu
 cd "$(dirname "$0")/.."
-seconds=""
-runs=""
+seconds_flag=""
+runs_flag=""
 while [ $# -gt 0 ]; do
   case "$1" in
-    --seconds) seconds="-max_total_time=$2"; shift 2 ;;
-    --runs) runs="-runs=$2"; shift 2 ;;
+    --seconds) seconds_flag="-max_total_time=$2"; shift 2 ;;
+    --runs) runs_flag="-runs=$2"; shift 2 ;;
     *) break ;;
   esac
 done
-[ -n "$seconds$runs" ] || seconds="-max_total_time=5"
+[ -n "$seconds_flag$runs_flag" ] || seconds_flag="-max_total_time=5"
 harnesses="${*:-fuzz_scene_json fuzz_obj fuzz_capture fuzz_regstream fuzz_driver}"
 
 scripts/setup.sh
@@ -47,7 +47,7 @@ for h in $harnesses; do
   # New inputs go to the working copy; the seeds in the repo stay as they are.
   # -rss_limit_mb bounds memory like the readers' limits do; -timeout flags a hang.
   # shellcheck disable=SC2086
-  if ! "build-fuzz/tests/fuzz/$h" $seconds $runs -timeout=25 -rss_limit_mb=2048 -max_len=65536 \
+  if ! "build-fuzz/tests/fuzz/$h" $seconds_flag $runs_flag -timeout=25 -rss_limit_mb=2048 -max_len=65536 \
       -artifact_prefix="$findings/" -print_final_stats=1 "$work" "tests/fuzz/corpus/$h" \
       >"build-fuzz/$h.log" 2>&1; then
     echo "fuzz: $h FAILED (log build-fuzz/$h.log, input in $findings/)"
