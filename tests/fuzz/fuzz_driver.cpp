@@ -144,7 +144,12 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   driver::FramebufferConfig small;
   small.width = 32;
   small.height = 24;
-  dev.configure(small);
+  try {
+    dev.configure(small);
+  } catch (const driver::DriverError&) {
+    // A 4 KiB board cannot hold even this one (OutOfMemory); the calls below then meet an
+    // unconfigured device, which must refuse them just as cleanly.
+  }
   std::vector<driver::MeshBuffer> meshes;
   for (int n = 0; n < 256 && !in.empty(); ++n) {
     try {
