@@ -89,7 +89,7 @@ TimingSnapshot ApproxChip::snapshot() const {
     s.mem_row_misses[c] = st_.mem.row_misses(c);
   }
   s.vsyncs = st_.vsyncs - st_.vsyncs_at_reset;
-  s.frames = static_cast<uint32_t>(st_.flips.size()) - st_.flips_at_reset;
+  s.frames = st_.flips.count() - st_.flips_at_reset;
   s.swaps = st_.cp.counters().get(Counter::SWAPS);
   s.work = st_.cp.counters().v;
   s.vsync_waits = st_.vsync_waits;
@@ -115,7 +115,7 @@ void ApproxChip::reset_counters() {
   st_.mem.reset();
   st_.reset_ps = now_ps();
   st_.vsyncs_at_reset = st_.vsyncs;
-  st_.flips_at_reset = static_cast<uint32_t>(st_.flips.size());
+  st_.flips_at_reset = st_.flips.count();
   st_.vsync_waits = st_.tearing_flips = 0;
   st_.vsync_wait_ps = st_.host_stall_ps = 0;
 }

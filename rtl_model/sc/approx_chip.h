@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <vector>
 
@@ -39,11 +40,23 @@ class ApproxChip : public sc_core::sc_module, private chip::ImmediateSource, pri
   void use_units(const std::vector<TimedUnit*>& units);
 
   TimingSnapshot snapshot() const;
-  const std::vector<FlipRecord>& flips() const { return st_.flips; }
-  // Every counter at each flip, in flip order (per-frame figures are their differences).
-  const std::vector<TimingSnapshot>& flip_snapshots() const { return st_.flip_snapshots; }
-  // Per draw, clear, resolve and swap, in the order the command processor took them.
-  const std::vector<RegionRecord>& regions() const { return st_.regions.all(); }
+  // History for reports that list every frame and region (rg1 render --report, --stats): with
+  // it the chip keeps every flip record, every counter at each flip and every region; without
+  // it (the default) only the flip count, the frame-time range, the last FlipLog::kRecent flips
+  // and the regions still in flight, so memory stays flat over frames. Before sc_start.
+  void keep_history(bool on) {
+    st_.flips.keep_all(on);
+    st_.regions.keep_all(on);
+  }
+  // Oldest first: every flip with keep_history, else the last FlipLog::kRecent.
+  const std::deque<FlipRecord>& flips() const { return st_.flips.records(); }
+  const FlipSummary& flip_summary() const { return st_.flips.summary(); }
+  // Every counter at each flip, in flip order (per-frame figures are their differences); empty
+  // without keep_history.
+  const std::deque<TimingSnapshot>& flip_snapshots() const { return st_.flips.snapshots(); }
+  // Per draw, clear, resolve and swap, in the order the command processor took them: all with
+  // keep_history, else from the oldest still in flight on.
+  const std::deque<RegionRecord>& regions() const { return st_.regions.held(); }
   const chip::CommandProcessor& processor() const { return st_.cp; }
   const chip::HostInterface& host() const { return st_.host; }
   const TimingConfig& config() const { return st_.cfg; }

@@ -15,6 +15,7 @@
 #include "rtl_model/chip/functional_chip.h"
 #include "rtl_model/chip/host_if.h"
 #include "rtl_model/sc/bounded_fifo.h"
+#include "rtl_model/sc/flip_log.h"
 #include "rtl_model/sc/memory_controller.h"
 #include "rtl_model/sc/pipeline_stage.h"
 #include "rtl_model/sc/region_stats.h"
@@ -61,9 +62,8 @@ struct ChipState {
   uint32_t vsyncs = 0;
   uint32_t scan_line = 0;       // v_active and beyond: vertical blank
 
-  std::vector<FlipRecord> flips;
-  std::vector<TimingSnapshot> flip_snapshots;  // every counter at each flip, for per-frame figures
-  RegionLedger regions;                        // per draw, clear, resolve and swap
+  FlipLog flips;          // the count, the frame-time range, recent records (all with keep_history)
+  RegionLedger regions;   // per draw, clear, resolve and swap: those in flight (all with keep_history)
   uint32_t swaps_executed = 0;                 // never reset: the frame a command belongs to
   std::function<TimingSnapshot()> snapshot;    // set by the chip
   std::vector<TimingObserver*> observers;

@@ -154,7 +154,7 @@ void CommandUnit::swap(const chip::Command& c) {
   }
   ++st_.swaps_executed;
   FlipRecord f;
-  f.frame = static_cast<uint32_t>(st_.flips.size());
+  f.frame = st_.flips.count();
   f.interval = w.swap_interval;
   // Ready is when the frame was done: after its resolve, or, when it had to wait for the
   // previous flip to free a buffer, when its drawing ended.
@@ -191,8 +191,12 @@ void CommandUnit::complete_flip(FlipRecord f, uint32_t region) {
   if (st_.swaps_pending > 0) --st_.swaps_pending;
   f.flip_ps = now_ps();
   f.vsync = st_.vsyncs;
-  st_.flips.push_back(f);
-  if (st_.snapshot) st_.flip_snapshots.push_back(st_.snapshot());
+  if (st_.snapshot && st_.flips.keeps_all()) {
+    const TimingSnapshot at_flip = st_.snapshot();
+    st_.flips.add(f, &at_flip);
+  } else {
+    st_.flips.add(f, nullptr);
+  }
   const RegionRecord& r = st_.regions.close(region, f.flip_ps, st_.cycle_ps);
   for (TimingObserver* o : st_.observers) {
     o->on_flip(f);

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstdint>
+#include <deque>
 #include <string>
 #include <vector>
 
@@ -39,22 +40,38 @@ struct RegionRecord {
   std::string label() const { return std::string(region_kind_name(kind)) + " " + std::to_string(index); }
 };
 
+// The regions in flight and, when a report lists them (keep_all), every region the run had.
+// Without keep_all, closed regions leave from the front as new ones open, so the ledger holds
+// only what is still in the pipe (a few draws, one pending flip) however long the run.
+// Ids are the regions' positions in the run (0-based, never reused).
 class RegionLedger {
  public:
+  // Before the first region.
+  void keep_all(bool on) { keep_all_ = on; }
+
   uint32_t open(RegionKind k, uint32_t frame, uint64_t begin_ps) {
+    // Pruned here rather than in close(): the record close() returns stays valid for the
+    // observers it is handed to (a deque keeps references to the elements it does not erase).
+    if (!keep_all_) {
+      while (!r_.empty() && r_.front().done) {
+        r_.pop_front();
+        ++first_id_;
+      }
+    }
     RegionRecord r;
     r.kind = k;
     r.index = ++count_[static_cast<int>(k)];
     r.frame = frame;
     r.begin_ps = begin_ps;
     r_.push_back(r);
-    return static_cast<uint32_t>(r_.size() - 1);
+    return first_id_ + static_cast<uint32_t>(r_.size() - 1);
   }
-  RegionRecord& at(uint32_t id) { return r_[id]; }
-  const std::vector<RegionRecord>& all() const { return r_; }
+  RegionRecord& at(uint32_t id) { return r_[id - first_id_]; }
+  // Oldest first: every region with keep_all, else those from the oldest still open on.
+  const std::deque<RegionRecord>& held() const { return r_; }
   // Adds a batch's own cost (busy cycles, traffic) to its region.
   void charge(const WorkBatch& b, uint64_t mem_cycles) {
-    RegionRecord& r = r_[b.region];
+    RegionRecord& r = at(b.region);
     for (int u = kFirstStage; u < kUnitCount; ++u) r.unit[u].busy += b.cycles[u];  // the CP's is measured
     for (int c = 0; c < kClientCount; ++c) {
       r.mem_bytes[c] += b.mem[c].bytes;
@@ -64,7 +81,7 @@ class RegionLedger {
   }
   // Closes a region at `end_ps`: starved is what its span leaves after the other states.
   RegionRecord& close(uint32_t id, uint64_t end_ps, uint64_t cycle_ps) {
-    RegionRecord& r = r_[id];
+    RegionRecord& r = at(id);
     r.end_ps = end_ps;
     r.done = true;
     const uint64_t span = (end_ps - r.begin_ps) / cycle_ps;
@@ -77,7 +94,9 @@ class RegionLedger {
   }
 
  private:
-  std::vector<RegionRecord> r_;
+  bool keep_all_ = false;
+  std::deque<RegionRecord> r_;
+  uint32_t first_id_ = 0;  // the id of r_.front()
   uint32_t count_[static_cast<int>(RegionKind::kCount)] = {};
 };
 

@@ -36,6 +36,10 @@ int run_replay(const ReplayArgs& a) {
   if (cap.records.empty()) throw capture::CaptureError(a.file + ": the capture holds no accesses; there is nothing to replay");
   render::RenderOptions opt = chip_options(a.chip);
   opt.memory_bytes = cap.memory_bytes;  // the stream addresses the capture's board
+  // The replay shows the last frame and the totals: memory stays flat however many frames
+  // the capture holds.
+  opt.keep_frames = false;
+  opt.keep_history = false;
   capture::ReplayStats st;
   Image img;
   std::optional<render::TimingResult> timing;

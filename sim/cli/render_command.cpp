@@ -84,6 +84,8 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   // Every per-frame job runs as the frame is shown, so only the last frame is held and memory
   // stays flat however many frames the scene has (docs/robustness.md).
   opt.keep_frames = false;
+  // Flip records, per-frame snapshots and regions are listed only by --report and --stats.
+  opt.keep_history = a.report || a.stats;
   nlohmann::json per_frame = nlohmann::json::array();
   double golden_wall = 0;
   render::Accuracy worst;

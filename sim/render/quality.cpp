@@ -120,6 +120,8 @@ QualityTable quality_table(const scene::Scene& s, const QualityOptions& qo) {
       RenderOptions ro = qo.chip;
       ro.fidelity = Fidelity::Approx;
       ro.swap_interval = 0;
+      ro.keep_frames = false;  // the last frame and the totals are all a row needs
+      ro.keep_history = false;
       try {
         const RenderResult r = render_scene(vs, ro);
         row.chip_has_it = true;

@@ -66,6 +66,7 @@ RenderResult render_rtl(const scene::Scene& s, const RenderOptions& opt) {
   a.timed_units.clear();
   a.on_frame = {};  // the reference run is for its timing only
   a.keep_frames = false;
+  a.keep_history = false;  // its totals are compared, not its frames
   r.approx_reference = render_approx(s, a).timing;
   return r;
 }

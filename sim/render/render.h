@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "driver/device.h"
+#include "rtl_model/sc/flip_log.h"
 #include "rtl_model/sc/timed_unit.h"
 #include "rtl_model/sc/timing_config.h"
 #include "rtl_model/sc/region_stats.h"
@@ -47,6 +48,10 @@ struct RenderOptions {
   // false: RenderResult::frames keeps only the last frame, so memory stays flat however many
   // frames a scene has (a 640x480 frame is 1.2 MB); per-frame work goes through on_frame.
   bool keep_frames = true;
+  // approx, rtl: false: TimingResult keeps only the flip summary, the last few flips and no
+  // per-frame snapshots or regions, so memory stays flat over frames; what the per-frame and
+  // per-region parts of a report (add_timing_json, stats_text) need is kept only with true.
+  bool keep_history = true;
 };
 
 // What the approx fidelity measured. Times are simulated unless named wall.
@@ -56,9 +61,10 @@ struct TimingResult {
   double chip_seconds = 0;
   double real_time_factor = 0;   // chip_seconds / wall_seconds
   sc::TimingSnapshot end;        // every timing counter at that moment, 64-bit
-  std::vector<sc::FlipRecord> flips;
-  std::vector<sc::TimingSnapshot> flip_snapshots;  // every counter at each flip
-  std::vector<sc::RegionRecord> regions;           // per draw, clear, resolve and swap
+  sc::FlipSummary flip_summary;                    // every flip's, kept or not
+  std::vector<sc::FlipRecord> flips;               // every flip with keep_history, else the last few
+  std::vector<sc::TimingSnapshot> flip_snapshots;  // every counter at each flip (keep_history only)
+  std::vector<sc::RegionRecord> regions;           // per draw, clear, resolve and swap (keep_history only)
   uint64_t host_bus_ps = 0;      // time the host spent on bus transfers
   uint64_t trace_events = 0;
   double wall_seconds = 0;       // the timed run's, as RenderResult::wall_seconds

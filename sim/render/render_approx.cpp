@@ -120,6 +120,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   sc::fresh_kernel();
   sc::ApproxChip chip("rg1", opt.timing, {memory_bytes, opt.fault_color_bias_lsb, opt.vertex_cache_entries});
   if (!opt.timed_units.empty()) chip.use_units(opt.timed_units);
+  chip.keep_history(opt.keep_history);
   FrameGrabber grabber(chip, opt, r);
   chip.add_observer(&grabber);
   std::unique_ptr<traces::ChromeTrace> trace;
@@ -189,9 +190,12 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   t.total_cycles = t.end.cycles;
   t.chip_seconds = static_cast<double>(t.end.time_ps) * 1e-12;
   t.real_time_factor = r.wall_seconds > 0 ? t.chip_seconds / r.wall_seconds : 0;
-  t.flips = chip.flips();
-  t.flip_snapshots = chip.flip_snapshots();
-  t.regions = chip.regions();
+  t.flip_summary = chip.flip_summary();
+  t.flips.assign(chip.flips().begin(), chip.flips().end());
+  if (opt.keep_history) {
+    t.flip_snapshots.assign(chip.flip_snapshots().begin(), chip.flip_snapshots().end());
+    t.regions.assign(chip.regions().begin(), chip.regions().end());
+  }
   r.timing = t;
   return r;
 }

@@ -171,6 +171,8 @@ nlohmann::json run_point(const scene::Scene& base, const RenderOptions& chip, co
   RenderOptions o = chip;
   o.fidelity = Fidelity::Approx;
   o.swap_interval = 0;
+  o.keep_frames = false;   // a point is judged on its last frame and its totals
+  o.keep_history = false;
   apply_point(point, s, o);
   nlohmann::json j;
   j["index"] = index;

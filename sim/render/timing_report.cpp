@@ -111,11 +111,10 @@ void print_timing(std::ostream& out, const TimingResult& t) {
   }
   std::snprintf(line, sizeof line, "memory %.1f%% (bottleneck: %s)\n", pct(e.mem_busy_cycles, e.cycles), bottleneck(t).c_str());
   out << busy << line;
-  const std::vector<double> ft = frame_times_ms(t);
-  if (!ft.empty()) {
-    const auto [lo, hi] = std::minmax_element(ft.begin(), ft.end());
-    std::snprintf(line, sizeof line, "  frames     %zu flips, frame time %.3f..%.3f ms; %u vsync waits, %u tearing flips\n",
-                  ft.size(), *lo, *hi, e.vsync_waits, e.tearing_flips);
+  const sc::FlipSummary& fs = t.flip_summary;  // the whole run's, whatever was kept
+  if (fs.count > 0) {
+    std::snprintf(line, sizeof line, "  frames     %u flips, frame time %.3f..%.3f ms; %u vsync waits, %u tearing flips\n",
+                  fs.count, ms(fs.shortest_ps), ms(fs.longest_ps), e.vsync_waits, e.tearing_flips);
     out << line;
   }
   std::snprintf(line, sizeof line, "  host bus   %.4f ms busy, %u FIFO-full stalls (%llu cycles)\n",
