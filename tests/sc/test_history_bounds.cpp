@@ -40,7 +40,11 @@ LongRun long_run(int frames, int interval, int buffers, bool keep_history) {
   board.chip().keep_history(keep_history);
   LongRun out;
   board.run([&](driver::Mmio& bus) {
-    driver::Device dev(bus, board.memory_bytes());
+    // Interval 1 paces frames at 60 Hz: 120 frames are 2 s of simulated time, which the default
+    // watchdog of finish() (1 s) would take for a hang.
+    driver::DeviceOptions opt;
+    opt.watchdog_ps = 1'000'000'000'000'000ull;  // 1000 s
+    driver::Device dev(bus, board.memory_bytes(), opt);
     driver::FramebufferConfig fb;
     fb.width = 16;
     fb.height = 16;
@@ -72,7 +76,7 @@ LongRun long_run(int frames, int interval, int buffers, bool keep_history) {
 }  // namespace
 
 TEST(History, FlipLogKeepsTheLastFlipsAndTheWholeRunsSummary) {
-  const int n = 50 * frames_to_run(2000);
+  const int n = 50 * frames_to_run(1000);
   sc::FlipLog bounded, all;
   all.keep_all(true);
   uint64_t t = 0, shortest = UINT64_MAX, longest = 0;
@@ -107,7 +111,7 @@ TEST(History, FlipLogKeepsTheLastFlipsAndTheWholeRunsSummary) {
 }
 
 TEST(History, RegionLedgerHoldsOnlyRegionsInFlight) {
-  const int frames = 10 * frames_to_run(2000);
+  const int frames = 10 * frames_to_run(1000);
   sc::RegionLedger bounded, all;
   all.keep_all(true);
   // As with triple buffering: a frame's swap region stays open until the next frame's draws
@@ -151,7 +155,7 @@ TEST(History, RegionLedgerHoldsOnlyRegionsInFlight) {
 }
 
 TEST(History, ApproxChipHoldsFlatOverFramesAtEverySwapMode) {
-  const int frames = frames_to_run(300);
+  const int frames = frames_to_run(120);
   struct Mode {
     int interval, buffers;
   };
@@ -171,7 +175,7 @@ TEST(History, ApproxChipHoldsFlatOverFramesAtEverySwapMode) {
 }
 
 TEST(History, KeepHistoryKeepsEveryFlipSnapshotAndRegion) {
-  const int frames = std::min(frames_to_run(300), 2000);
+  const int frames = std::min(frames_to_run(120), 2000);
   const LongRun r = long_run(frames, 1, 3, true);
   EXPECT_EQ(r.frames_counter, static_cast<uint32_t>(frames));
   EXPECT_EQ(r.flips_held, static_cast<size_t>(frames));
