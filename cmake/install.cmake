@@ -12,7 +12,7 @@ set(RG1_KIT_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/RG1)
 # they depend on; rg1_options travels along only as a link-only entry of the others.
 set(RG1_KIT_TARGETS
   rg1_driver:driver rg1_functional:functional rg1_approx:approx
-  rg1_regs:regs rg1_core:core rg1_sc:sc rg1_sc_costs:sc_costs rg1_traces:traces rg1_options:options)
+  rg1_regs:regs rg1_core:core rg1_sc:sc rg1_sc_costs:sc_costs rg1_mem:mem rg1_traces:traces rg1_options:options)
 set(RG1_KIT_LIBS "")
 foreach(entry ${RG1_KIT_TARGETS})
   string(REPLACE ":" ";" pair ${entry})
@@ -38,7 +38,7 @@ install(TARGETS ${RG1_KIT_LIBS} EXPORT RG1Targets
 install(EXPORT RG1Targets NAMESPACE RG1:: DESTINATION ${RG1_KIT_CMAKEDIR})
 
 # Headers keep their paths, so a kit program includes "driver/device.h" as the tree does.
-foreach(dir driver platform rtl_model/chip rtl_model/core rtl_model/sc)
+foreach(dir driver platform rtl_model/chip rtl_model/core rtl_model/mem rtl_model/sc)
   install(DIRECTORY ${PROJECT_SOURCE_DIR}/${dir}/ DESTINATION ${RG1_KIT_INCLUDEDIR}/${dir} FILES_MATCHING PATTERN "*.h")
 endforeach()
 install(FILES ${PROJECT_SOURCE_DIR}/rtl_model/regs/reg_info.h DESTINATION ${RG1_KIT_INCLUDEDIR}/rtl_model/regs)

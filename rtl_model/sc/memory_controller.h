@@ -2,16 +2,27 @@
 // transfer and row-opening cycles, in the order requests arrive. Scanout is served first (a
 // display must never starve), which shows up as time taken from everyone else.
 //
+// Two ways to time it (docs/timing.md, "Memory"): the cost model's reservation arithmetic
+// (memory_cycles(): words + row_miss_cycles x DramPages misses), or, under use_model(), a
+// pin-level controller (the verilated rg1_memctl or its C++ reference) that plays each request's
+// bursts cycle by cycle with mem::drive(). With a model the busy cycles and row misses are the
+// controller's counters, and the arithmetic still runs on the same requests as the estimate.
+//
 // Counting: a request reserves a stretch of the memory's timeline; its bytes are counted as
 // that stretch elapses (evenly over it), and its row misses when it starts. So a counter read at
 // any moment holds what has moved by then, and no interval shows more than bus_bytes per cycle.
+// Under a model the stretch is the controller's time for the request, shared among the request's
+// clients by their bytes, and the controller's row misses are shared by the cost model's.
 #pragma once
 
 #include <cstdint>
 #include <deque>
+#include <vector>
 
 #include <systemc>
 
+#include "rtl_model/mem/memctl_if.h"
+#include "rtl_model/mem/traffic.h"
 #include "rtl_model/sc/cost_model.h"
 #include "rtl_model/sc/timing_config.h"
 #include "rtl_model/sc/unit_stats.h"
@@ -25,8 +36,16 @@ class MemoryController {
  public:
   MemoryController(const MemoryParams& m, uint64_t cycle_ps) : m_(m), cycle_ps_(cycle_ps) {}
 
+  // The controller configuration that matches `m` (the pin models' parameters).
+  static mem::MemCtlConfig controller_config(const MemoryParams& m);
+  // Times every following request with `model` (not owned; nullptr: the arithmetic again).
+  // Throws std::invalid_argument when its configuration is not controller_config() of the
+  // memory parameters: the model's banks and rows must be the ones the bursts were cut for.
+  void use_model(mem::MemCtlModel* model);
+  bool timed_by_model() const { return model_ != nullptr; }
+
   // Queues traffic issued now behind what the memory already has; returns the absolute time
-  // (ps) at which it is done.
+  // (ps) at which it is done. Arithmetic only: with a model, use the calls below.
   uint64_t request(Client c, const MemTraffic& t) {
     if (t.bytes == 0 && t.row_misses == 0) return now_ps();
     const uint64_t now = now_ps();
@@ -59,12 +78,22 @@ class MemoryController {
     free_at_ = (free_at_ > now ? free_at_ : now) + d;
     return now + d;
   }
+  // One contiguous access of a client (host word, scanout line) over bytes [addr, addr + t.bytes):
+  // the arithmetic on `t`, or with a model its bursts. `first`: scanout's priority (arithmetic).
+  uint64_t request_range(Client c, const MemTraffic& t, uint32_t addr, bool write, bool first = false);
+  // A pipeline unit's share of a batch: the traffic of `clients`; with a model, the batch's
+  // bursts of those clients' ports in issue order. Returns when the last one is done.
+  uint64_t request_batch(const std::vector<Client>& clients, const WorkBatch& b);
 
   // Reservations are contiguous from the last idle moment to free_at_, so the part not yet
   // elapsed is exactly what lies beyond now.
+  // Under a model the controller's busy cycles are fewer than its stretches, so they are counted
+  // as the stretches elapse, like the bytes.
   uint64_t busy_ps() const {
     const uint64_t now = now_ps();
-    return busy_ps_ - (free_at_ > now ? free_at_ - now : 0);
+    if (model_) return model_busy_now() - busy_at_reset_;
+    const uint64_t ahead = free_at_ > now ? free_at_ - now : 0;
+    return busy_ps_ > ahead ? busy_ps_ - ahead : 0;
   }
   // Bytes moved for client c by now, and row misses opened by now, since the reset.
   uint64_t bytes(int c) const { return moved_now(c, true) - bytes_at_reset_[c]; }
@@ -74,21 +103,19 @@ class MemoryController {
     for (int c = 0; c < kClientCount; ++c) n += row_misses(c);
     return n;
   }
+  // The cost model's busy time and row misses for the same requests (equal to busy_ps() and
+  // row_misses() without a model).
+  uint64_t estimate_busy_ps() const { return model_ ? estimate_ps_ : busy_ps(); }
+  uint64_t estimate_row_misses() const { return model_ ? estimate_misses_ : row_misses(); }
   // Bytes per picosecond the bus moves at most: what no interval's bandwidth may exceed.
   double peak_bytes_per_ps() const { return static_cast<double>(m_.bus_bytes) / static_cast<double>(cycle_ps_); }
-  void reset() {
-    const uint64_t now = now_ps();
-    busy_ps_ = free_at_ > now ? free_at_ - now : 0;
-    for (int c = 0; c < kClientCount; ++c) {
-      bytes_at_reset_[c] = moved_now(c, true);
-      misses_at_reset_[c] = moved_now(c, false);
-    }
-  }
+  void reset();
 
  private:
   struct Segment {
     Client client;
     uint64_t bytes, misses, dur_ps;
+    uint64_t busy_ps = 0;  // under a model: the controller's busy time in it (else unused)
   };
   // Bytes of s moved after `elapsed` ps of its stretch: evenly over it, so at most the whole.
   static uint64_t moved(const Segment& s, uint64_t elapsed) {
@@ -101,6 +128,7 @@ class MemoryController {
       const Segment& s = queue_.front();
       done_bytes_[s.client] += s.bytes;
       done_misses_[s.client] += s.misses;
+      done_busy_ps_ += s.busy_ps;
       head_start_ += s.dur_ps;
       queue_.pop_front();
     }
@@ -116,11 +144,29 @@ class MemoryController {
     }
     return v;
   }
+  uint64_t model_busy_now() const {
+    const uint64_t now = now_ps();
+    uint64_t v = done_busy_ps_, start = head_start_;
+    for (const Segment& s : queue_) {
+      if (start >= now) break;
+      const uint64_t e = now - start;
+      v += e >= s.dur_ps ? s.busy_ps : static_cast<uint64_t>(static_cast<Wide>(s.busy_ps) * e / s.dur_ps);
+      start += s.dur_ps;
+    }
+    return v;
+  }
   uint64_t charge(const MemTraffic& t) {
     const uint64_t d = memory_cycles(m_, t) * cycle_ps_;
     busy_ps_ += d;
     return d;
   }
+  // Plays the bursts of `traffic` (clients with their cost-model traffic) through the model
+  // from max(now, where it stopped) and queues their segments; returns the done time.
+  struct Share {
+    Client client;
+    MemTraffic t;
+  };
+  uint64_t play(std::vector<mem::Burst>& bursts, const std::vector<Share>& traffic);
 
   MemoryParams m_;
   uint64_t cycle_ps_;
@@ -129,6 +175,15 @@ class MemoryController {
   uint64_t head_start_ = 0;
   uint64_t done_bytes_[kClientCount] = {}, done_misses_[kClientCount] = {};
   uint64_t bytes_at_reset_[kClientCount] = {}, misses_at_reset_[kClientCount] = {};
+
+  mem::MemCtlModel* model_ = nullptr;
+  uint64_t offset_ = 0;  // chip cycle of the model's cycle 0: the model never steps idle time
+  uint64_t estimate_ps_ = 0, estimate_misses_ = 0;
+  uint64_t done_busy_ps_ = 0, busy_at_reset_ = 0;
+  mem::WordArray cells_{0};  // the data lives in the functional chip; the pins' timing needs none
+  std::vector<mem::Burst> scratch_;
+  std::vector<Share> shares_;
+  std::vector<mem::BurstResult> results_;
 };
 
 }  // namespace rg1::sc

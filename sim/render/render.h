@@ -11,6 +11,7 @@
 
 #include "driver/device.h"
 #include "rtl_model/sc/flip_log.h"
+#include "rtl_model/mem/memctl_if.h"
 #include "rtl_model/sc/timed_unit.h"
 #include "rtl_model/sc/timing_config.h"
 #include "rtl_model/sc/region_stats.h"
@@ -52,6 +53,9 @@ struct RenderOptions {
   // per-frame snapshots or regions, so memory stays flat over frames; what the per-frame and
   // per-region parts of a report (add_timing_json, stats_text) need is kept only with true.
   bool keep_history = true;
+  // approx: a pin-level SDRAM controller that times the memory traffic in place of the memory
+  // cost model (not owned; null: the cost model). The rtl fidelity sets it for "memory".
+  mem::MemCtlModel* memory_model = nullptr;
 };
 
 // What the approx fidelity measured. Times are simulated unless named wall.

@@ -121,6 +121,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   sc::ApproxChip chip("rg1", opt.timing, {memory_bytes, opt.fault_color_bias_lsb, opt.vertex_cache_entries});
   if (!opt.timed_units.empty()) chip.use_units(opt.timed_units);
   chip.keep_history(opt.keep_history);
+  if (opt.memory_model) chip.use_memory(opt.memory_model);
   FrameGrabber grabber(chip, opt, r);
   chip.add_observer(&grabber);
   std::unique_ptr<traces::ChromeTrace> trace;
