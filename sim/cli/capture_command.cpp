@@ -109,6 +109,10 @@ int run_replay(const ReplayArgs& a) {
   const render::Fidelity fid = render::parse_fidelity(fidelity);
   std::vector<std::string> notes, cap_units;
   render::RenderOptions opt = chip_options(a.chip, recorded_hardware(cap, cap_units, notes));
+  // The replay shows the last frame and the totals: memory stays flat however many frames
+  // the capture holds.
+  opt.keep_frames = false;
+  opt.keep_history = false;
   std::vector<std::string> units = cap_units;
   if (fid == render::Fidelity::Rtl && cap.fidelity != "rtl") units.clear();  // every unit, as rg1 render's default
 

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "driver/device.h"
+#include "rtl_model/sc/flip_log.h"
 #include "rtl_model/mem/memctl_if.h"
 #include "rtl_model/sc/timed_unit.h"
 #include "rtl_model/sc/timing_config.h"
@@ -53,6 +54,10 @@ struct RenderOptions {
   // false: RenderResult::frames keeps only the last frame, so memory stays flat however many
   // frames a scene has (a 640x480 frame is 1.2 MB); per-frame work goes through on_frame.
   bool keep_frames = true;
+  // approx, rtl: false: TimingResult keeps only the flip summary, the last few flips and no
+  // per-frame snapshots or regions, so memory stays flat over frames; what the per-frame and
+  // per-region parts of a report (add_timing_json, stats_text) need is kept only with true.
+  bool keep_history = true;
   // approx: a pin-level SDRAM controller that times the memory traffic in place of the memory
   // cost model (not owned; null: the cost model). The rtl fidelity sets it for "memory".
   mem::MemCtlModel* memory_model = nullptr;
@@ -65,9 +70,10 @@ struct TimingResult {
   double chip_seconds = 0;
   double real_time_factor = 0;   // chip_seconds / wall_seconds
   sc::TimingSnapshot end;        // every timing counter at that moment, 64-bit
-  std::vector<sc::FlipRecord> flips;
-  std::vector<sc::TimingSnapshot> flip_snapshots;  // every counter at each flip
-  std::vector<sc::RegionRecord> regions;           // per draw, clear, resolve and swap
+  sc::FlipSummary flip_summary;                    // every flip's, kept or not
+  std::vector<sc::FlipRecord> flips;               // every flip with keep_history, else the last few
+  std::vector<sc::TimingSnapshot> flip_snapshots;  // every counter at each flip (keep_history only)
+  std::vector<sc::RegionRecord> regions;           // per draw, clear, resolve and swap (keep_history only)
   std::vector<sc::TimingSnapshot> samples;         // RenderOptions::keep_samples of them, the last at `end`
   uint64_t host_bus_ps = 0;      // time the host spent on bus transfers
   uint64_t trace_events = 0;
