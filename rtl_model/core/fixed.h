@@ -33,4 +33,13 @@ inline T round_div(T n, T d) {
   return floor_div<T>(2 * n + d, 2 * d);
 }
 
+// round_div<i128>(n, d) for setup's plane numerators, dividing in 64 bits when |n| and d are
+// below 2^61: then 2n + d and 2d fit in int64 and both widths compute the same exact quotient.
+// The 128-bit divide is a library call (__divmodti4) costing several times a 64-bit idiv.
+inline i128 round_div_i128(i128 n, int64_t d) {  // d > 0
+  constexpr int64_t kFast = int64_t{1} << 61;
+  if (n > -kFast && n < kFast && d < kFast) return round_div<int64_t>(static_cast<int64_t>(n), d);
+  return round_div<i128>(n, d);
+}
+
 }  // namespace rg1::core

@@ -141,8 +141,7 @@ bool color_span_unit(const Span& s, const Triangle& t, const PixelState& ps, con
 
 }  // namespace
 
-bool shade_span(const Span& s, const Triangle& t, const PixelState& ps, VideoMemory& mem,
-                Counters& cnt) {
+bool shade_span_reference(const Span& s, const Triangle& t, const PixelState& ps, VideoMemory& mem, Counters& cnt) {
   const uint32_t n = static_cast<uint32_t>(s.x1 - s.x0);
   const uint32_t zb = depth_bytes(ps.z24), cb = color_bytes(ps.rgb565);
   const uint32_t zaddr = ps.depth_base + static_cast<uint32_t>(s.y) * ps.depth_pitch + static_cast<uint32_t>(s.x0) * zb;

@@ -51,8 +51,15 @@ constexpr uint32_t kMaxSpan = 2048;
 inline uint32_t depth_bytes(bool z24) { return z24 ? 4u : 2u; }
 
 // Runs the span through Z, fog and colour write. Returns false (and writes nothing) when a
-// buffer row of the span lies outside video memory.
+// buffer row of the span lies outside video memory. With the C++ cores it runs the loop of the
+// span's state key (span_kernel.h); otherwise, and as the definition, shade_span_reference().
 bool shade_span(const Span& s, const Triangle& t, const PixelState& ps, VideoMemory& mem,
                 Counters& cnt);
+
+// The generic path: the Z unit (PixelUnits::zunit or ZUnitCore) over the span into a pass mask,
+// then the colour unit (or the C++ colour loop) over the survivors. The fused path is tested
+// against it bit for bit.
+bool shade_span_reference(const Span& s, const Triangle& t, const PixelState& ps, VideoMemory& mem,
+                          Counters& cnt);
 
 }  // namespace rg1::core

@@ -108,16 +108,26 @@ SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const Cli
   // Vertex i's barycentric weight is the edge function of the opposite edge.
   const int opp[3] = {1, 2, 0};
   const i128 scale = static_cast<i128>(1) << kPlaneExtraBits;
+  // A plane whose three values are equal (every colour plane of a flat-shaded triangle) is
+  // that value everywhere: the A and B of the edges sum to 0, so nx = ny = 0 and nc = v * sum(C),
+  // exactly what the general sums give, without their products and divisions.
+  const int64_t sum_c = t.C[0] + t.C[1] + t.C[2];
   for (int p = 0; p < t.plane_count; ++p) {
     Plane& pl = t.plane[p];
+    if (val[p][0] == val[p][1] && val[p][1] == val[p][2]) {
+      pl.nx = pl.ny = 0;
+      pl.nc = static_cast<i128>(val[p][0]) * sum_c;
+      pl.dx = pl.dy = 0;
+      continue;
+    }
     pl.nx = pl.ny = pl.nc = 0;
     for (int i = 0; i < 3; ++i) {
       pl.nx += static_cast<i128>(val[p][i]) * t.A[opp[i]];
       pl.ny += static_cast<i128>(val[p][i]) * t.B[opp[i]];
       pl.nc += static_cast<i128>(val[p][i]) * t.C[opp[i]];
     }
-    pl.dx = static_cast<int64_t>(round_div<i128>(pl.nx * 16 * scale, t.area2));
-    pl.dy = static_cast<int64_t>(round_div<i128>(pl.ny * 16 * scale, t.area2));
+    pl.dx = static_cast<int64_t>(round_div_i128(pl.nx * 16 * scale, t.area2));
+    pl.dy = static_cast<int64_t>(round_div_i128(pl.ny * 16 * scale, t.area2));
   }
   return SetupOutcome::Ok;
 }
@@ -126,7 +136,7 @@ int64_t plane_at(const Triangle& t, int attr, int px, int py, int ox, int oy) {
   const Plane& pl = t.plane[attr];
   const i128 sx = static_cast<i128>(px) * 16 + ox, sy = static_cast<i128>(py) * 16 + oy;
   const i128 n = (pl.nx * sx + pl.ny * sy + pl.nc) * (static_cast<i128>(1) << kPlaneExtraBits);
-  return static_cast<int64_t>(round_div<i128>(n, t.area2));
+  return static_cast<int64_t>(round_div_i128(n, t.area2));
 }
 
 }  // namespace rg1::core

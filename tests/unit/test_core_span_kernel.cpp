@@ -1,0 +1,177 @@
+// The fused span loops (rtl_model/core/span_kernel.h) against shade_span_reference(), the
+// generic Z-then-colour path: same bytes in video memory, same counters, same result, on random
+// pixel states over random triangles and over synthetic spans whose planes straddle the clamp
+// bounds. RG1_SPAN_KERNEL_CASES sets the number of random cases (default 3000; the full check
+// is RG1_SPAN_KERNEL_CASES=200000).
+#include <gtest/gtest.h>
+
+#include <cstdlib>
+#include <random>
+#include <string>
+
+#include "rtl_model/core/pixel_pipe.h"
+#include "rtl_model/core/raster.h"
+#include "rtl_model/core/setup.h"
+#include "rtl_model/core/span_kernel.h"
+
+using namespace rg1::core;
+
+namespace {
+
+int cases_from_env(int fallback) {
+  const char* v = std::getenv("RG1_SPAN_KERNEL_CASES");
+  return v ? std::max(1, std::atoi(v)) : fallback;
+}
+
+constexpr int kW = 96, kH = 64;
+constexpr uint32_t kMem = 1u << 17;  // depth at 0, colour at 64 KiB: room for Z24 and RGBA8888
+
+struct Harness {
+  std::mt19937_64 rng;
+  explicit Harness(uint64_t seed) : rng(seed) {}
+
+  uint32_t u(uint32_t n) { return static_cast<uint32_t>(rng() % n); }
+  float uf(float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); }
+
+  PixelState state() {
+    PixelState ps;
+    ps.depth_test = u(4) != 0;
+    ps.depth_write = u(4) != 0;
+    ps.depth_func = static_cast<DepthFunc>(u(8));
+    ps.z24 = u(2) != 0;
+    ps.rgb565 = u(2) != 0;
+    ps.dither = u(2) != 0;
+    ps.depth_base = 0;
+    ps.depth_pitch = kW * depth_bytes(ps.z24);
+    ps.color_base = 1u << 16;
+    ps.color_pitch = kW * color_bytes(ps.rgb565);
+    const uint32_t fog = u(3);
+    ps.fog = fog != 0;
+    ps.fog_per_pixel = fog == 2;
+    ps.fog_kind = static_cast<FogKind>(u(4));
+    ps.fog_start = uf(-2.0f, 4.0f);
+    ps.fog_end = u(8) == 0 ? ps.fog_start : uf(-2.0f, 12.0f);
+    ps.fog_density = uf(-0.5f, 2.0f);
+    for (uint8_t& c : ps.fog_rgb) c = static_cast<uint8_t>(u(256));
+    return ps;
+  }
+
+  ClipVertex vertex() {
+    ClipVertex v;
+    const float w = uf(0.5f, 4.0f);
+    v.a[kX] = uf(-1.3f, 1.3f) * w;
+    v.a[kY] = uf(-1.3f, 1.3f) * w;
+    v.a[kZ] = uf(-0.1f, 1.1f) * w;  // beyond [0, w] too: Z clamps
+    v.a[kW] = w;
+    for (int k = kR; k <= kB; ++k) v.a[k] = uf(-0.2f, 1.2f);
+    v.a[kFog] = uf(-0.1f, 1.1f);
+    v.a[kDist] = uf(0.0f, 10.0f);
+    return v;
+  }
+
+  void fill(VideoMemory& m) {
+    for (uint32_t a = 0; a < m.size(); a += 4) m.write32(a, static_cast<uint32_t>(rng()));
+  }
+};
+
+// Shades `s` both ways on copies of `base` and compares everything either path touches.
+void expect_same(const Span& s, const Triangle& t, const PixelState& ps, const VideoMemory& base, const std::string& what) {
+  VideoMemory fused = base, ref = base;
+  Counters cf, cr;
+  const bool of = shade_span(s, t, ps, fused, cf);
+  const bool orf = shade_span_reference(s, t, ps, ref, cr);
+  ASSERT_EQ(of, orf) << what;
+  ASSERT_EQ(cf.v, cr.v) << what;
+  ASSERT_EQ(std::memcmp(fused.raw(0), ref.raw(0), base.size()), 0) << what;
+}
+
+}  // namespace
+
+TEST(Pixel, FusedSpanMatchesReferenceOnRandomTriangles) {
+  Harness h(0x5eed11);
+  const int cases = cases_from_env(3000);
+  VideoMemory base(kMem);
+  h.fill(base);
+  int spans = 0;
+  for (int c = 0; c < cases; ++c) {
+    const PixelState ps = h.state();
+    SetupState ss;
+    ss.width = kW;
+    ss.height = kH;
+    ss.cull = CullFace::None;
+    ss.z24 = ps.z24;
+    ss.flat = h.u(4) == 0;
+    ss.fog_per_vertex = ps.fog && !ps.fog_per_pixel;
+    ss.fog_per_pixel = ps.fog && ps.fog_per_pixel;
+    const ClipVertex v0 = h.vertex(), v1 = h.vertex(), v2 = h.vertex();
+    Triangle t;
+    if (setup_triangle(ss, v0, v1, v2, &v0.a[kR], t) != SetupOutcome::Ok) continue;
+    const int ox = static_cast<int>(h.u(16)), oy = static_cast<int>(h.u(16));
+    SpanWalker walker(t, ox, oy);
+    Span s;
+    while (walker.next(s)) {
+      expect_same(s, t, ps, base, "case " + std::to_string(c) + " row " + std::to_string(s.y));
+      if (HasFatalFailure()) return;
+      ++spans;
+    }
+  }
+  EXPECT_GT(spans, cases);  // the triangles did cover something
+}
+
+TEST(Pixel, FusedSpanMatchesReferenceAtClampBounds) {
+  // Synthetic planes whose ends sit on either side of 0 and of the format's maximum, with steps
+  // up to the overflow guard of the clamp-free loop, so both loops of every key are taken.
+  Harness h(0xc1a4b);
+  const int cases = cases_from_env(3000);
+  VideoMemory base(kMem);
+  h.fill(base);
+  int unclamped = 0, clamped = 0;
+  for (int c = 0; c < cases; ++c) {
+    const PixelState ps = h.state();
+    Triangle t;
+    t.fog_dmax = h.uf(0.0f, 20.0f);
+    Span s;
+    s.y = static_cast<int>(h.u(kH));
+    s.x0 = static_cast<int>(h.u(kW));
+    s.x1 = s.x0 + 1 + static_cast<int>(h.u(static_cast<uint32_t>(kW - s.x0)));
+    const int64_t n = s.x1 - s.x0;
+    for (int p = 0; p < kPlaneCount; ++p) {
+      const int64_t max = p == kPlaneZ ? (ps.z24 ? 0xFFFFFF : 0xFFFF) : (p == kPlaneFog ? 256 : 255);
+      // Ends chosen near the bounds, in units of the LSB (1 << 24), then a few LSBs of jitter.
+      const int64_t lo = (h.u(2) ? 0 : max) - 2 + h.u(5), hi = (h.u(2) ? 0 : max) - 2 + h.u(5);
+      const int64_t a = (lo << 24) + static_cast<int64_t>(h.u(1u << 24)) - (int64_t{1} << 23);
+      const int64_t b = (hi << 24) + static_cast<int64_t>(h.u(1u << 24)) - (int64_t{1} << 23);
+      s.start[p] = a;
+      t.plane[p].dx = n > 1 ? (b - a) / (n - 1) : static_cast<int64_t>(h.rng() % (int64_t{1} << 30));
+    }
+    s.start[kPlaneQ] = 1 + static_cast<int64_t>(h.u(1u << 24));
+    t.plane[kPlaneQ].dx = static_cast<int64_t>(h.u(1u << 12)) - (1 << 11);
+    s.start[kPlaneDQ] = static_cast<int64_t>(h.u(1u << 24));
+    t.plane[kPlaneDQ].dx = static_cast<int64_t>(h.u(1u << 12)) - (1 << 11);
+    if (h.u(16) == 0) t.plane[kPlaneR].dx = int64_t{1} << (47 + h.u(3));  // around the overflow guard
+    const uint32_t zaddr = ps.depth_base + static_cast<uint32_t>(s.y) * ps.depth_pitch +
+                           static_cast<uint32_t>(s.x0) * depth_bytes(ps.z24);
+    const uint32_t caddr = ps.color_base + static_cast<uint32_t>(s.y) * ps.color_pitch +
+                           static_cast<uint32_t>(s.x0) * color_bytes(ps.rgb565);
+    if (fused_span_applies(s, ps, zaddr, caddr)) (span_key(s, t, ps).clamp ? clamped : unclamped)++;
+    expect_same(s, t, ps, base, "case " + std::to_string(c));
+    if (HasFatalFailure()) return;
+  }
+  EXPECT_GT(unclamped, cases / 20);
+  EXPECT_GT(clamped, cases / 20);
+}
+
+TEST(Pixel, FusedSpanLeavesOverlappingRowsAndUnitsToTheReference) {
+  PixelState ps;
+  Span s;
+  s.x0 = 0;
+  s.x1 = 8;
+  ps.depth_base = 0;
+  EXPECT_FALSE(fused_span_applies(s, ps, 0, 8));   // colour row starts inside the depth row
+  EXPECT_TRUE(fused_span_applies(s, ps, 0, 16));   // 8 Z16 samples end at byte 16
+  ps.color_bias_lsb = 1;
+  EXPECT_FALSE(fused_span_applies(s, ps, 0, 16));  // fault injection runs the reference
+  ps.color_bias_lsb = 0;
+  s.x1 = 0;
+  EXPECT_FALSE(fused_span_applies(s, ps, 0, 16));  // empty span
+}
