@@ -420,6 +420,15 @@ void core_shade_span(benchmark::State& st) {
   time_shade_span(st, &core::shade_span);
 }
 
+// The generic path the fused loops replace (and are tested against), on the same spans.
+void core_shade_span_reference(benchmark::State& st) {
+  if (g_work->draws.empty()) {
+    st.SkipWithError("the scene draws nothing");
+    return;
+  }
+  time_shade_span(st, &core::shade_span_reference);
+}
+
 // ---- The proposed replacement (prototypes.h), on the same work -----------------------------
 
 void proto_shade_span(benchmark::State& st) {
@@ -559,6 +568,7 @@ int run(int argc, char** argv) {
   benchmark::RegisterBenchmark("core/setup", core_setup)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("core/span_walker", core_span_walker)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("core/shade_span", core_shade_span)->Unit(benchmark::kMicrosecond);
+  benchmark::RegisterBenchmark("core/shade_span_reference", core_shade_span_reference)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("proto/shade_span", proto_shade_span)->Unit(benchmark::kMicrosecond);
   benchmark::RunSpecifiedBenchmarks();
   benchmark::Shutdown();

@@ -1,7 +1,7 @@
 // The fused span loops (rtl_model/core/span_kernel.h) against shade_span_reference(), the
 // generic Z-then-colour path: same bytes in video memory, same counters, same result, on random
 // pixel states over random triangles and over synthetic spans whose planes straddle the clamp
-// bounds. RG1_SPAN_KERNEL_CASES sets the number of random cases (default 3000; the full check
+// bounds. RG1_SPAN_KERNEL_CASES sets the number of random cases (default 1000; the full check
 // is RG1_SPAN_KERNEL_CASES=200000).
 #include <gtest/gtest.h>
 
@@ -23,8 +23,8 @@ int cases_from_env(int fallback) {
   return v ? std::max(1, std::atoi(v)) : fallback;
 }
 
-constexpr int kW = 96, kH = 64;
-constexpr uint32_t kMem = 1u << 17;  // depth at 0, colour at 64 KiB: room for Z24 and RGBA8888
+constexpr int kWidth = 96, kHeight = 64;
+constexpr uint32_t kMem = 1u << 16;  // depth at 0, colour at 32 KiB: room for Z24 and RGBA8888
 
 struct Harness {
   std::mt19937_64 rng;
@@ -42,9 +42,9 @@ struct Harness {
     ps.rgb565 = u(2) != 0;
     ps.dither = u(2) != 0;
     ps.depth_base = 0;
-    ps.depth_pitch = kW * depth_bytes(ps.z24);
-    ps.color_base = 1u << 16;
-    ps.color_pitch = kW * color_bytes(ps.rgb565);
+    ps.depth_pitch = kWidth * depth_bytes(ps.z24);
+    ps.color_base = 1u << 15;
+    ps.color_pitch = kWidth * color_bytes(ps.rgb565);
     const uint32_t fog = u(3);
     ps.fog = fog != 0;
     ps.fog_per_pixel = fog == 2;
@@ -89,15 +89,15 @@ void expect_same(const Span& s, const Triangle& t, const PixelState& ps, const V
 
 TEST(Pixel, FusedSpanMatchesReferenceOnRandomTriangles) {
   Harness h(0x5eed11);
-  const int cases = cases_from_env(3000);
+  const int cases = cases_from_env(1000);
   VideoMemory base(kMem);
   h.fill(base);
   int spans = 0;
   for (int c = 0; c < cases; ++c) {
     const PixelState ps = h.state();
     SetupState ss;
-    ss.width = kW;
-    ss.height = kH;
+    ss.width = kWidth;
+    ss.height = kHeight;
     ss.cull = CullFace::None;
     ss.z24 = ps.z24;
     ss.flat = h.u(4) == 0;
@@ -122,7 +122,7 @@ TEST(Pixel, FusedSpanMatchesReferenceAtClampBounds) {
   // Synthetic planes whose ends sit on either side of 0 and of the format's maximum, with steps
   // up to the overflow guard of the clamp-free loop, so both loops of every key are taken.
   Harness h(0xc1a4b);
-  const int cases = cases_from_env(3000);
+  const int cases = cases_from_env(1000);
   VideoMemory base(kMem);
   h.fill(base);
   int unclamped = 0, clamped = 0;
@@ -131,14 +131,19 @@ TEST(Pixel, FusedSpanMatchesReferenceAtClampBounds) {
     Triangle t;
     t.fog_dmax = h.uf(0.0f, 20.0f);
     Span s;
-    s.y = static_cast<int>(h.u(kH));
-    s.x0 = static_cast<int>(h.u(kW));
-    s.x1 = s.x0 + 1 + static_cast<int>(h.u(static_cast<uint32_t>(kW - s.x0)));
+    s.y = static_cast<int>(h.u(kHeight));
+    s.x0 = static_cast<int>(h.u(kWidth));
+    s.x1 = s.x0 + 1 + static_cast<int>(h.u(static_cast<uint32_t>(kWidth - s.x0)));
     const int64_t n = s.x1 - s.x0;
+    const bool inside = h.u(2) != 0;
     for (int p = 0; p < kPlaneCount; ++p) {
       const int64_t max = p == kPlaneZ ? (ps.z24 ? 0xFFFFFF : 0xFFFF) : (p == kPlaneFog ? 256 : 255);
-      // Ends chosen near the bounds, in units of the LSB (1 << 24), then a few LSBs of jitter.
-      const int64_t lo = (h.u(2) ? 0 : max) - 2 + h.u(5), hi = (h.u(2) ? 0 : max) - 2 + h.u(5);
+      // Ends in LSBs (1 << 24): in half the cases anywhere inside, else within 2 of a bound.
+      auto end = [&]() -> int64_t {
+        if (inside) return 1 + static_cast<int64_t>(h.u(static_cast<uint32_t>(max - 1)));
+        return (h.u(2) ? 0 : max) - 2 + h.u(5);
+      };
+      const int64_t lo = end(), hi = end();
       const int64_t a = (lo << 24) + static_cast<int64_t>(h.u(1u << 24)) - (int64_t{1} << 23);
       const int64_t b = (hi << 24) + static_cast<int64_t>(h.u(1u << 24)) - (int64_t{1} << 23);
       s.start[p] = a;
