@@ -118,9 +118,9 @@ SetupOutcome setup_fixed(const SetupState& s, const SetupInput& in, Triangle& t)
   const int64_t sum_c = t.C[0] + t.C[1] + t.C[2];
   for (int p = 0; p < t.plane_count; ++p) {
     Plane& pl = t.plane[p];
-    if (val[p][0] == val[p][1] && val[p][1] == val[p][2]) {
+    if (in.val[p][0] == in.val[p][1] && in.val[p][1] == in.val[p][2]) {
       pl.nx = pl.ny = 0;
-      pl.nc = static_cast<i128>(val[p][0]) * sum_c;
+      pl.nc = static_cast<i128>(in.val[p][0]) * sum_c;
       pl.dx = pl.dy = 0;
       continue;
     }

@@ -243,11 +243,11 @@ TEST(Rtl, UnitListIsParsedAgainstTheTable) {
   EXPECT_EQ(render::parse_rtl_units("color, zunit"), (std::vector<std::string>{"zunit", "color"}));
   EXPECT_EQ(render::parse_rtl_units("color,raster"), (std::vector<std::string>{"raster", "color"}));
   EXPECT_EQ(render::parse_rtl_units("color,color"), (std::vector<std::string>{"color"}));
-  EXPECT_THROW(render::parse_rtl_units("zunit,setup"), std::invalid_argument);
+  EXPECT_THROW(render::parse_rtl_units("zunit,resolve"), std::invalid_argument);
   EXPECT_THROW(render::parse_rtl_units("zunit,"), std::invalid_argument);
   try {
-    render::parse_rtl_units("setup");
-    ADD_FAILURE() << "setup is not an RTL unit yet";
+    render::parse_rtl_units("resolve");
+    ADD_FAILURE() << "resolve is not an RTL unit yet";
   } catch (const std::invalid_argument& e) {
     EXPECT_NE(std::string(e.what()).find("raster, zunit, fog, color"), std::string::npos) << e.what();
   }

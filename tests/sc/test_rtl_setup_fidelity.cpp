@@ -46,8 +46,8 @@ TEST(Rtl, FidelityWithTheRtlSetupRendersEverySceneIdentically) {
     }
     ASSERT_TRUE(r.timing && r.approx_reference) << file;
     EXPECT_EQ(r.rtl_units, (std::vector<std::string>{"setup"}));
-    // Setup's busy cycles are the RTL's; the units after it keep their cost models.
-    EXPECT_NE(r.timing->end.unit[sc::kSetup].busy, r.approx_reference->end.unit[sc::kSetup].busy) << file;
+    // Setup's busy cycles are the RTL's (FidelityChargesSetupItsRtlClocks... checks how); the
+    // units after it keep their cost models.
     for (int u = sc::kRaster; u < sc::kUnitCount; ++u)
       EXPECT_EQ(r.timing->end.unit[u].busy, r.approx_reference->end.unit[u].busy) << file << " " << sc::unit_name(u);
   }

@@ -105,6 +105,10 @@ TEST(Waves, RtlRenderWritesAnFstPerUnitAndAVcd) {
     rtl::test::FstHeader h;
     ASSERT_TRUE(rtl::test::read_fst_header(fst, h)) << fst;
     EXPECT_EQ(h.timescale, -9);
+    if (unit == "fog") {  // the quad has no fog: the fog unit is never clocked
+      EXPECT_EQ(h.end_time, 0u) << fst;
+      continue;
+    }
     EXPECT_GT(h.end_time, 0u) << fst << ": the unit ran, its clocks are the time";
     EXPECT_EQ(h.end_time % 10, 5u) << fst << ": the last dump is a rising edge";
     EXPECT_GT(h.vars, 10u);

@@ -75,7 +75,7 @@ TEST(ChipFile, UnknownPresetListsThePresets) {
     render::load_chip("rg1-999", o);
     ADD_FAILURE();
   } catch (const scene::SceneError& e) {
-    EXPECT_NE(e.message().find("rg1-100, rg1-125-4p, rg1-50"), std::string::npos) << e.what();
+    EXPECT_NE(e.message().find("rg1-100, rg1-100-calibrated, rg1-125-4p, rg1-50"), std::string::npos) << e.what();
   }
   EXPECT_THROW(render::load_chip("/nonexistent/chip.json", o), scene::SceneError);
 }
@@ -129,8 +129,8 @@ TEST(Tunables, EveryTimingParameterIsInTheRegistry) {
   }
   // TimingConfig's fields, counted by hand against the struct (rtl_model/sc/timing_config.h):
   // 6 chip-level (all but memory_clock_hz and trace_interval_cycles, which is instrumentation),
-  // 16 cost, 5 memory plus its clock, 4 bus, 4 scanout; plus memory size and the vertex cache.
-  EXPECT_EQ(render::tunables().size(), 6u + 16u + 6u + 4u + 4u + 2u);
+  // 18 cost, 5 memory plus its clock, 4 bus, 4 scanout; plus memory size and the vertex cache.
+  EXPECT_EQ(render::tunables().size(), 6u + 18u + 6u + 4u + 4u + 2u);
 }
 
 TEST(Tunables, SetTextChecksTypeAndRange) {
