@@ -221,7 +221,7 @@ TEST(Rtl, FogEveryFunctionAtTheCorners) {
   std::vector<FogSample> v;
   for (const FogCoeffs& c : coeffs) {
     for (const int64_t q : qs) {
-      const int64_t vs[] = {0, 1, -1, q / 2, q - 1, q, q == big ? q : q + 1, q / 3, big, small, q / 1000};
+      const int64_t vs[] = {0, 1, -1, q / 2, q == small ? q : q - 1, q, q == big ? q : q + 1, q / 3, big, small, q / 1000};
       for (const int64_t x : vs) v.push_back(FogSample{c, x, q});
     }
     // Per-vertex plane values at the rounding and clamping edges.

@@ -144,8 +144,9 @@ TEST(Pixel, FusedSpanMatchesReferenceAtClampBounds) {
         return (h.u(2) ? 0 : max) - 2 + h.u(5);
       };
       const int64_t lo = end(), hi = end();
-      const int64_t a = (lo << 24) + static_cast<int64_t>(h.u(1u << 24)) - (int64_t{1} << 23);
-      const int64_t b = (hi << 24) + static_cast<int64_t>(h.u(1u << 24)) - (int64_t{1} << 23);
+      // A multiply, not a shift: lo and hi may be negative (below the bound).
+      const int64_t a = lo * (int64_t{1} << 24) + static_cast<int64_t>(h.u(1u << 24)) - (int64_t{1} << 23);
+      const int64_t b = hi * (int64_t{1} << 24) + static_cast<int64_t>(h.u(1u << 24)) - (int64_t{1} << 23);
       s.start[p] = a;
       t.plane[p].dx = n > 1 ? (b - a) / (n - 1) : static_cast<int64_t>(h.rng() % (int64_t{1} << 30));
     }
