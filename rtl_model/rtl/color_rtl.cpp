@@ -8,7 +8,7 @@
 
 #include "Vrg1_color.h"
 #include "verilated.h"
-#include "rtl_model/rtl/fst_wave.h"
+#include "rtl_model/rtl/verilated_unit.h"
 
 namespace rg1::rtl {
 
@@ -20,39 +20,13 @@ constexpr uint64_t kWatchdogCycles = 100000;
 
 }  // namespace
 
-struct ColorUnitRtl::Impl {
-  explicit Impl(const ColorRtlEnv& e) : env(e), rng(e.seed) {
-    ctx.debug(0);
-    ctx.randReset(0);
-    current();
-    top = std::make_unique<Vrg1_color>(&ctx, "color");
-    top->rst_ni = 0;
-    top->clk_i = 0;
-    top->in_valid_i = 0;
-    top->mem_wr_ready_i = 0;
-    top->cnt_clear_i = 0;
-    for (int i = 0; i < 2; ++i) tick();
-    top->rst_ni = 1;
-    top->eval();
-  }
-  ~Impl() {
-    wave.close();
-    current();
-    top->final();
-    top.reset();
-  }
-
-  // Each unit has its own context; Verilator reaches it through a thread-local "current" one
-  // (see ZUnitRtl), so every entry point makes this one current first.
-  void current() { Verilated::threadContextp(&ctx); }
-
-  // A reset clock: not counted.
-  void tick() {
-    top->clk_i = 0;
-    top->eval();
-    top->clk_i = 1;
-    top->eval();
-  }
+struct ColorUnitRtl::Impl : VerilatedUnit<Vrg1_color> {
+  explicit Impl(const ColorRtlEnv& e)
+      : VerilatedUnit<Vrg1_color>("color", [](auto& t) {
+          t.in_valid_i = 0;
+          t.mem_wr_ready_i = 0;
+          t.cnt_clear_i = 0;
+        }), env(e), rng(e.seed) {}
 
   void drive(const ColorSample& x) {
     top->in_addr_i = x.addr;
@@ -116,13 +90,10 @@ struct ColorUnitRtl::Impl {
     return st;
   }
 
-  VerilatedContext ctx;
-  std::unique_ptr<Vrg1_color> top;
   ColorRtlEnv env;
   StallRng rng;
   std::vector<ColorSample> scratch;  // process_span's samples, kept to avoid an allocation per span
   uint64_t cycle = 0;
-  FstWave wave;  // off until trace_to
 };
 
 ColorUnitRtl::ColorUnitRtl(const ColorRtlEnv& env) : impl_(std::make_unique<Impl>(env)) {}

@@ -7,7 +7,7 @@
 
 #include "Vrg1_fog.h"
 #include "verilated.h"
-#include "rtl_model/rtl/fst_wave.h"
+#include "rtl_model/rtl/verilated_unit.h"
 
 namespace rg1::rtl {
 
@@ -38,37 +38,12 @@ constexpr uint64_t kSlopeMask = (uint64_t{1} << 37) - 1;  // in_g_i is 37 bits
 
 }  // namespace
 
-struct FogUnitRtl::Impl {
-  explicit Impl(const FogRtlEnv& e) : env(e), rng(e.seed) {
-    ctx.debug(0);
-    ctx.randReset(0);
-    current();
-    top = std::make_unique<Vrg1_fog>(&ctx, "fog");
-    top->rst_ni = 0;
-    top->clk_i = 0;
-    top->in_valid_i = 0;
-    top->out_ready_i = 0;
-    for (int i = 0; i < 2; ++i) tick();
-    top->rst_ni = 1;
-    top->eval();
-  }
-  ~Impl() {
-    wave.close();
-    current();
-    top->final();
-    top.reset();
-  }
-
-  // Each unit has its own context; Verilator reaches it through a thread-local "current" one
-  // (see ZUnitRtl), so every entry point makes this one current first.
-  void current() { Verilated::threadContextp(&ctx); }
-
-  void tick() {  // a reset clock: not counted
-    top->clk_i = 0;
-    top->eval();
-    top->clk_i = 1;
-    top->eval();
-  }
+struct FogUnitRtl::Impl : VerilatedUnit<Vrg1_fog> {
+  explicit Impl(const FogRtlEnv& e)
+      : VerilatedUnit<Vrg1_fog>("fog", [](auto& t) {
+          t.in_valid_i = 0;
+          t.out_ready_i = 0;
+        }), env(e), rng(e.seed) {}
 
   void drive(const FogSample& x) {
     const PortFunc pf = port_func(x.c.func);
@@ -129,13 +104,10 @@ struct FogUnitRtl::Impl {
     return st;
   }
 
-  VerilatedContext ctx;
-  std::unique_ptr<Vrg1_fog> top;
   FogRtlEnv env;
   StallRng rng;
   std::vector<FogSample> scratch;  // process_span's samples, kept to avoid an allocation per span
   uint64_t cycle = 0;
-  FstWave wave;  // off until trace_to
 };
 
 FogUnitRtl::FogUnitRtl(const FogRtlEnv& env) : impl_(std::make_unique<Impl>(env)) {}

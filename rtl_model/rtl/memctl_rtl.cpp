@@ -4,43 +4,22 @@
 
 #include "Vrg1_memctl.h"
 #include "verilated.h"
-#include "rtl_model/rtl/fst_wave.h"
+#include "rtl_model/rtl/verilated_unit.h"
 
 namespace rg1::rtl {
 
-struct MemCtlRtl::Impl {
-  Impl() {
-    ctx.debug(0);
-    ctx.randReset(0);
-    current();
-    top = std::make_unique<Vrg1_memctl>(&ctx, "memctl");
-    top->rst_ni = 0;
-    top->clk_i = 0;
-    top->cnt_clear_i = 0;
-    for (uint32_t c = 0; c < mem::kPortCount; ++c) {
-      top->req_valid_i[c] = 0;
-      top->rsp_ready_i[c] = 0;
-    }
-    for (int i = 0; i < 2; ++i) {
-      top->clk_i = 0;
-      top->eval();
-      top->clk_i = 1;
-      top->eval();
-    }
-    top->rst_ni = 1;
-    top->clk_i = 0;
+struct MemCtlRtl::Impl : VerilatedUnit<Vrg1_memctl> {
+  Impl()
+      : VerilatedUnit<Vrg1_memctl>("memctl", [](auto& t) {
+          t.cnt_clear_i = 0;
+          for (uint32_t c = 0; c < mem::kPortCount; ++c) {
+            t.req_valid_i[c] = 0;
+            t.rsp_ready_i[c] = 0;
+          }
+        }) {
+    top->clk_i = 0;  // the first counted clock starts from its low phase
     top->eval();
   }
-  ~Impl() {
-    wave.close();
-    current();
-    top->final();
-    top.reset();
-  }
-
-  // Each model has its own context; make it Verilator's thread-current one before evaluating or
-  // destroying (zunit_rtl.cpp explains why several units in one process need this).
-  void current() { Verilated::threadContextp(&ctx); }
 
   void step(const mem::MemCtlIn& in, mem::MemCtlOut& out) {
     const uint32_t n = cfg.clients;
@@ -86,10 +65,7 @@ struct MemCtlRtl::Impl {
   }
 
   mem::MemCtlConfig cfg = verilated_config();
-  VerilatedContext ctx;
-  std::unique_ptr<Vrg1_memctl> top;
   uint64_t cycle = 0;
-  FstWave wave;  // off until trace_to
 };
 
 mem::MemCtlConfig MemCtlRtl::verilated_config() { return mem::MemCtlConfig{}; }

@@ -6,7 +6,7 @@
 #include "Vrg1_raster.h"
 #include "rtl_model/rtl/sim_env.h"
 #include "verilated.h"
-#include "rtl_model/rtl/fst_wave.h"
+#include "rtl_model/rtl/verilated_unit.h"
 
 namespace rg1::rtl {
 
@@ -36,37 +36,12 @@ void check_job(const core::RasterJob& j, size_t index) {
 
 }  // namespace
 
-struct RasterRtl::Impl {
-  explicit Impl(const RasterRtlEnv& e) : env(e), rng(e.seed) {
-    ctx.debug(0);
-    ctx.randReset(0);
-    current();
-    top = std::make_unique<Vrg1_raster>(&ctx, "raster");
-    top->rst_ni = 0;
-    top->clk_i = 0;
-    top->in_valid_i = 0;
-    top->out_ready_i = 0;
-    for (int i = 0; i < 2; ++i) tick();
-    top->rst_ni = 1;
-    top->eval();
-  }
-  ~Impl() {
-    wave.close();
-    current();
-    top->final();
-    top.reset();
-  }
-
-  // Each unit has its own VerilatedContext; make it the thread's current one before evaluating
-  // or destroying the model (see ZUnitRtl: several units alive in one process).
-  void current() { Verilated::threadContextp(&ctx); }
-
-  void tick() {  // a reset clock, not counted
-    top->clk_i = 0;
-    top->eval();
-    top->clk_i = 1;
-    top->eval();
-  }
+struct RasterRtl::Impl : VerilatedUnit<Vrg1_raster> {
+  explicit Impl(const RasterRtlEnv& e)
+      : VerilatedUnit<Vrg1_raster>("raster", [](auto& t) {
+          t.in_valid_i = 0;
+          t.out_ready_i = 0;
+        }), env(e), rng(e.seed) {}
 
   // Puts the job on the input port; it stays there until its handshake. The plane values at the
   // box origin for this sample offset are setup's (core::plane_at, one rounded division each).
@@ -186,12 +161,9 @@ struct RasterRtl::Impl {
     return st;
   }
 
-  VerilatedContext ctx;
-  std::unique_ptr<Vrg1_raster> top;
   RasterRtlEnv env;
   StallRng rng;
   uint64_t cycle = 0;
-  FstWave wave;  // off until trace_to
 };
 
 RasterRtl::RasterRtl(const RasterRtlEnv& env) : impl_(std::make_unique<Impl>(env)) {}

@@ -6,7 +6,7 @@
 #include "Vrg1_setup.h"
 #include "rtl_model/rtl/sim_env.h"
 #include "verilated.h"
-#include "rtl_model/rtl/fst_wave.h"
+#include "rtl_model/rtl/verilated_unit.h"
 
 namespace rg1::rtl {
 
@@ -51,37 +51,12 @@ void check_state(const core::SetupState& s) {
 
 }  // namespace
 
-struct SetupRtl::Impl {
-  explicit Impl(const SetupRtlEnv& e) : env(e), rng(e.seed) {
-    ctx.debug(0);
-    ctx.randReset(0);
-    current();
-    top = std::make_unique<Vrg1_setup>(&ctx, "setup");
-    top->rst_ni = 0;
-    top->clk_i = 0;
-    top->in_valid_i = 0;
-    top->out_ready_i = 0;
-    for (int i = 0; i < 2; ++i) tick();
-    top->rst_ni = 1;
-    top->eval();
-  }
-  ~Impl() {
-    wave.close();
-    current();
-    top->final();
-    top.reset();
-  }
-
-  // Each unit has its own VerilatedContext; make it the thread's current one before evaluating
-  // or destroying the model (see ZUnitRtl: several units alive in one process).
-  void current() { Verilated::threadContextp(&ctx); }
-
-  void tick() {  // a reset clock, not counted
-    top->clk_i = 0;
-    top->eval();
-    top->clk_i = 1;
-    top->eval();
-  }
+struct SetupRtl::Impl : VerilatedUnit<Vrg1_setup> {
+  explicit Impl(const SetupRtlEnv& e)
+      : VerilatedUnit<Vrg1_setup>("setup", [](auto& t) {
+          t.in_valid_i = 0;
+          t.out_ready_i = 0;
+        }), env(e), rng(e.seed) {}
 
   // The draw's state; it stays on the port for the whole run.
   void state(const core::SetupState& s) {
@@ -201,12 +176,9 @@ struct SetupRtl::Impl {
     return st;
   }
 
-  VerilatedContext ctx;
-  std::unique_ptr<Vrg1_setup> top;
   SetupRtlEnv env;
   StallRng rng;
   uint64_t cycle = 0;
-  FstWave wave;  // off until trace_to
 };
 
 SetupRtl::SetupRtl(const SetupRtlEnv& env) : impl_(std::make_unique<Impl>(env)) {}

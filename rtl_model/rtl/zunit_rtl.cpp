@@ -8,7 +8,7 @@
 
 #include "Vrg1_zunit.h"
 #include "verilated.h"
-#include "rtl_model/rtl/fst_wave.h"
+#include "rtl_model/rtl/verilated_unit.h"
 
 namespace rg1::rtl {
 
@@ -27,42 +27,13 @@ struct PendingRead {
 
 }  // namespace
 
-struct ZUnitRtl::Impl {
-  explicit Impl(const ZRtlEnv& e) : env(e), rng(e.seed) {
-    ctx.debug(0);
-    ctx.randReset(0);
-    current();
-    top = std::make_unique<Vrg1_zunit>(&ctx, "zunit");
-    top->rst_ni = 0;
-    top->clk_i = 0;
-    top->in_valid_i = 0;
-    top->mem_rd_rsp_valid_i = 0;
-    top->cnt_clear_i = 0;
-    for (int i = 0; i < 2; ++i) tick(false);
-    top->rst_ni = 1;
-    top->eval();
-  }
-  ~Impl() {
-    wave.close();
-    current();
-    top->final();
-    top.reset();
-  }
-
-  // Verilator reaches some context state through a thread-local "current context" (the model's
-  // scopes unregister through it on destruction, assertions report through it). With several
-  // units alive, or one destroyed, it may point at another instance's context, or a dead one.
-  void current() { Verilated::threadContextp(&ctx); }
-
-  // One clock: the low phase lets the combinational outputs settle on this cycle's inputs, the
-  // rising edge commits. `count` is false only during reset.
-  void tick(bool count) {
-    top->clk_i = 0;
-    top->eval();
-    top->clk_i = 1;
-    top->eval();
-    if (count) ++cycle;
-  }
+struct ZUnitRtl::Impl : VerilatedUnit<Vrg1_zunit> {
+  explicit Impl(const ZRtlEnv& e)
+      : VerilatedUnit<Vrg1_zunit>("zunit", [](auto& t) {
+          t.in_valid_i = 0;
+          t.mem_rd_rsp_valid_i = 0;
+          t.cnt_clear_i = 0;
+        }), env(e), rng(e.seed) {}
 
   ZRtlStats run(const ZSample* s, size_t n, core::VideoMemory& mem, uint8_t* pass) {
     current();
@@ -151,14 +122,11 @@ struct ZUnitRtl::Impl {
     return st;
   }
 
-  VerilatedContext ctx;
-  std::unique_ptr<Vrg1_zunit> top;
   ZRtlEnv env;
   StallRng rng;
   std::deque<PendingRead> reads;
   std::vector<ZSample> scratch;  // process_span's samples, kept to avoid an allocation per span
   uint64_t cycle = 0;
-  FstWave wave;  // off until trace_to
 };
 
 ZUnitRtl::ZUnitRtl(const ZRtlEnv& env) : impl_(std::make_unique<Impl>(env)) {}
