@@ -46,37 +46,6 @@ inline uint32_t depth_outcome(uint32_t zin, uint32_t stored) {
          static_cast<uint32_t>(zin > stored) << 2;
 }
 
-// fog_amount() (tnl.cpp) with the span's constants taken out of the sample loop: the same
-// operations in the same order, so the same binary32 result (rcp(end - start) is one value).
-class PixelFog {
- public:
-  explicit PixelFog(const PixelState& ps)
-      : kind_(ps.fog_kind), start_(ps.fog_start), density_(max_nan_lo(ps.fog_density, 0.0f)),
-        step_(ps.fog_end == ps.fog_start), inv_range_(step_ ? 0.0f : rcp(ps.fog_end - ps.fog_start)) {}
-  // The fog amount f9 (0..256) at eye distance d.
-  uint32_t f9(float d) const {
-    float f = 0.0f;
-    switch (kind_) {
-      case FogKind::Off: return 0;
-      case FogKind::Linear: f = step_ ? (d >= start_ ? 1.0f : 0.0f) : (d - start_) * inv_range_; break;
-      case FogKind::Exp: f = 1.0f - exp_core(0.0f - density_ * d); break;
-      case FogKind::Exp2: {
-        const float rd = density_ * d;
-        f = 1.0f - exp_core(0.0f - rd * rd);
-        break;
-      }
-    }
-    // clamp01 turns NaN into 0, so the sum lies in [0.5, 256.5] and truncation is floor.
-    return static_cast<uint32_t>(clamp01(f) * 256.0f + 0.5f);
-  }
-
- private:
-  FogKind kind_;
-  float start_, density_;
-  bool step_;
-  float inv_range_;
-};
-
 template <SpanZ kZ, SpanFog kFog, bool kRgb565, bool kClamp>
 void fused_loop(const Span& s, const Triangle& t, const PixelState& ps, uint8_t* zrow, uint8_t* crow, uint32_t n,
                 uint32_t& passed) {
@@ -89,22 +58,14 @@ void fused_loop(const Span& s, const Triangle& t, const PixelState& ps, uint8_t*
   int64_t z = s.start[kPlaneZ] + kHalf, r = s.start[kPlaneR] + kHalf, g = s.start[kPlaneG] + kHalf,
           b = s.start[kPlaneB] + kHalf;
   const int64_t dz = t.plane[kPlaneZ].dx, dr = t.plane[kPlaneR].dx, dg = t.plane[kPlaneG].dx, db = t.plane[kPlaneB].dx;
-  int64_t f = 0, df = 0, q = 0, dq = 0, dd = 0, ddd = 0;
+  int64_t f = 0, df = 0;
   if constexpr (kFog == SpanFog::kVertex) {
     f = s.start[kPlaneFog] + kHalf;
     df = t.plane[kPlaneFog].dx;
   }
-  if constexpr (kFog == SpanFog::kPixel) {
-    q = s.start[kPlaneQ];
-    dq = t.plane[kPlaneQ].dx;
-    dd = s.start[kPlaneDQ];
-    ddd = t.plane[kPlaneDQ].dx;
-  }
-  const PixelFog pixel_fog(ps);
-  const float dmax = t.fog_dmax;
   uint32_t count = 0;
   // Planes a key leaves out are dead stores here, which the compiler drops.
-  for (uint32_t i = 0; i < n; ++i, z += dz, r += dr, g += dg, b += db, f += df, q += dq, dd += ddd) {
+  for (uint32_t i = 0; i < n; ++i, z += dz, r += dr, g += dg, b += db, f += df) {
     if constexpr (kZ != SpanZ::kNone) {
       using Word = std::conditional_t<kZ == SpanZ::kZ24, uint32_t, uint16_t>;
       const int64_t zr = z >> kFracBits;
@@ -128,15 +89,9 @@ void fused_loop(const Span& s, const Triangle& t, const PixelState& ps, uint8_t*
       cg = static_cast<uint32_t>(g >> kFracBits);
       cb = static_cast<uint32_t>(b >> kFracBits);
     }
-    if constexpr (kFog != SpanFog::kNone) {
-      uint32_t a;
-      if constexpr (kFog == SpanFog::kVertex) {
-        const int64_t fr = f >> kFracBits;
-        a = static_cast<uint32_t>(kClamp ? clamp_to(fr, kFogFull) : fr);
-      } else {
-        const float d = q > 0 ? dmax * (static_cast<float>(dd) / static_cast<float>(q)) : 0.0f;
-        a = pixel_fog.f9(d);
-      }
+    if constexpr (kFog == SpanFog::kVertex) {
+      const int64_t fr = f >> kFracBits;
+      const uint32_t a = static_cast<uint32_t>(kClamp ? clamp_to(fr, kFogFull) : fr);
       cr = fog_blend(cr, fog_r, a);
       cg = fog_blend(cg, fog_g, a);
       cb = fog_blend(cb, fog_b, a);
@@ -154,15 +109,15 @@ void fused_loop(const Span& s, const Triangle& t, const PixelState& ps, uint8_t*
 
 using LoopFn = void (*)(const Span&, const Triangle&, const PixelState&, uint8_t*, uint8_t*, uint32_t, uint32_t&);
 
-// The table of loops, indexed by key_index(): z (3) x fog (3) x rgb565 (2) x clamp (2).
-constexpr size_t kLoops = 36;
+// The table of loops, indexed by key_index(): z (3) x fog (2) x rgb565 (2) x clamp (2).
+constexpr size_t kLoops = 24;
 constexpr size_t key_index(SpanZ z, SpanFog fog, bool rgb565, bool clamp) {
-  return ((static_cast<size_t>(z) * 3 + static_cast<size_t>(fog)) * 2 + (rgb565 ? 1 : 0)) * 2 + (clamp ? 1 : 0);
+  return ((static_cast<size_t>(z) * 2 + static_cast<size_t>(fog)) * 2 + (rgb565 ? 1 : 0)) * 2 + (clamp ? 1 : 0);
 }
 template <size_t kIndex>
 constexpr LoopFn loop_at() {
-  constexpr auto z = static_cast<SpanZ>(kIndex / 12);
-  constexpr auto fog = static_cast<SpanFog>(kIndex / 4 % 3);
+  constexpr auto z = static_cast<SpanZ>(kIndex / 8);
+  constexpr auto fog = static_cast<SpanFog>(kIndex / 4 % 2);
   return fused_loop<z, fog, (kIndex / 2 % 2) != 0, (kIndex % 2) != 0>;
 }
 template <size_t... kI>
@@ -170,7 +125,7 @@ constexpr std::array<LoopFn, sizeof...(kI)> make_loops(std::index_sequence<kI...
   return {loop_at<kI>()...};
 }
 constexpr std::array<LoopFn, kLoops> kLoopTable = make_loops(std::make_index_sequence<kLoops>{});
-static_assert(key_index(SpanZ::kZ24, SpanFog::kPixel, true, true) == kLoops - 1, "table covers every key");
+static_assert(key_index(SpanZ::kZ24, SpanFog::kVertex, true, true) == kLoops - 1, "table covers every key");
 
 }  // namespace
 
@@ -179,7 +134,7 @@ SpanKey span_key(const Span& s, const Triangle& t, const PixelState& ps) {
   const int64_t nm1 = s.x1 - s.x0 - 1;
   const bool need_z = ps.depth_test || ps.depth_write;
   k.z = !need_z ? SpanZ::kNone : (ps.z24 ? SpanZ::kZ24 : SpanZ::kZ16);
-  k.fog = !ps.fog ? SpanFog::kNone : (ps.fog_per_pixel ? SpanFog::kPixel : SpanFog::kVertex);
+  k.fog = ps.fog ? SpanFog::kVertex : SpanFog::kNone;  // per-pixel fog never gets here
   k.rgb565 = ps.rgb565;
   bool in = stays_in(s.start[kPlaneR], t.plane[kPlaneR].dx, nm1, 255) &
             stays_in(s.start[kPlaneG], t.plane[kPlaneG].dx, nm1, 255) &

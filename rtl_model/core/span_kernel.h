@@ -17,7 +17,8 @@
 namespace rg1::core {
 
 enum class SpanZ : uint8_t { kNone, kZ16, kZ24 };
-enum class SpanFog : uint8_t { kNone, kVertex, kPixel };
+// Per-pixel fog is the fixed-point fog unit's (fog.h) and takes the reference path.
+enum class SpanFog : uint8_t { kNone, kVertex };
 
 // What selects the loop. Depth test off is the same loop as the test with DepthFunc::Always, and
 // test and write both off is kNone; clamp is false when every sample's rounded values lie in
@@ -29,9 +30,9 @@ struct SpanKey {
   bool clamp = true;
 };
 
-// True when the fused path can run this span: the C++ Z and colour cores (no RTL unit
-// installed), no fault bias, a non-empty span, and colour and depth rows that do not overlap
-// (the reference finishes the Z row before it writes colour).
+// True when the fused path can run this span: the C++ Z, fog and colour cores (no RTL unit
+// installed), no per-pixel fog, no fault bias, a non-empty span, and colour and depth rows that
+// do not overlap (the reference finishes the Z row before it writes colour).
 bool fused_span_applies(const Span& s, const PixelState& ps, uint32_t zaddr, uint32_t caddr);
 
 // The key of a span that fused_span_applies() accepted.
