@@ -37,7 +37,7 @@ uint64_t setup_cycles(const CostParams& p, const chip::TriangleWork& t, int plan
   if (!t.assembled) return 0;
   uint64_t c = clip_cycles(p, t);
   c += uint64_t{p.setup_per_piece} * t.pieces;
-  c += uint64_t{p.setup_per_plane} * static_cast<uint64_t>(planes) * t.rasterized;
+  c += (uint64_t{p.setup_per_survivor} + uint64_t{p.setup_per_plane} * static_cast<uint64_t>(planes)) * t.rasterized;
   return c;
 }
 

@@ -22,8 +22,13 @@ struct CostParams {
   // Setup (the clipper is its first stage).
   uint32_t setup_per_triangle = 2;   // clip codes, trivial accept or reject
   uint32_t setup_per_clipped = 24;   // Sutherland-Hodgman against the planes it crosses
-  uint32_t setup_per_piece = 8;      // window transform, snap, edge functions, area, cull
-  uint32_t setup_per_plane = 4;      // one attribute plane equation of a surviving piece
+  // The pieces' costs follow rg1_setup.sv: every piece takes its EDGE stage (area, cull, box,
+  // edge functions) and the hand-over; one that survives adds the plane numerators and the
+  // parallel dividers (all planes at once, so no cost per plane). A serial divider would be
+  // setup_per_plane.
+  uint32_t setup_per_piece = 3;      // EDGE stage and hand-over: what a culled piece costs
+  uint32_t setup_per_survivor = 21;  // NUM stage and the 20-clock division of a piece that gets planes
+  uint32_t setup_per_plane = 0;      // per attribute plane of a surviving piece (0: parallel dividers)
   // Interpolator.
   uint32_t raster_per_triangle = 4;  // bounding box and first-row edge values
   uint32_t raster_per_span = 2;      // edge walk to the row and plane values at its start

@@ -28,7 +28,7 @@ target_link_libraries(rg1_rtl_fog_bench PRIVATE rg1_options rg1_rtl_fog)
 add_executable(rg1_rtl_raster_bench bench_raster_rtl.cpp)
 target_link_libraries(rg1_rtl_raster_bench PRIVATE rg1_options rg1_rtl_raster)
 add_executable(rg1_rtl_setup_bench bench_setup_rtl.cpp)
-target_link_libraries(rg1_rtl_setup_bench PRIVATE rg1_options rg1_rtl_setup)
+target_link_libraries(rg1_rtl_setup_bench PRIVATE rg1_options rg1_rtl_setup rg1_sc_costs)
 
 # SDRAM controller model speed, RTL and C++ reference: run by hand, quoted in docs/rtl.md.
 add_executable(rg1_memctl_bench bench_memctl_rtl.cpp)

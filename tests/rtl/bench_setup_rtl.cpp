@@ -14,7 +14,7 @@
 
 #include "rtl_model/core/setup.h"
 #include "rtl_model/rtl/setup_rtl.h"
-#include "rtl_model/sc/timing_config.h"
+#include "rtl_model/sc/cost_model.h"
 
 namespace {
 
@@ -71,8 +71,12 @@ int main(int argc, char** argv) {
     const double cpu = cpu_seconds() - c0, wall = seconds_since(w0);
     uint64_t model = 0;
     for (size_t i = 0; i < n; ++i) {
-      model += cost.setup_per_piece;
-      if (o[i] == SetupOutcome::Ok) model += uint64_t{cost.setup_per_plane} * (kPlaneZ + 1);
+      // One piece through the cost model, the clipper's share (outside the unit) left out.
+      rg1::chip::TriangleWork w;
+      w.assembled = true;
+      w.pieces = 1;
+      w.rasterized = o[i] == SetupOutcome::Ok ? 1 : 0;
+      model += rg1::sc::setup_cycles(cost, w, kPlaneZ + 1) - rg1::sc::clip_cycles(cost, w);
     }
     const double err = 100.0 * (static_cast<double>(model) - static_cast<double>(st.cycles)) / static_cast<double>(st.cycles);
     char name[32];

@@ -59,19 +59,27 @@ TEST(Timing, VertexCostGrowsWithLightsAndTheirKind) {
   EXPECT_EQ(sc::vertex_cycles(p, s), one + p.tnl_per_spot + p.tnl_per_specular + p.tnl_per_fog);
 }
 
-TEST(Timing, SetupChargesPiecesPlanesAndClipping) {
+TEST(Timing, SetupChargesPiecesSurvivorsAndClipping) {
   const sc::CostParams p;
   chip::TriangleWork t;
   EXPECT_EQ(sc::setup_cycles(p, t, 4), 0u);  // never assembled: setup never saw it
   t.assembled = true;
   t.pieces = 1;
-  const uint64_t culled = sc::setup_cycles(p, t, 4);
+  // A culled piece: the clip test and the EDGE stage, as rg1_setup takes 3 clocks for it.
+  EXPECT_EQ(sc::setup_cycles(p, t, 4), p.setup_per_triangle + 3u);
+  // One that gets planes: 24 clocks in the RTL, whatever the plane count (the planes divide at once).
   t.rasterized = 1;
-  EXPECT_EQ(sc::setup_cycles(p, t, 4), culled + 4 * p.setup_per_plane);
+  EXPECT_EQ(sc::setup_cycles(p, t, 4), p.setup_per_triangle + 24u);
+  EXPECT_EQ(sc::setup_cycles(p, t, 7), p.setup_per_triangle + 24u);
   t.clipped = true;
-  t.pieces = t.rasterized = 3;
-  EXPECT_EQ(sc::setup_cycles(p, t, 5),
-            p.setup_per_triangle + p.setup_per_clipped + 3 * p.setup_per_piece + 15 * p.setup_per_plane);
+  t.pieces = 3;
+  t.rasterized = 2;
+  EXPECT_EQ(sc::setup_cycles(p, t, 5), p.setup_per_triangle + p.setup_per_clipped + 3 * 3u + 2 * 21u);
+  EXPECT_EQ(sc::clip_cycles(p, t), p.setup_per_triangle + p.setup_per_clipped);
+  // A divider shared by the planes charges each plane.
+  sc::CostParams serial = p;
+  serial.setup_per_plane = 4;
+  EXPECT_EQ(sc::setup_cycles(serial, t, 5) - sc::setup_cycles(p, t, 5), 2 * 5 * 4u);
 }
 
 TEST(Timing, PagesMissOnceAndBanksKeepTheirRows) {
