@@ -37,28 +37,44 @@ void MemoryController::reset() {
 }
 
 uint64_t MemoryController::request_range(Client c, const MemTraffic& t, uint32_t addr, bool write, bool first) {
-  if (!model_) return first ? request_first(c, t) : request(c, t);
+  MemTraffic u = t;
+  if (m_.request_order) u.row_misses = pages_.touch(addr, static_cast<uint32_t>(t.bytes));
+  if (!model_) return first ? request_first(c, u) : request(c, u);
   scratch_.clear();
   mem::split_bursts(port_of(c), write, addr, static_cast<uint32_t>(t.bytes), model_->config(), scratch_);
-  shares_.assign(1, {c, t});
+  shares_.assign(1, {c, u});
   return play(scratch_, shares_);
+}
+
+void MemoryController::batch_shares(const std::vector<Client>& clients, const WorkBatch& b) {
+  shares_.clear();
+  uint32_t mine = 0;  // bit c: client c belongs to this unit
+  for (Client c : clients) {
+    shares_.push_back({c, b.mem[c]});
+    if (m_.request_order) shares_.back().t.row_misses = 0;
+    mine |= 1u << c;
+  }
+  if (!m_.request_order) return;
+  for (const MemRange& r : b.ranges) {
+    if (!(mine >> r.client & 1u)) continue;
+    const uint32_t misses = pages_.touch(r.addr, r.bytes);
+    for (Share& s : shares_)
+      if (s.client == r.client) s.t.row_misses += misses;
+  }
 }
 
 uint64_t MemoryController::request_batch(const std::vector<Client>& clients, const WorkBatch& b) {
   uint64_t end = now_ps();
+  batch_shares(clients, b);
   if (!model_) {
-    for (Client c : clients) {
-      const uint64_t done = request(c, b.mem[c]);
+    for (const Share& s : shares_) {
+      const uint64_t done = request(s.client, s.t);
       if (done > end) end = done;
     }
     return end;
   }
   uint32_t ports = 0;  // bit p: port p belongs to this unit
-  shares_.clear();
-  for (Client c : clients) {
-    shares_.push_back({c, b.mem[c]});
-    ports |= 1u << port_of(c);
-  }
+  for (Client c : clients) ports |= 1u << port_of(c);
   scratch_.clear();
   for (const mem::Burst& x : b.bursts)
     if (ports >> x.port & 1u) scratch_.push_back(x);

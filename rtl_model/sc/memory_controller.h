@@ -24,6 +24,7 @@
 #include "rtl_model/mem/memctl_if.h"
 #include "rtl_model/mem/traffic.h"
 #include "rtl_model/sc/cost_model.h"
+#include "rtl_model/sc/dram_pages.h"
 #include "rtl_model/sc/timing_config.h"
 #include "rtl_model/sc/unit_stats.h"
 #include "rtl_model/sc/work_batch.h"
@@ -34,7 +35,7 @@ class MemoryController {
   __extension__ typedef unsigned __int128 Wide;  // bytes x ps of a long clear can pass 2^64
 
  public:
-  MemoryController(const MemoryParams& m, uint64_t cycle_ps) : m_(m), cycle_ps_(cycle_ps) {}
+  MemoryController(const MemoryParams& m, uint64_t cycle_ps) : m_(m), cycle_ps_(cycle_ps), pages_(m) {}
 
   // The controller configuration that matches `m` (the pin models' parameters).
   static mem::MemCtlConfig controller_config(const MemoryParams& m);
@@ -167,9 +168,13 @@ class MemoryController {
     MemTraffic t;
   };
   uint64_t play(std::vector<mem::Burst>& bursts, const std::vector<Share>& traffic);
+  // shares_ = the traffic of `clients` in b; with MemoryParams::request_order their row misses
+  // are replayed from b.ranges on the controller's own open rows, now, in the order issued.
+  void batch_shares(const std::vector<Client>& clients, const WorkBatch& b);
 
   MemoryParams m_;
   uint64_t cycle_ps_;
+  DramPages pages_;  // the banks' open rows in request order (MemoryParams::request_order)
   uint64_t free_at_ = 0, busy_ps_ = 0;
   std::deque<Segment> queue_;  // reservations not yet over, contiguous from head_start_
   uint64_t head_start_ = 0;

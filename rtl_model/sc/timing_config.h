@@ -39,6 +39,11 @@ struct CostParams {
   uint32_t z_per_span = 0;
   uint32_t color_per_sample = 1;
   uint32_t color_per_span = 0;
+  // The fog unit, beside the Z unit in its stage (the stage takes the longer of the two per span):
+  // a sample a clock per pipe, plus a fixed cost per fogged span (its pipeline filling and
+  // draining; fitted to rg1_fog by rg1 calibrate).
+  uint32_t fog_per_sample = 1;
+  uint32_t fog_per_span = 0;
 };
 
 // 64-bit SDRAM at the core clock.
@@ -48,10 +53,16 @@ struct MemoryParams {
   uint32_t banks = 4;
   uint32_t row_miss_cycles = 6;    // precharge (tRP 2) + activate (tRCD 2) + CAS bubble (2)
   uint32_t burst_length = 1;       // bus beats per access: a transfer occupies whole bursts
-  // Charge each span's Z and colour bursts in the whole bus words they cover, the span's full run
-  // for a write with any sample written (byte strobes mask the rest), as the SDRAM controller RTL
-  // moves them (docs/rtl.md, "Memory controller"). Off: the batch's bytes at the bus width.
-  bool span_words = false;
+  // 1: charge each span's Z and colour bursts in the whole bus words they cover, the span's full
+  // run for a write with any sample written (byte strobes mask the rest), as the SDRAM controller
+  // RTL moves them (docs/rtl.md, "Memory controller"). 0: the batch's bytes at the bus width.
+  // A whole number, not a bool, so the tunables registry (0 or 1) can set it.
+  uint32_t span_words = 0;
+  // 1: rows are opened in the order requests reach the controller (each unit's share of a batch
+  // in turn, scanout's lines and host words between them, as the controller RTL sees them), so the
+  // banks' open rows are the controller's. 0: in the order the functional execution touches
+  // memory (a span's Z read, Z write and colour write together), scanout opening its rows afresh.
+  uint32_t request_order = 0;
 };
 
 // The host bus: 32-bit, 33 MHz, PCI-like.

@@ -40,6 +40,13 @@ struct MemTraffic {
   }
 };
 
+// One contiguous access of a client, in the order the unit issues it: what a request-order page
+// model (MemoryParams::request_order) replays when the request reaches the controller.
+struct MemRange {
+  uint32_t addr = 0, bytes = 0;
+  Client client = kZRead;
+};
+
 struct WorkBatch {
   uint32_t draw = 0;       // 1-based draw number, 0 for clears and resolves
   uint32_t region = 0;     // the command's entry in the region ledger (region_stats.h)
@@ -51,6 +58,9 @@ struct WorkBatch {
   // addresses the units touch, in the order they issue them, port = port_of(client). Empty
   // otherwise, so the arithmetic path copies nothing.
   std::vector<mem::Burst> bursts;
+  // With MemoryParams::request_order: the batch's accesses, for the controller's page model. Empty
+  // otherwise.
+  std::vector<MemRange> ranges;
 };
 
 // The memory controller's port of each client (rg1::mem::Port): scanout is port 0.

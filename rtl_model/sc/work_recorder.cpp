@@ -8,7 +8,6 @@ using namespace rg1::regs;
 
 namespace {
 constexpr uint32_t kVertexBytes = 24;  // position and normal, float32 each
-constexpr uint32_t kFogPerSample = 1;  // the fog unit's cost model: one sample a clock per pipe
 uint64_t ceil_div(uint64_t a, uint64_t b) { return (a + b - 1) / b; }
 }  // namespace
 
@@ -69,11 +68,10 @@ void WorkRecorder::span(const core::Span& s, const core::PixelState& ps, const c
       clocks_seen_[u] = now;
     }
   }
-  // The fog unit computes every sample's amount beside the Z unit, in its stage: a sample a
-  // clock per pipe in the cost model, which Z's own charge (z_per_sample >= 1) already covers;
-  // with its RTL, the stage takes the longer of the two.
+  // The fog unit computes every sample's amount beside the Z unit, in its stage, which takes the
+  // longer of the two.
   if (ps.fog) {
-    uint64_t fog = pipe_cycles(kFogPerSample, n, pipes);
+    uint64_t fog = cfg_.cost.fog_per_span + pipe_cycles(cfg_.cost.fog_per_sample, n, pipes);
     if (fog_timed_) {
       const uint64_t now = fog_timed_->clocks();
       fog = now - fog_seen_;
@@ -90,23 +88,27 @@ void WorkRecorder::span(const core::Span& s, const core::PixelState& ps, const c
   const uint32_t caddr = ps.color_base + y * ps.color_pitch + x0 * cb_;
   // With span_words each burst costs the bus words it covers (a write: the span's whole run).
   const MemoryParams& m = cfg_.memory;
+  const bool ranges = m.request_order != 0;
   if (depth_read_) {
     cur_.mem[kZRead].bytes += uint64_t{n} * zb_;
     cur_.mem[kZRead].row_misses += pages_.touch(zaddr, n * zb_);
     if (m.span_words) cur_.mem[kZRead].words += bus_words(m, zaddr, n * zb_);
     if (bursts_) bursts(kZRead, false, zaddr, n * zb_);
+    range(cur_, kZRead, zaddr, n * zb_, ranges);
   }
   if (w.z_writes) {
     cur_.mem[kZWrite].bytes += uint64_t{w.z_writes} * zb_;
     cur_.mem[kZWrite].row_misses += pages_.touch(zaddr, n * zb_);
     if (m.span_words) cur_.mem[kZWrite].words += bus_words(m, zaddr, n * zb_);
     if (bursts_) bursts(kZWrite, true, zaddr, n * zb_);
+    range(cur_, kZWrite, zaddr, n * zb_, ranges);
   }
   if (w.written) {
     cur_.mem[kColorWrite].bytes += uint64_t{w.written} * cb_;
     cur_.mem[kColorWrite].row_misses += pages_.touch(caddr, n * cb_);
     if (m.span_words) cur_.mem[kColorWrite].words += bus_words(m, caddr, n * cb_);
     if (bursts_) bursts(kColorWrite, true, caddr, n * cb_);
+    range(cur_, kColorWrite, caddr, n * cb_, ranges);
   }
 }
 
@@ -139,15 +141,20 @@ void WorkRecorder::close_batch(bool last) {
   // Index and vertex fetches stream through the buffers: one row opening per row's worth.
   MemTraffic& v = cur_.mem[kVertex];
   v.row_misses = ceil_div(v.bytes, cfg_.memory.row_bytes);
+  // The batch's fetches as the two streams they come from, indices then vertices, each going on
+  // where the previous batch of the draw stopped.
+  const MemoryParams& m = cfg_.memory;
+  const uint64_t vertex_bytes = v.bytes - batch_index_bytes_;
+  const uint32_t ib = static_cast<uint32_t>(batch_index_bytes_), vb = static_cast<uint32_t>(vertex_bytes);
   if (bursts_) {
-    // The batch's fetches as the two streams they come from, indices then vertices, each going
-    // on where the previous batch of the draw stopped.
-    const uint64_t vertex_bytes = v.bytes - batch_index_bytes_;
-    bursts(kVertex, false, index_at_, batch_index_bytes_);
-    bursts(kVertex, false, vertex_at_, vertex_bytes);
-    index_at_ += static_cast<uint32_t>(batch_index_bytes_);
-    vertex_at_ += static_cast<uint32_t>(vertex_bytes);
+    bursts(kVertex, false, index_at_, ib);
+    bursts(kVertex, false, vertex_at_, vb);
   }
+  range(cur_, kVertex, index_at_, ib, m.request_order != 0);
+  range(cur_, kVertex, vertex_at_, vb, m.request_order != 0);
+  if (m.span_words) v.words = bus_words(m, index_at_, ib) + bus_words(m, vertex_at_, vb);
+  index_at_ += ib;
+  vertex_at_ += vb;
   batch_index_bytes_ = 0;
   cur_.last = last;
   out_.push_back(cur_);
@@ -164,15 +171,17 @@ WorkBatch WorkRecorder::clear_batch(uint32_t what) {
   // A clear fills whole memory words, one per cycle: the fill rate is the memory's.
   if (cmd_clear::COLOR.get(what)) {
     const uint32_t bytes = w * core::color_bytes(ds.pixel.rgb565) * (ds.aa ? h * planes : h);
-    b.mem[kColorWrite] = {bytes, pages_.touch(ds.pixel.color_base, bytes)};
+    b.mem[kColorWrite] = {bytes, pages_.touch(ds.pixel.color_base, bytes), words_of(ds.pixel.color_base, bytes)};
     b.cycles[kColor] = ceil_div(bytes, cfg_.memory.bus_bytes);
     if (bursts_) mem::split_bursts(mem::kPortColorWrite, true, ds.pixel.color_base, bytes, mc_, b.bursts);
+    range(b, kColorWrite, ds.pixel.color_base, bytes, cfg_.memory.request_order != 0);
   }
   if (cmd_clear::DEPTH.get(what)) {
     const uint32_t bytes = w * core::depth_bytes(ds.pixel.z24) * h * planes;
-    b.mem[kZWrite] = {bytes, pages_.touch(ds.pixel.depth_base, bytes)};
+    b.mem[kZWrite] = {bytes, pages_.touch(ds.pixel.depth_base, bytes), words_of(ds.pixel.depth_base, bytes)};
     b.cycles[kZunit] = ceil_div(bytes, cfg_.memory.bus_bytes);
     if (bursts_) mem::split_bursts(mem::kPortZWrite, true, ds.pixel.depth_base, bytes, mc_, b.bursts);
+    range(b, kZWrite, ds.pixel.depth_base, bytes, cfg_.memory.request_order != 0);
   }
   return b;
 }
@@ -190,22 +199,29 @@ bool WorkRecorder::resolve_batch(const chip::WorkItem& w, WorkBatch& b) {
   b.mem[kColorRead] = {samples * cb, ceil_div(samples * cb, cfg_.memory.row_bytes)};
   const uint64_t out = uint64_t{w.resolved_pixels} * cb;
   b.mem[kColorWrite] = {out, ceil_div(out, cfg_.memory.row_bytes)};
-  if (bursts_) {
+  const bool ranges = cfg_.memory.request_order != 0;
+  if (bursts_ || ranges || cfg_.memory.span_words) {
     // Row by row: each sample plane's run of the row, then the resolved row, written to the
     // buffer the swap shows (the one the processor resolved into).
     const uint32_t w_px = static_cast<uint32_t>(ds.setup.width), h = static_cast<uint32_t>(ds.setup.height);
     const uint32_t out_base = cp_.reg(COLOR_BASE + 4 * cp_.front_buffer()), out_pitch = cp_.reg(COLOR_STRIDE);
     for (uint32_t y = 0; y < h; ++y) {
-      for (int s = 0; s < ds.pattern.count; ++s)
-        mem::split_bursts(mem::kPortColorRead, false,
-                          ds.pixel.color_base + static_cast<uint32_t>(s) * ds.color_plane_bytes + y * ds.pixel.color_pitch,
-                          w_px * cb, mc_, b.bursts);
-      mem::split_bursts(mem::kPortColorWrite, true, out_base + y * out_pitch, w_px * cb, mc_, b.bursts);
+      for (int s = 0; s < ds.pattern.count; ++s) {
+        const uint32_t at = ds.pixel.color_base + static_cast<uint32_t>(s) * ds.color_plane_bytes + y * ds.pixel.color_pitch;
+        if (bursts_) mem::split_bursts(mem::kPortColorRead, false, at, w_px * cb, mc_, b.bursts);
+        range(b, kColorRead, at, w_px * cb, ranges);
+        b.mem[kColorRead].words += words_of(at, w_px * cb);
+      }
+      if (bursts_) mem::split_bursts(mem::kPortColorWrite, true, out_base + y * out_pitch, w_px * cb, mc_, b.bursts);
+      range(b, kColorWrite, out_base + y * out_pitch, w_px * cb, ranges);
+      b.mem[kColorWrite].words += words_of(out_base + y * out_pitch, w_px * cb);
     }
   }
   return true;
 }
 
-MemTraffic WorkRecorder::host_write(uint32_t offset, uint32_t bytes) { return {bytes, pages_.touch(offset, bytes)}; }
+MemTraffic WorkRecorder::host_write(uint32_t offset, uint32_t bytes) {
+  return {bytes, pages_.touch(offset, bytes), words_of(offset, bytes)};
+}
 
 }  // namespace rg1::sc

@@ -9,6 +9,7 @@
 
 #include "rtl_model/chip/command_processor.h"
 #include "rtl_model/mem/memctl_if.h"
+#include "rtl_model/sc/cost_model.h"
 #include "rtl_model/sc/dram_pages.h"
 #include "rtl_model/sc/timed_unit.h"
 #include "rtl_model/sc/timing_config.h"
@@ -50,6 +51,14 @@ class WorkRecorder final : public chip::WorkObserver {
  private:
   void close_batch(bool last);
   void bursts(Client c, bool write, uint32_t addr, uint64_t bytes);
+  // Bus words an access covers when they are counted (MemoryParams::span_words), else 0.
+  uint64_t words_of(uint32_t addr, uint32_t bytes) const {
+    return cfg_.memory.span_words ? bus_words(cfg_.memory, addr, bytes) : 0;
+  }
+  // An access for the request-order page model (MemoryParams::request_order), else nothing.
+  static void range(WorkBatch& b, Client c, uint32_t addr, uint64_t bytes, bool on) {
+    if (on && bytes) b.ranges.push_back({addr, static_cast<uint32_t>(bytes), c});
+  }
 
   const TimingConfig& cfg_;
   const chip::CommandProcessor& cp_;
@@ -67,8 +76,8 @@ class WorkRecorder final : public chip::WorkObserver {
   std::array<uint64_t, kUnitCount> clocks_seen_{};
   const TimedUnit* fog_timed_ = nullptr;
   uint64_t fog_seen_ = 0, fog_busy_ = 0;
-  // Bursts (record_bursts): the controller's geometry, and where the draw's index and vertex
-  // streams have got to (the recorder sees fetch counts, not addresses).
+  // Bursts (record_bursts): the controller's geometry. For bursts and ranges: where the draw's
+  // index and vertex streams have got to (the recorder sees fetch counts, not addresses).
   bool bursts_ = false;
   mem::MemCtlConfig mc_;
   uint32_t index_at_ = 0, vertex_at_ = 0;

@@ -33,7 +33,10 @@ render::RenderOptions with_fidelity(render::RenderOptions o, render::Fidelity f)
   return o;
 }
 
-uint64_t approx_busy(const render::RenderResult& r, int unit) { return r.timing->end.unit[unit].busy; }
+// A fit group's busy cycles: a pipeline unit's, or the fog unit's (beside the Z unit, no thread).
+uint64_t approx_busy(const render::RenderResult& r, int unit) {
+  return unit == kFogUnit ? r.timing->fog_busy_cycles : r.timing->end.unit[unit].busy;
+}
 
 SceneFigures measure(const scene::Scene& s, const std::string& path, const render::RenderOptions& o,
                      const SceneFigures* rtl_known) {
@@ -42,21 +45,20 @@ SceneFigures measure(const scene::Scene& s, const std::string& path, const rende
   if (rtl_known) {
     f.rtl = rtl_known->rtl;
     f.memory_rtl = rtl_known->memory_rtl;
-    f.memory_approx = rtl_known->memory_approx;
     f.frame_rtl = rtl_known->frame_rtl;
   } else {
     // The RTL twins' clocks do not depend on the cost tables they replace, so one rtl run per
     // scene serves before and after.
     const render::RenderResult r = render::render_scene(s, with_fidelity(o, render::Fidelity::Rtl));
     if (!r.timing) throw std::runtime_error(path + ": the rtl run measured no time");
-    for (const FitGroup& g : fit_groups()) f.rtl.push_back(r.timing->end.unit[g.unit].busy);
+    for (const FitGroup& g : fit_groups()) f.rtl.push_back(approx_busy(r, g.unit));
     f.memory_rtl = r.timing->end.mem_busy_cycles;
-    f.memory_approx = r.timing->end.mem_busy_estimate_cycles;
     f.frame_rtl = r.timing->total_cycles;
   }
   const render::RenderResult a = render::render_scene(s, with_fidelity(o, render::Fidelity::Approx));
   if (!a.timing) throw std::runtime_error(path + ": the approx run measured no time");
   for (const FitGroup& g : fit_groups()) f.approx.push_back(approx_busy(a, g.unit));
+  f.memory_approx = a.timing->end.mem_busy_cycles;
   f.frame_approx = a.timing->total_cycles;
   return f;
 }
@@ -204,11 +206,18 @@ double error_pct(uint64_t approx, uint64_t rtl) {
 
 const std::vector<FitGroup>& fit_groups() {
   static const std::vector<FitGroup> g = {
+      {"setup", sc::kSetup, {"cost_setup_per_piece", "cost_setup_per_survivor", "cost_setup_per_plane"}},
       {"raster", sc::kRaster, {"cost_raster_per_triangle", "cost_raster_per_span"}},
+      {"fog", kFogUnit, {"cost_fog_per_sample", "cost_fog_per_span"}},
       {"zunit", sc::kZunit, {"cost_z_per_sample", "cost_z_per_span"}},
       {"color", sc::kColor, {"cost_color_per_sample", "cost_color_per_span"}},
   };
   return g;
+}
+
+const std::vector<const char*>& memory_choices() {
+  static const std::vector<const char*> c = {"memory_span_words", "memory_request_order"};
+  return c;
 }
 
 Calibration calibrate(const std::vector<std::string>& train, const std::vector<std::string>& hold_out,
@@ -220,56 +229,91 @@ Calibration calibrate(const std::vector<std::string>& train, const std::vector<s
   Calibration c;
   for (const FitGroup& g : fit_groups())
     for (const char* p : g.params) c.before.emplace_back(p, value(o, p));
+  for (const char* p : memory_choices()) c.before.emplace_back(p, value(o, p));
 
-  // Training: truth, approx at theta0, and each parameter's work count.
-  std::vector<std::vector<std::vector<double>>> work(train.size());  // [scene][group][param]
+  // Training: the truth and approx at theta0.
   std::vector<scene::Scene> scenes;
   for (size_t s = 0; s < train.size(); ++s) {
     log << "calibrate: " << train[s] << " (training)\n" << std::flush;
     scenes.push_back(scene::load_scene(train[s]));
-    const SceneFigures f = measure(scenes.back(), train[s], o, nullptr);
-    c.train_before.push_back(f);
-    for (const FitGroup& g : fit_groups()) {
-      const size_t gi = static_cast<size_t>(&g - fit_groups().data());
-      std::vector<double> w;
-      for (const char* p : g.params) {
-        render::RenderOptions step = o;
-        const render::Tunable& t = tunable(p);
-        const uint32_t v = value(o, p);
-        // One step up (down at the top of the range): the change in busy cycles is the work count.
-        const bool up = v + 1 <= t.max;
-        t.set(step, up ? v + 1.0 : v - 1.0);
-        const render::RenderResult a = render::render_scene(scenes.back(), with_fidelity(step, render::Fidelity::Approx));
-        const double d = static_cast<double>(approx_busy(a, g.unit)) - static_cast<double>(f.approx[gi]);
-        w.push_back(up ? d : -d);
-      }
-      work[s].push_back(w);
-    }
+    c.train_before.push_back(measure(scenes.back(), train[s], o, nullptr));
   }
-  // The fit, unit by unit.
+  // The fit, unit by unit in pipeline order, each measured under the values fitted before it: the
+  // Z stage takes the longer of the Z unit's and the fog unit's time per span, so Z's work counts
+  // are only right once fog's cost is.
   render::RenderOptions fitted = o;
   for (size_t gi = 0; gi < fit_groups().size(); ++gi) {
     const FitGroup& g = fit_groups()[gi];
     std::vector<Row> rows;
-    for (size_t s = 0; s < train.size(); ++s)
-      rows.push_back({static_cast<double>(c.train_before[s].rtl[gi]), static_cast<double>(c.train_before[s].approx[gi]),
-                      work[s][gi]});
     std::vector<uint32_t> theta0;
     std::vector<const render::Tunable*> ts;
     for (const char* p : g.params) {
-      theta0.push_back(value(o, p));
+      theta0.push_back(value(fitted, p));
       ts.push_back(&tunable(p));
+    }
+    for (size_t s = 0; s < train.size(); ++s) {
+      const double at = static_cast<double>(
+          approx_busy(render::render_scene(scenes[s], with_fidelity(fitted, render::Fidelity::Approx)), g.unit));
+      std::vector<double> w;
+      for (size_t j = 0; j < ts.size(); ++j) {
+        render::RenderOptions step = fitted;
+        // One step up (down at the top of the range): the change in busy cycles is the work count.
+        const bool up = theta0[j] + 1 <= ts[j]->max;
+        ts[j]->set(step, up ? theta0[j] + 1.0 : theta0[j] - 1.0);
+        const render::RenderResult a = render::render_scene(scenes[s], with_fidelity(step, render::Fidelity::Approx));
+        const double d = static_cast<double>(approx_busy(a, g.unit)) - at;
+        w.push_back(up ? d : -d);
+      }
+      rows.push_back({static_cast<double>(c.train_before[s].rtl[gi]), at, w});
     }
     const std::vector<uint32_t> th = fit_unit(rows, theta0, ts);
     for (size_t j = 0; j < th.size(); ++j) ts[j]->set(fitted, th[j]);
   }
+  // The memory model's structural switches: every combination of their allowed values on every
+  // training scene (approx runs only: the controller's cycles do not depend on them); the least
+  // worst error of the memory's busy cycles wins, then the least sum of squares, then the first.
+  auto measure_training = [&](const render::RenderOptions& opt) {
+    std::vector<SceneFigures> v;
+    for (size_t s = 0; s < train.size(); ++s) v.push_back(measure(scenes[s], train[s], opt, &c.train_before[s]));
+    return v;
+  };
+  std::vector<SceneFigures> after;
+  {
+    std::vector<const render::Tunable*> ts;
+    for (const char* p : memory_choices()) ts.push_back(&tunable(p));
+    std::vector<size_t> idx(ts.size(), 0);
+    double best_max = std::numeric_limits<double>::infinity(), best_sum = best_max;
+    render::RenderOptions best = fitted;
+    for (;;) {
+      render::RenderOptions trial = fitted;
+      for (size_t j = 0; j < ts.size(); ++j) ts[j]->set(trial, ts[j]->allowed[idx[j]]);
+      std::vector<SceneFigures> m = measure_training(trial);
+      double worst = 0, sum = 0;
+      for (const SceneFigures& f : m) {
+        const double e = error_pct(f.memory_approx, f.memory_rtl);
+        worst = std::max(worst, std::fabs(e));
+        sum += e * e;
+      }
+      if (worst < best_max - 1e-9 || (worst <= best_max + 1e-9 && sum < best_sum - 1e-9)) {
+        best_max = worst;
+        best_sum = sum;
+        best = trial;
+        after = std::move(m);
+      }
+      size_t j = 0;
+      while (j < ts.size() && ++idx[j] == ts[j]->allowed.size()) idx[j++] = 0;
+      if (j == ts.size()) break;
+    }
+    fitted = best;
+  }
   for (const FitGroup& g : fit_groups())
     for (const char* p : g.params) c.after.emplace_back(p, value(fitted, p));
+  for (const char* p : memory_choices()) c.after.emplace_back(p, value(fitted, p));
   render::check_tunables(fitted);
 
-  // After, measured (not predicted): approx again under the fitted parameters.
-  for (size_t s = 0; s < train.size(); ++s)
-    c.train_after.push_back(measure(scenes[s], train[s], fitted, &c.train_before[s]));
+  // After, measured (not predicted): approx again under the fitted parameters (the last choice's
+  // winning runs are those).
+  c.train_after = after.empty() ? measure_training(fitted) : std::move(after);
   for (const std::string& h : hold_out) {
     log << "calibrate: " << h << " (held out)\n" << std::flush;
     const scene::Scene sc = scene::load_scene(h);

@@ -21,13 +21,21 @@
 
 namespace rg1::calibrate {
 
+// FitGroup::unit of the fog unit, which works beside the Z unit (TimingResult::fog_busy_cycles).
+constexpr int kFogUnit = -1;
+
 // The parameters one unit's cost model is fitted with, and the unit whose busy cycles they set.
 struct FitGroup {
   const char* rtl_unit;               // name in --rtl (sim/render/rtl_units.h)
-  int unit;                           // sc::Unit
+  int unit;                           // sc::Unit, or kFogUnit
   std::vector<const char*> params;    // tunables (sim/render/tunables.cpp)
 };
 const std::vector<FitGroup>& fit_groups();
+
+// Tunables with a few allowed values that change the memory model's structure (not a cost per
+// work item, so not linear): each allowed value is run on the training scenes and the one with
+// the least worst-scene error of the memory's busy cycles is kept.
+const std::vector<const char*>& memory_choices();
 
 // One unit on one training scene: the RTL's busy cycles, approx's under the current parameters
 // theta0 and the work count each parameter multiplies.
@@ -45,12 +53,14 @@ std::vector<uint32_t> fit_unit(const std::vector<Row>& rows, const std::vector<u
 struct SceneFigures {
   std::string scene;
   std::vector<uint64_t> rtl, approx;  // per fit group: busy cycles
-  uint64_t memory_rtl = 0, memory_approx = 0;  // the controller's busy cycles and the cost model's
+  // The controller's busy cycles in the rtl run and the memory model's in the approx run (both
+  // runs' own, as for the units: the frame follows them).
+  uint64_t memory_rtl = 0, memory_approx = 0;
   uint64_t frame_rtl = 0, frame_approx = 0;    // total cycles
 };
 
 struct Calibration {
-  std::vector<std::pair<std::string, uint32_t>> before, after;  // fitted parameters' values
+  std::vector<std::pair<std::string, uint32_t>> before, after;  // fitted and chosen parameters' values
   std::vector<SceneFigures> train_before, train_after, hold_before, hold_after;
 };
 

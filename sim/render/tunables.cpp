@@ -64,6 +64,14 @@ std::vector<Tunable> make_registry() {
           "memory cycles to close one row and open another (tRP + tRCD + CAS bubble)"),
       u32("memory_burst_length", "memory", "beats", 1, 8, RG1_U32(timing.memory.burst_length),
           "bus beats per access: a transfer occupies whole bursts", {1, 2, 4, 8}),
+      u32("memory_span_words", "memory", "", 0, 1, RG1_U32(timing.memory.span_words),
+          "1: a span's Z and colour bursts cost the whole bus words they cover, a write its whole run "
+          "(as the controller RTL moves them); 0: the bytes at the bus width",
+          {0, 1}),
+      u32("memory_request_order", "memory", "", 0, 1, RG1_U32(timing.memory.request_order),
+          "1: rows open in the order requests reach the controller (each unit's batch in turn, scanout "
+          "between); 0: in the order the functional execution touches memory",
+          {0, 1}),
       // The cost tables: core cycles per item of work (docs/timing.md explains each).
       cost("cost_cp_per_command", RG1_U32(timing.cost.cp_per_command), "command processor: per FIFO entry decoded", 1),
       cost("cost_tnl_per_index", RG1_U32(timing.cost.tnl_per_index), "T&L: per index fetched and compared with the cache"),
@@ -88,6 +96,9 @@ std::vector<Tunable> make_registry() {
       cost("cost_color_per_sample", RG1_U32(timing.cost.color_per_sample), "colour write: per sample per pipe", 1),
       cost("cost_color_per_span", RG1_U32(timing.cost.color_per_span),
            "colour write: per span with a sample written (pipeline fill and drain)"),
+      cost("cost_fog_per_sample", RG1_U32(timing.cost.fog_per_sample), "fog unit: per fogged sample per pipe", 1),
+      cost("cost_fog_per_span", RG1_U32(timing.cost.fog_per_span),
+           "fog unit: per fogged span (pipeline fill and drain; the Z stage takes the longer of fog and Z)"),
       // The host bus.
       real("host_bus_mhz", "host bus", "MHz", 1, 533, RG1_REAL(timing.bus.clock_hz), "host bus clock (PCI: 33)", 1e6),
       u32("host_write_clocks", "host bus", "clocks", 1, 64, RG1_U32(timing.bus.write_clocks),

@@ -50,8 +50,9 @@ int main(int argc, char** argv) {
     for (const std::string& path : scenes) {
       const rg1::scene::Scene s = rg1::scene::load_scene(path);
       rg1::sc::TimingConfig cfg;
+      cfg.memory.span_words = 0;  // the per-batch charge (bytes / 8), then the words per burst
       const rg1::calib::CapturedTraffic t = rg1::calib::capture(s, cfg);
-      cfg.memory.span_words = true;
+      cfg.memory.span_words = 1;
       const rg1::calib::ApproxCharge sw = rg1::calib::capture(s, cfg).approx;
       std::printf("%s: %zu bursts from %llu spans and %llu clears; approx charges %llu words + %llu misses = %llu cycles"
                   " (%.1f %% of its memory cycles for all clients)\n",

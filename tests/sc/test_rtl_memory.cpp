@@ -91,6 +91,39 @@ TEST(Rtl, MemoryTimesEverySceneAndRendersIdentically) {
   EXPECT_GE(scenes, 6u);
 }
 
+// The memory model's two structural switches make its charge the controller's, request for
+// request: with every access costed in the bus words it covers (span_words) and the rows opened
+// in the order requests reach the controller (request_order), the estimate on the same requests
+// in the same run equals the controller's busy cycles and row misses exactly. Without them it is
+// off by the word rounding and by the functional order of the page model.
+TEST(Rtl, MemoryModelInRequestOrderChargesTheControllersCycles) {
+  size_t scenes = 0;
+  for (const auto& f : std::filesystem::directory_iterator(std::string(RG1_SOURCE_DIR) + "/scenes")) {
+    if (f.path().extension() != ".json") continue;
+    scene::Scene s = scene::load_scene(f.path().string());
+    if (!full_size()) s.viewport = {s.viewport.width / 2, s.viewport.height / 2};
+    const std::string name = f.path().filename().string();
+    for (const uint32_t on : {0u, 1u}) {
+      render::RenderOptions o;
+      o.swap_interval = 0;
+      o.rtl_units = {"memory-model"};
+      o.timing.memory.span_words = on;
+      o.timing.memory.request_order = on;
+      const render::RenderResult r = render_as(s, render::Fidelity::Rtl, o);
+      ASSERT_TRUE(r.timing) << name;
+      const sc::TimingSnapshot& e = r.timing->end;
+      if (on) {
+        EXPECT_EQ(e.mem_busy_estimate_cycles, e.mem_busy_cycles) << name;
+        EXPECT_EQ(e.row_misses_estimate, e.row_misses) << name;
+      } else {
+        EXPECT_NE(e.mem_busy_estimate_cycles, e.mem_busy_cycles) << name;
+      }
+    }
+    ++scenes;
+  }
+  EXPECT_GE(scenes, 6u);
+}
+
 TEST(Rtl, MemoryRtlAndItsReferenceGiveTheSameCycles) {
   scene::Scene s = scene_file("scenes/demo.json");
   s.viewport = {320, 240};
