@@ -30,20 +30,20 @@ struct CostParams {
   uint32_t setup_per_survivor = 21;  // NUM stage and the 20-clock division of a piece that gets planes
   uint32_t setup_per_plane = 0;      // per attribute plane of a surviving piece (0: parallel dividers)
   // Interpolator.
-  uint32_t raster_per_triangle = 4;  // bounding box and first-row edge values
-  uint32_t raster_per_span = 2;      // edge walk to the row and plane values at its start
+  uint32_t raster_per_triangle = 22;  // set-up per walk: bounding box, first-row edge values (rg1_raster)
+  uint32_t raster_per_span = 0;      // edge walk to the row: pipelined with the samples in rg1_raster
   // Z unit and colour write: one sample per cycle per pixel pipe, plus a fixed cost per span
   // each pipe sees (the pipeline filling and draining between runs of samples; fitted to the RTL
   // by rg1 calibrate). Colour write runs only spans with a sample written.
   uint32_t z_per_sample = 1;
-  uint32_t z_per_span = 0;
+  uint32_t z_per_span = 3;
   uint32_t color_per_sample = 1;
-  uint32_t color_per_span = 0;
+  uint32_t color_per_span = 2;
   // The fog unit, beside the Z unit in its stage (the stage takes the longer of the two per span):
   // a sample a clock per pipe, plus a fixed cost per fogged span (its pipeline filling and
   // draining; fitted to rg1_fog by rg1 calibrate).
   uint32_t fog_per_sample = 1;
-  uint32_t fog_per_span = 0;
+  uint32_t fog_per_span = 16;
 };
 
 // 64-bit SDRAM at the core clock.
@@ -57,12 +57,12 @@ struct MemoryParams {
   // run for a write with any sample written (byte strobes mask the rest), as the SDRAM controller
   // RTL moves them (docs/rtl.md, "Memory controller"). 0: the batch's bytes at the bus width.
   // A whole number, not a bool, so the tunables registry (0 or 1) can set it.
-  uint32_t span_words = 0;
+  uint32_t span_words = 1;
   // 1: rows are opened in the order requests reach the controller (each unit's share of a batch
   // in turn, scanout's lines and host words between them, as the controller RTL sees them), so the
   // banks' open rows are the controller's. 0: in the order the functional execution touches
   // memory (a span's Z read, Z write and colour write together), scanout opening its rows afresh.
-  uint32_t request_order = 0;
+  uint32_t request_order = 1;
 };
 
 // The host bus: 32-bit, 33 MHz, PCI-like.

@@ -208,7 +208,9 @@ const std::vector<FitGroup>& fit_groups() {
   static const std::vector<FitGroup> g = {
       {"setup", sc::kSetup, {"cost_setup_per_piece", "cost_setup_per_survivor", "cost_setup_per_plane"}},
       {"raster", sc::kRaster, {"cost_raster_per_triangle", "cost_raster_per_span"}},
-      {"fog", kFogUnit, {"cost_fog_per_sample", "cost_fog_per_span"}},
+      // Per span first: with one fogged training scene only one of the two can be told apart,
+      // and the unit takes a sample a clock by construction (the later one keeps its value).
+      {"fog", kFogUnit, {"cost_fog_per_span", "cost_fog_per_sample"}},
       {"zunit", sc::kZunit, {"cost_z_per_sample", "cost_z_per_span"}},
       {"color", sc::kColor, {"cost_color_per_sample", "cost_color_per_span"}},
   };

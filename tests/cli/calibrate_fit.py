@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """CliCalibrate.FitsZAndColourToTheRtl: rg1 calibrate on two scenes writes a chip file that
-rg1 render --chip loads, whose Z-unit and colour-write busy cycles after the fit are within 1 %
-of the RTL on the training scenes (their RTL is a sample a clock plus a fixed cost per span), and
-that lists its before/after tables under _calibration.
+rg1 render --chip loads, whose setup, fog, Z-unit, colour-write and memory busy cycles after the
+fit are within 1 % of the RTL on the training scenes (their RTL is a fixed cost per piece or span
+plus a sample a clock, and the memory model charges the controller's words and rows), and that
+lists its before/after tables under _calibration.
 
 usage: calibrate_fit.py RG1 OUT_DIR TRAIN_SCENE... """
 import json
@@ -21,7 +22,7 @@ def main():
     if sorted(train) != sorted(scenes):
         sys.exit(f"training scenes in the file {sorted(train)} != {sorted(scenes)}")
     for s, units in train.items():
-        for u in ("zunit", "color"):
+        for u in ("setup", "fog", "zunit", "color", "memory"):
             e = units[u]["after_error_pct"]
             if abs(e) > 1.0:
                 sys.exit(f"{s}: {u} after the fit is {e:+.2f} % from the RTL")

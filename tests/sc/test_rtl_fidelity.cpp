@@ -133,8 +133,8 @@ TEST(Rtl, FidelityWithTheRtlInterpolatorRendersEverySceneIdentically) {
 }
 
 // The fog unit as RTL (--rtl fog), every fog function per pixel and per vertex: the image and
-// the work are functional's, and the fog row compares its clocks with its cost model: one
-// sample a clock against the RTL's n + 16 per span (its 16-deep pipeline fills and drains).
+// the work are functional's, and the fog row compares its clocks with its cost model, which is
+// the RTL's n + 16 per span (its 16-deep pipeline fills and drains; cost_fog_per_span).
 TEST(Rtl, FidelityWithTheRtlFogUnitRendersFogIdentically) {
   const scene::FogMode modes[] = {scene::FogMode::Linear, scene::FogMode::Exp, scene::FogMode::Exp2};
   for (const scene::FogMode mode : modes) {
@@ -152,17 +152,19 @@ TEST(Rtl, FidelityWithTheRtlFogUnitRendersFogIdentically) {
       expect_same_work(f, r, what);
       ASSERT_TRUE(r.timing && r.approx_reference) << what;
       const uint64_t samples = r.counters.at("samples_rasterized"), spans = r.counters.at("spans");
-      EXPECT_EQ(r.approx_reference->fog_busy_cycles, samples) << what;
+      const sc::CostParams cost;
+      EXPECT_EQ(r.approx_reference->fog_busy_cycles, cost.fog_per_sample * samples + cost.fog_per_span * spans) << what;
       EXPECT_EQ(r.timing->fog_busy_cycles, samples + 16 * spans) << what;
       const render::RtlComparison cmp = render::compare_rtl(r);
       ASSERT_EQ(cmp.units.size(), 1u) << what;
       EXPECT_EQ(cmp.units[0].unit, "fog");
       EXPECT_EQ(cmp.units[0].rtl, r.timing->fog_busy_cycles);
-      EXPECT_EQ(cmp.units[0].approx, samples);
-      EXPECT_LT(cmp.units[0].error_pct, 0.0) << what;
-      // The fog unit works beside Z: the Z stage takes the longer of the two, so it is busier
-      // than with the cost model alone, and the RTL Z unit and the RTL fog unit can run together.
-      EXPECT_GT(r.timing->end.unit[sc::kZunit].busy, r.approx_reference->end.unit[sc::kZunit].busy) << what;
+      EXPECT_EQ(cmp.units[0].approx, r.approx_reference->fog_busy_cycles);
+      EXPECT_EQ(cmp.units[0].error_pct, 0.0) << what;
+      // The fog unit works beside Z: the Z stage takes the longer of the two per span in both, so
+      // with the calibrated fog cost the Z unit's busy cycles are the same, and the RTL Z unit and
+      // the RTL fog unit can run together.
+      EXPECT_EQ(r.timing->end.unit[sc::kZunit].busy, r.approx_reference->end.unit[sc::kZunit].busy) << what;
       const render::RenderResult zf = render_rtl(s, {"zunit", "fog"});
       expect_same_work(f, zf, what + " with the Z unit");
       EXPECT_EQ(zf.timing->fog_busy_cycles, r.timing->fog_busy_cycles) << what;

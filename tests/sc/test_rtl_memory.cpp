@@ -81,11 +81,10 @@ TEST(Rtl, MemoryTimesEverySceneAndRendersIdentically) {
     EXPECT_LE(r.counters.at("mem_busy_cycles"), e.mem_busy_cycles + 1000) << name;
     EXPECT_GE(r.counters.at("mem_row_misses"), e.row_misses) << name;
     EXPECT_LE(r.counters.at("mem_row_misses"), e.row_misses + 10) << name;
-    // The controller serves one request at a time, so its busy time is words plus 6 per miss,
-    // of the words the cost model also counts (per-batch byte rounding aside): close, not equal.
-    EXPECT_NEAR(static_cast<double>(e.mem_busy_cycles), static_cast<double>(e.mem_busy_estimate_cycles),
-                0.3 * static_cast<double>(e.mem_busy_estimate_cycles))
-        << name;
+    // The controller serves one request at a time, so its busy time is words plus 6 per miss:
+    // the default memory model (words per burst, rows in request order) charges exactly that.
+    EXPECT_EQ(e.mem_busy_cycles, e.mem_busy_estimate_cycles) << name;
+    EXPECT_EQ(e.row_misses, e.row_misses_estimate) << name;
     ++scenes;
   }
   EXPECT_GE(scenes, 6u);
@@ -136,8 +135,9 @@ TEST(Rtl, MemoryRtlAndItsReferenceGiveTheSameCycles) {
   EXPECT_EQ(v.timing->end.row_misses, c.timing->end.row_misses);
   EXPECT_EQ(v.timing->total_cycles, c.timing->total_cycles);
   for (int u = 0; u < sc::kUnitCount; ++u) EXPECT_EQ(v.timing->end.unit[u].busy, c.timing->end.unit[u].busy) << u;
-  // The cost model's charge for those requests is the approx run's model, beside them.
-  EXPECT_NE(v.timing->end.mem_busy_cycles, v.timing->end.mem_busy_estimate_cycles);
+  // The cost model's charge for those requests is the approx run's model, beside them: equal
+  // under the default memory model (Rtl.MemoryModelInRequestOrderChargesTheControllersCycles).
+  EXPECT_EQ(v.timing->end.mem_busy_cycles, v.timing->end.mem_busy_estimate_cycles);
 
   // The report's table has the memory row: controller busy cycles against the estimate.
   const render::RtlComparison cmp = render::compare_rtl(v);

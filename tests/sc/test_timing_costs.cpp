@@ -11,16 +11,21 @@ using render::Fidelity;
 
 namespace {
 const sc::TimingSnapshot& end_of(const render::RenderResult& r) { return r.timing.value().end; }
-double ratio(uint64_t a, uint64_t b) { return static_cast<double>(a) / static_cast<double>(b); }
 }  // namespace
 
-TEST(Timing, TwiceTheAreaCostsTwiceTheInterpolatorCycles) {
+TEST(Timing, EachMoreSampleCostsTheInterpolatorOneCycle) {
   const render::RenderResult one = test::render_as(test::quad_scene(1, 1), Fidelity::Approx);
   const render::RenderResult two = test::render_as(test::quad_scene(2, 1), Fidelity::Approx);
   ASSERT_EQ(two.counters.at("samples_rasterized"), 2 * one.counters.at("samples_rasterized"));
-  const double raster = ratio(end_of(two).unit[sc::kRaster].busy, end_of(one).unit[sc::kRaster].busy);
-  EXPECT_GT(raster, 1.8);
-  EXPECT_LT(raster, 2.2);
+  ASSERT_EQ(two.counters.at("tri_rasterized"), one.counters.at("tri_rasterized"));
+  // One pipe: a walk's set-up per triangle, then a sample a clock (the edge walk to each row is
+  // pipelined with the samples, as in rg1_raster), so the extra area costs exactly its samples.
+  const sc::CostParams p;
+  const uint64_t samples = one.counters.at("samples_rasterized"), tris = one.counters.at("tri_rasterized");
+  EXPECT_EQ(end_of(one).unit[sc::kRaster].busy,
+            p.raster_per_triangle * tris + p.raster_per_span * one.counters.at("spans") + samples);
+  EXPECT_EQ(end_of(two).unit[sc::kRaster].busy - end_of(one).unit[sc::kRaster].busy,
+            samples + p.raster_per_span * (two.counters.at("spans") - one.counters.at("spans")));
   // The Z unit's time also holds the frame's clear, which does not grow: its reads show the work.
   EXPECT_EQ(end_of(two).mem_bytes[sc::kZRead], 2 * end_of(one).mem_bytes[sc::kZRead]);
   // Setup sees the same triangles either way.
@@ -133,6 +138,8 @@ TEST(Timing, AZUnitWithItsOwnClockTimesTheZUnit) {
   EXPECT_TRUE(own.frames.back().rgba == slow.frames.back().rgba);
   const uint64_t samples = own.counters.at("samples_rasterized");
   ASSERT_EQ(z.clocks(), 3 * samples);
-  // The model charged one cycle a sample; the stand-in three.
-  EXPECT_EQ(end_of(slow).unit[sc::kZunit].busy - end_of(own).unit[sc::kZunit].busy, 2 * samples);
+  // The model charged a cycle a sample and its fill and drain per span; the stand-in three a sample.
+  const sc::CostParams p;
+  const uint64_t model = p.z_per_sample * samples + p.z_per_span * own.counters.at("spans");
+  EXPECT_EQ(end_of(slow).unit[sc::kZunit].busy - end_of(own).unit[sc::kZunit].busy, 3 * samples - model);
 }
