@@ -22,8 +22,9 @@ render::RenderResult render_rtl(const scene::Scene& s, const std::vector<std::st
   return render_as(s, render::Fidelity::Rtl, o);
 }
 
-// The units that ran as RTL differ from the cost model by their fill and drain per span, so
-// the busy cycles are close and not equal; every other unit is the cost model in both runs.
+// The units that ran as RTL are within the calibration's 5 % of their cost model (docs/timing.md,
+// "Calibration against the RTL"; setup, Z and colour exactly); every other unit is the cost
+// model in both runs.
 void expect_rtl_timed(const render::RenderResult& r, const std::vector<sc::Unit>& rtl) {
   ASSERT_TRUE(r.timing);
   ASSERT_TRUE(r.approx_reference);
@@ -31,8 +32,7 @@ void expect_rtl_timed(const render::RenderResult& r, const std::vector<sc::Unit>
     const uint64_t got = r.timing->end.unit[u].busy, model = r.approx_reference->end.unit[u].busy;
     if (std::find(rtl.begin(), rtl.end(), u) != rtl.end()) {
       EXPECT_GT(got, 0u) << sc::unit_name(u);
-      EXPECT_NE(got, model) << sc::unit_name(u);
-      EXPECT_NEAR(static_cast<double>(got), static_cast<double>(model), 0.3 * static_cast<double>(model))
+      EXPECT_NEAR(static_cast<double>(got), static_cast<double>(model), 0.05 * static_cast<double>(model))
           << sc::unit_name(u);
     } else if (u >= sc::kRaster) {
       // The span units' busy cycles are the cost model's in both runs (their timing around the

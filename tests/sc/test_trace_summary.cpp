@@ -36,8 +36,9 @@ scene::Scene tnl_bound() {
 }
 
 // A quad over most of the screen, unlit. Without depth the memory moves 4 bytes a sample (half a
-// cycle) while the interpolator walks a sample a cycle plus its span starts, just ahead of colour
-// write's sample a cycle: fill-bound, limited by the interpolator. With depth and four pixel
+// cycle) while the Z unit takes a sample a cycle plus its fill and drain per span (3), just ahead
+// of colour write's (2) and of the interpolator's (a sample a cycle and a set-up per triangle):
+// fill-bound, limited by the Z unit. With depth and four pixel
 // pipes the units take a quarter cycle a sample and memory a whole one: memory-bound.
 scene::Scene quad(bool depth) {
   scene::Scene s = quad_scene(5, 3.5);
@@ -77,7 +78,7 @@ TEST(TraceSummary, NamesTheLimiterOfEachDraw) {
     const char* unit;
     double margin;  // percentage points the limiter must lead by
   } cases[] = {{"T&L-bound", tnl_bound(), 1, "tnl", 20.0},
-               {"fill-bound", quad(false), 1, "raster", 0.5},
+               {"fill-bound", quad(false), 1, "zunit", 0.5},
                {"memory-bound", quad(true), 4, "memory", 20.0}};
   for (const Case& c : cases) {
     const std::string trace = (std::filesystem::path(testing::TempDir()) / "rg1_summary_trace.json").string();

@@ -129,8 +129,8 @@ TEST(Tunables, EveryTimingParameterIsInTheRegistry) {
   }
   // TimingConfig's fields, counted by hand against the struct (rtl_model/sc/timing_config.h):
   // 6 chip-level (all but memory_clock_hz and trace_interval_cycles, which is instrumentation),
-  // 18 cost, 5 memory plus its clock, 4 bus, 4 scanout; plus memory size and the vertex cache.
-  EXPECT_EQ(render::tunables().size(), 6u + 18u + 6u + 4u + 4u + 2u);
+  // 21 cost, 7 memory plus its clock, 4 bus, 4 scanout; plus memory size and the vertex cache.
+  EXPECT_EQ(render::tunables().size(), 6u + 21u + 8u + 4u + 4u + 2u);
 }
 
 TEST(Tunables, SetTextChecksTypeAndRange) {
