@@ -221,6 +221,132 @@ DriveStats drive(MemCtlModel& m, const std::vector<Burst>& bursts, WordArray& ar
   return st;
 }
 
+DriveStats BurstPlayer::play(MemCtlModel& m, const std::vector<Burst>& bursts, std::vector<BurstResult>& results,
+                             uint64_t watchdog) {
+  const MemCtlConfig& cfg = m.config();
+  const uint32_t n = cfg.clients;
+  for (size_t i = 0; i < bursts.size(); ++i) {
+    const Burst& b = bursts[i];
+    if (b.port >= n || b.words == 0 || b.words > cfg.max_burst)
+      throw std::invalid_argument("burst player: burst " + std::to_string(i) + " has a bad port or length");
+  }
+  results.assign(bursts.size(), BurstResult{});
+  for (uint32_t c = 0; c < n; ++c) {
+    in_.c[c] = ClientIn{};
+    in_.c[c].rsp_ready = true;  // as drive() without stalls
+    writes_[c] = PortQueue{};
+    reads_[c] = PortQueue{};
+  }
+  in_.mem_rdata = 0;
+  in_.cnt_clear = false;
+  DriveStats st;
+  const uint8_t all = static_cast<uint8_t>((1u << cfg.bus_bytes) - 1);
+  size_t next = 0;        // the burst offered (or to offer) now
+  size_t open = 0;        // granted, not done
+  uint32_t writing = 0;   // bit c: port c has a granted write with beats to come
+  uint64_t cycle = 0, last_progress = 0;
+  uint32_t cnt_busy0 = 0, cnt_miss0 = 0;
+  // The first burst is offered in the first cycle, each later one in the cycle after the grant
+  // of the one before, as drive() sees its `after` granted.
+  if (!bursts.empty()) {
+    const Burst& b = bursts[0];
+    ClientIn& x = in_.c[b.port];
+    x.req_valid = true;
+    x.req_write = b.write;
+    x.req_addr = b.addr;
+    x.req_len = b.words - 1;
+  }
+  for (;;) {
+    // Write beats: each port with a granted write shows its oldest burst's next strobe.
+    for (uint32_t w = writing; w; w &= w - 1) {
+      const uint32_t c = static_cast<uint32_t>(__builtin_ctz(w));
+      const Open& o = writes_[c].front();
+      const Burst& b = bursts[o.burst];
+      uint8_t s = all;
+      if (o.left == b.words) s &= b.first_strb;
+      if (o.left == 1) s &= b.last_strb;
+      in_.c[c].wr_strb = s;
+    }
+    m.step(in_, out_);
+    if (cycle == 0) {
+      cnt_busy0 = out_.cnt_busy;
+      cnt_miss0 = out_.cnt_row_miss;
+    }
+    bool progress = false;
+    bool granted = false;
+    if (next < bursts.size()) {
+      const Burst& b = bursts[next];
+      if (out_.c[b.port].req_ready) {
+        results[next].grant = cycle;
+        const Open o{static_cast<uint32_t>(next), b.words};
+        if (b.write) {
+          writes_[b.port].v.push_back(o);
+          writing |= 1u << b.port;
+          st.words_written += b.words;
+        } else {
+          reads_[b.port].v.push_back(o);
+          st.words_read += b.words;
+        }
+        ++open;
+        in_.c[b.port].req_valid = false;
+        ++next;
+        granted = progress = true;
+      }
+    }
+    for (uint32_t c = 0; c < n; ++c) {
+      const ClientOut& o = out_.c[c];
+      if (o.wr_beat) {
+        PortQueue& q = writes_[c];
+        if (q.empty() || q.front().left == 0) throw std::runtime_error("burst player: write beat taken from a port with none");
+        progress = true;
+        if (--q.front().left == 0 && !o.wr_done)
+          throw std::runtime_error("burst player: a write's last beat without its done");
+      }
+      if (o.wr_done) {
+        PortQueue& q = writes_[c];
+        if (q.empty() || q.front().left != 0) throw std::runtime_error("burst player: write done on a port with none");
+        results[q.front().burst].done = cycle;
+        q.pop();
+        --open;
+        if (q.empty() || q.front().left == 0) writing &= ~(1u << c);
+      }
+      if (o.rsp_valid) {  // always taken
+        PortQueue& q = reads_[c];
+        if (q.empty()) throw std::runtime_error("burst player: response on port " + std::to_string(c) + " unasked");
+        const bool last = --q.front().left == 0;
+        if (o.rsp_last != last) throw std::runtime_error("burst player: a read's last word out of place");
+        if (last) {
+          results[q.front().burst].done = cycle;
+          q.pop();
+          --open;
+        }
+        progress = true;
+      }
+    }
+    if (out_.mem_en) progress = true;
+    // The next burst goes up for the next cycle, once this one's grant is seen.
+    if (granted && next < bursts.size()) {
+      const Burst& b = bursts[next];
+      ClientIn& x = in_.c[b.port];
+      x.req_valid = true;
+      x.req_write = b.write;
+      x.req_addr = b.addr;
+      x.req_len = b.words - 1;
+    }
+    ++cycle;
+    if (progress) {
+      last_progress = cycle;
+    } else if (cycle - last_progress > watchdog) {
+      throw std::runtime_error("burst player: no progress for " + std::to_string(watchdog) + " cycles");
+    }
+    if (next == bursts.size() && open == 0 && out_.idle) break;
+  }
+  st.cycles = cycle;
+  st.busy = out_.cnt_busy - cnt_busy0;
+  st.row_misses = out_.cnt_row_miss - cnt_miss0;
+  return st;
+}
+
 Lockstep::Lockstep(MemCtlModel& a, MemCtlModel& b) : a_(a), b_(b) {
   if (a.config() != b.config()) throw std::invalid_argument("lockstep: the two models differ in configuration");
 }

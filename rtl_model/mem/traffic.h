@@ -69,6 +69,41 @@ struct DriveStats {
 DriveStats drive(MemCtlModel& m, const std::vector<Burst>& bursts, WordArray& array,
                  const DriveOptions& opts = {}, std::vector<BurstResult>* results = nullptr);
 
+// What a timing model needs of a pin-level controller, played fast: a client's bursts in issue
+// order, each offered from the cycle after the one before it was granted (drive() with every
+// `after` the previous burst and no `not_before`), responses always taken. It keeps its state
+// between calls, so a call allocates nothing once its buffers have grown, and it moves no data:
+// write beats carry zeros under the burst's real strobes and read words are not checked, since
+// the controller's timing does not depend on data. Grant and done cycles, the cycle count and the
+// counters are drive()'s for the same bursts (Rtl.MemCtlPlayerTimesLikeDrive).
+class BurstPlayer {
+ public:
+  // Plays `bursts` (their `after` and `not_before` are ignored: the order is the dependency)
+  // through `m` from its current state until all are done and it is idle. results[i] belongs to
+  // bursts[i], cycles counted from the call. Throws std::invalid_argument on a bad port or length,
+  // std::runtime_error on a write beat, done or response no burst asked for, or when nothing moves
+  // for `watchdog` cycles.
+  DriveStats play(MemCtlModel& m, const std::vector<Burst>& bursts, std::vector<BurstResult>& results,
+                  uint64_t watchdog = 100000);
+
+ private:
+  struct Open {             // a granted burst not yet done
+    uint32_t burst, left;   // its index; beats (writes) or words (reads) still to come
+  };
+  struct PortQueue {        // a port's granted bursts, oldest first, in one reused vector
+    std::vector<Open> v;
+    size_t head = 0;
+    bool empty() const { return head == v.size(); }
+    Open& front() { return v[head]; }
+    void pop() {
+      if (++head == v.size()) { v.clear(); head = 0; }
+    }
+  };
+  MemCtlIn in_;
+  MemCtlOut out_;
+  PortQueue writes_[kMaxClients], reads_[kMaxClients];
+};
+
 // Two models, one input stream: step() runs both and throws std::runtime_error naming the cycle
 // and the first output that differs. Outputs are a's.
 class Lockstep final : public MemCtlModel {

@@ -27,26 +27,9 @@ module rg1_raster_div #(
   localparam int unsigned CntW  = $clog2(Steps + 1);
 
   logic [CntW-1:0] cnt_q;
-  logic [W-1:0]    quot_q, quot_d;  // dividend bits not yet used, shifted out at the top
-  logic [W:0]      rem_q, rem_d;    // partial remainder, < divisor, one bit wider for the shift
+  logic [W-1:0]    quot_q;  // dividend bits not yet used, shifted out at the top
+  logic [W-1:0]    rem_q;   // partial remainder, < divisor
   logic [W-1:0]    dv_q;
-
-  // BitsPerCycle restoring steps: shift in the next dividend bit, subtract if it fits.
-  always_comb begin
-    logic [W:0] trial;
-    quot_d = quot_q;
-    rem_d  = rem_q;
-    for (int unsigned i = 0; i < BitsPerCycle; i++) begin
-      trial = {rem_d[W-1:0], quot_d[W-1]};
-      quot_d = {quot_d[W-2:0], 1'b0};
-      if (trial >= {1'b0, dv_q}) begin
-        rem_d     = trial - {1'b0, dv_q};
-        quot_d[0] = 1'b1;
-      end else begin
-        rem_d = trial;
-      end
-    end
-  end
 
   always_ff @(posedge clk_i or negedge rst_ni) begin
     if (!rst_ni) begin
@@ -58,21 +41,42 @@ module rg1_raster_div #(
     end
   end
 
-  // Operands and partial results need no reset: they are only read after a start.
+  // The steps sit in the enabled register, not in an always_comb beside it: the datapath then
+  // works only in busy clocks, as a clock-gated divider would, and the verilated model computes
+  // it only then (the walker's other clocks, most of the unit's, skip it).
+  // Each step's trial value {rem, next dividend bit} has W + 1 bits. Its top bit is rem[W-1];
+  // when that is set the trial is at least 2^W, above any divisor, so it subtracts, and the
+  // difference (below the divisor) fits in W bits: (t - dv) mod 2^W. The step is W bits wide
+  // and gives the same bits as a W + 1-bit compare and subtract (a divisor of 0 included).
   always_ff @(posedge clk_i) begin
     if (start_i && cnt_q == '0) begin
       quot_q <= dividend_i;
       rem_q  <= '0;
       dv_q   <= divisor_i;
     end else if (cnt_q != '0) begin
-      quot_q <= quot_d;
-      rem_q  <= rem_d;
+      logic [W-1:0] q, r, t;
+      logic         top;
+      q = quot_q;
+      r = rem_q;
+      for (int unsigned i = 0; i < BitsPerCycle; i++) begin
+        top = r[W-1];
+        t   = {r[W-2:0], q[W-1]};
+        q   = {q[W-2:0], 1'b0};
+        if (top || t >= dv_q) begin
+          r    = t - dv_q;
+          q[0] = 1'b1;
+        end else begin
+          r = t;
+        end
+      end
+      quot_q <= q;
+      rem_q  <= r;
     end
   end
 
   assign busy_o = (cnt_q != '0);
   assign quot_o = quot_q;
-  assign rem_o  = rem_q[W-1:0];
+  assign rem_o  = rem_q;
 
 `ifndef SYNTHESIS
   initial begin

@@ -65,7 +65,7 @@ uint64_t MemoryController::request_batch(const std::vector<Client>& clients, con
   return play(scratch_, shares_);
 }
 
-uint64_t MemoryController::play(std::vector<mem::Burst>& bursts, const std::vector<Share>& traffic) {
+uint64_t MemoryController::play(const std::vector<mem::Burst>& bursts, const std::vector<Share>& traffic) {
   const uint64_t now = now_ps();
   retire(now);
   uint64_t bytes = 0, est_misses = 0;
@@ -88,8 +88,7 @@ uint64_t MemoryController::play(std::vector<mem::Burst>& bursts, const std::vect
   }
   // A unit issues its bursts one after another, each once the one before was granted (the
   // order the recorder's page model sees; window 1 of the calibration, tests/rtl).
-  for (size_t i = 1; i < bursts.size(); ++i) bursts[i].after = static_cast<int64_t>(i - 1);
-  const mem::DriveStats st = mem::drive(*model_, bursts, cells_, {}, &results_);
+  const mem::DriveStats st = player_.play(*model_, bursts, results_);
   uint64_t done = 0;  // the cycle after the last burst's last beat or response
   for (const mem::BurstResult& r : results_)
     if (r.done + 1 > done) done = r.done + 1;

@@ -5,7 +5,7 @@
 // Two ways to time it (docs/timing.md, "Memory"): the cost model's reservation arithmetic
 // (memory_cycles(): words + row_miss_cycles x DramPages misses), or, under use_model(), a
 // pin-level controller (the verilated rg1_memctl or its C++ reference) that plays each request's
-// bursts cycle by cycle with mem::drive(). With a model the busy cycles and row misses are the
+// bursts cycle by cycle (mem::BurstPlayer). With a model the busy cycles and row misses are the
 // controller's counters, and the arithmetic still runs on the same requests as the estimate.
 //
 // Counting: a request reserves a stretch of the memory's timeline; its bytes are counted as
@@ -166,7 +166,7 @@ class MemoryController {
     Client client;
     MemTraffic t;
   };
-  uint64_t play(std::vector<mem::Burst>& bursts, const std::vector<Share>& traffic);
+  uint64_t play(const std::vector<mem::Burst>& bursts, const std::vector<Share>& traffic);
 
   MemoryParams m_;
   uint64_t cycle_ps_;
@@ -180,7 +180,7 @@ class MemoryController {
   uint64_t offset_ = 0;  // chip cycle of the model's cycle 0: the model never steps idle time
   uint64_t estimate_ps_ = 0, estimate_misses_ = 0;
   uint64_t done_busy_ps_ = 0, busy_at_reset_ = 0;
-  mem::WordArray cells_{0};  // the data lives in the functional chip; the pins' timing needs none
+  mem::BurstPlayer player_;  // the data lives in the functional chip; the pins' timing needs none
   std::vector<mem::Burst> scratch_;
   std::vector<Share> shares_;
   std::vector<mem::BurstResult> results_;

@@ -399,6 +399,63 @@ TEST(Rtl, MemCtlBusWordsCountTheWordsABurstCovers) {
   EXPECT_EQ(rg1::sc::memory_cycles(mp, t), 1u + 6u);
 }
 
+// The timing model plays each request with BurstPlayer, not drive(): the same bursts in issue
+// order must give drive()'s grant and done cycles, cycle count and counters, call after call on
+// one controller (open rows, the round-robin pointer and the counters carry over), on both
+// models, with the RTL and the reference in lockstep under the player.
+TEST(Rtl, MemCtlPlayerTimesLikeDrive) {
+  std::mt19937_64 rng(0x9147E5);
+  SdramController by_drive, ref;
+  MemCtlRtl rtl;
+  Lockstep pair(rtl, ref);
+  rg1::mem::BurstPlayer player;
+  WordArray a(16 * kRowWords);
+  uint64_t calls = 0, bursts = 0;
+  for (int call = 0; call < 400; ++call) {
+    // A request: 0 to 40 bursts from one to three ports (a unit's clients), reads and writes,
+    // partial strobes, anywhere in a few rows (hits, misses, bank conflicts).
+    std::vector<Burst> v;
+    const uint32_t n = call % 50 == 0 ? 0 : 1 + static_cast<uint32_t>(rng() % 40);
+    const uint32_t ports = 1 + static_cast<uint32_t>(rng() % 3);
+    const uint8_t first = static_cast<uint8_t>(rng() % (rg1::mem::kPortCount - ports + 1));
+    for (uint32_t i = 0; i < n; ++i) {
+      const uint8_t port = static_cast<uint8_t>(first + rng() % ports);
+      const uint32_t row = static_cast<uint32_t>(rng() % 10), col = static_cast<uint32_t>(rng() % kRowWords);
+      uint32_t words = 1 + static_cast<uint32_t>(rng() % 16);
+      if (col + words > kRowWords) words = kRowWords - col;
+      Burst b = burst(port, rng() % 2 == 0, at(row, col), words);
+      b.first_strb = static_cast<uint8_t>(rng());
+      b.last_strb = static_cast<uint8_t>(rng());
+      v.push_back(b);
+    }
+    if (v.empty()) continue;  // the timing model plays no empty request
+    std::vector<Burst> chained = v;
+    for (size_t i = 1; i < chained.size(); ++i) chained[i].after = static_cast<int64_t>(i - 1);
+    std::vector<BurstResult> want, got;
+    const DriveStats ws = rg1::mem::drive(by_drive, chained, a, {}, &want);
+    const DriveStats gs = player.play(pair, v, got);
+    ASSERT_EQ(gs.cycles, ws.cycles) << "call " << call;
+    ASSERT_EQ(gs.busy, ws.busy) << "call " << call;
+    ASSERT_EQ(gs.row_misses, ws.row_misses) << "call " << call;
+    ASSERT_EQ(gs.words_read, ws.words_read) << "call " << call;
+    ASSERT_EQ(gs.words_written, ws.words_written) << "call " << call;
+    ASSERT_EQ(got.size(), want.size());
+    for (size_t i = 0; i < v.size(); ++i) {
+      ASSERT_EQ(got[i].grant, want[i].grant) << "call " << call << " burst " << i;
+      ASSERT_EQ(got[i].done, want[i].done) << "call " << call << " burst " << i;
+    }
+    ASSERT_EQ(pair.cycles(), by_drive.cycles());
+    ++calls;
+    bursts += v.size();
+  }
+  EXPECT_GT(calls, 350u);
+  EXPECT_GT(bursts, 7000u);
+  // A bad burst is refused before anything runs.
+  std::vector<BurstResult> res;
+  EXPECT_THROW(player.play(ref, {burst(9, false, 0, 1)}, res), std::invalid_argument);
+  EXPECT_THROW(player.play(ref, {burst(1, false, 0, 17)}, res), std::invalid_argument);
+}
+
 TEST(Rtl, MemCtlTraceWritesAnFstWithItsSignals) {
   const std::string path = ::testing::TempDir() + "rg1_memctl_trace.fst";
   std::remove(path.c_str());
