@@ -79,7 +79,13 @@ struct MemCtlOut {
 
 // Throws std::invalid_argument when a valid request's burst would leave its row (the RTL
 // asserts the same; clients split their traffic at row boundaries, mem::split_bursts).
-void check_request(const ClientIn& x, const MemCtlConfig& c);
+// Inline: the pin models call it for every port in every cycle.
+[[noreturn]] void request_crosses_row();  // throws what check_request names
+inline void check_request(const ClientIn& x, const MemCtlConfig& c) {
+  if (!x.req_valid) return;
+  const uint32_t words = (x.req_len & (c.max_burst - 1)) + 1;
+  if ((x.req_addr & (c.row_words() - 1)) + words > c.row_words()) request_crosses_row();
+}
 
 // The meaningful outputs are equal (the qualified fields only under their valid). Fills `why`
 // with the first difference.

@@ -30,12 +30,7 @@ void validate(const MemCtlConfig& c) {
   require(pow2(c.rsp_depth) && c.rsp_depth >= c.max_burst, "rsp_depth must be a power of two >= max_burst");
 }
 
-void check_request(const ClientIn& x, const MemCtlConfig& c) {
-  if (!x.req_valid) return;
-  const uint32_t words = (x.req_len & (c.max_burst - 1)) + 1;
-  if ((x.req_addr & (c.row_words() - 1)) + words > c.row_words())
-    throw std::invalid_argument("memory controller: a burst crosses a row boundary");
-}
+[[noreturn]] void request_crosses_row() { throw std::invalid_argument("memory controller: a burst crosses a row boundary"); }
 
 bool same_outputs(const MemCtlOut& a, const MemCtlOut& b, uint32_t clients, const char** why) {
   const char* w = nullptr;

@@ -23,43 +23,60 @@ struct MemCtlRtl::Impl : VerilatedUnit<Vrg1_memctl> {
 
   void step(const mem::MemCtlIn& in, mem::MemCtlOut& out) {
     const uint32_t n = cfg.clients;
+    // The model's ports are references to its arrays; held in locals, the stores below need no
+    // reload of `top` and the array addresses after every byte stored (a byte store may alias
+    // anything), which was most of this function's time.
+    Vrg1_memctl& t = *top;
+    auto& req_valid = t.req_valid_i;
+    auto& req_write = t.req_write_i;
+    auto& req_addr = t.req_addr_i;
+    auto& req_len = t.req_len_i;
+    auto& wr_data = t.wr_data_i;
+    auto& wr_strb = t.wr_strb_i;
+    auto& rsp_ready = t.rsp_ready_i;
     for (uint32_t c = 0; c < n; ++c) {
       const mem::ClientIn& x = in.c[c];
       mem::check_request(x, cfg);
-      top->req_valid_i[c] = x.req_valid;
-      top->req_write_i[c] = x.req_write;
-      top->req_addr_i[c] = x.req_addr & 0x1FFFFFFFu;
-      top->req_len_i[c] = static_cast<uint8_t>(x.req_len & 0xF);
-      top->wr_data_i[c] = x.wr_data;
-      top->wr_strb_i[c] = x.wr_strb;
-      top->rsp_ready_i[c] = x.rsp_ready;
+      req_valid[c] = x.req_valid;
+      req_write[c] = x.req_write;
+      req_addr[c] = x.req_addr & 0x1FFFFFFFu;
+      req_len[c] = static_cast<uint8_t>(x.req_len & 0xF);
+      wr_data[c] = x.wr_data;
+      wr_strb[c] = x.wr_strb;
+      rsp_ready[c] = x.rsp_ready;
     }
-    top->mem_rdata_i = in.mem_rdata;
-    top->cnt_clear_i = in.cnt_clear;
+    t.mem_rdata_i = in.mem_rdata;
+    t.cnt_clear_i = in.cnt_clear;
     // Low phase: the combinational outputs settle on this cycle's inputs.
-    top->clk_i = 0;
-    top->eval();
+    t.clk_i = 0;
+    t.eval();
     wave.low(cycle);
+    const auto& req_ready = t.req_ready_o;
+    const auto& wr_beat = t.wr_beat_o;
+    const auto& wr_done = t.wr_done_o;
+    const auto& rsp_valid = t.rsp_valid_o;
+    const auto& rsp_last = t.rsp_last_o;
+    const auto& rsp_data = t.rsp_data_o;
     for (uint32_t c = 0; c < n; ++c) {
       mem::ClientOut& o = out.c[c];
-      o.req_ready = top->req_ready_o[c];
-      o.wr_beat = top->wr_beat_o[c];
-      o.wr_done = top->wr_done_o[c];
-      o.rsp_valid = top->rsp_valid_o[c];
-      o.rsp_last = top->rsp_last_o[c];
-      o.rsp_data = top->rsp_data_o[c];
+      o.req_ready = req_ready[c];
+      o.wr_beat = wr_beat[c];
+      o.wr_done = wr_done[c];
+      o.rsp_valid = rsp_valid[c];
+      o.rsp_last = rsp_last[c];
+      o.rsp_data = rsp_data[c];
     }
-    out.mem_en = top->mem_en_o;
-    out.mem_we = top->mem_we_o;
-    out.mem_addr = top->mem_addr_o;
-    out.mem_wdata = top->mem_wdata_o;
-    out.mem_wstrb = top->mem_wstrb_o;
-    out.cnt_busy = top->cnt_busy_o;
-    out.cnt_row_miss = top->cnt_row_miss_o;
-    out.idle = top->idle_o;
+    out.mem_en = t.mem_en_o;
+    out.mem_we = t.mem_we_o;
+    out.mem_addr = t.mem_addr_o;
+    out.mem_wdata = t.mem_wdata_o;
+    out.mem_wstrb = t.mem_wstrb_o;
+    out.cnt_busy = t.cnt_busy_o;
+    out.cnt_row_miss = t.cnt_row_miss_o;
+    out.idle = t.idle_o;
     // Rising edge.
-    top->clk_i = 1;
-    top->eval();
+    t.clk_i = 1;
+    t.eval();
     wave.high(cycle);
     ++cycle;
   }

@@ -161,7 +161,7 @@ void chip_render_scene(benchmark::State& st, render::Fidelity f) {
   render::RenderOptions o;
   o.fidelity = f;
   o.swap_interval = 0;
-  double wall = 0, samples = 0, chip_s = 0, cycles = 0;
+  double wall = 0, samples = 0, chip_s = 0, cycles = 0, approx_wall = 0;
   for (auto _ : st) {
     const render::RenderResult r = render::render_scene(*g_scene, o);
     wall += r.wall_seconds;
@@ -170,9 +170,14 @@ void chip_render_scene(benchmark::State& st, render::Fidelity f) {
       chip_s += r.timing->chip_seconds;
       cycles += static_cast<double>(r.timing->total_cycles);
     }
+    if (r.approx_reference) approx_wall += r.approx_reference->wall_seconds;
     benchmark::DoNotOptimize(r.frames.data());
   }
+  // rtl: the iteration also runs the scene in approx for the cost models' error, so its time is
+  // both runs; wall_seconds and real_time_factor are the rtl run's alone, and approx_faster is
+  // its wall over that approx run's, in the same iteration (the ratio rg1 render prints).
   st.counters["wall_seconds"] = benchmark::Counter(wall, benchmark::Counter::kAvgIterations);
+  if (approx_wall > 0) st.counters["approx_faster"] = benchmark::Counter(wall / approx_wall);
   st.counters["pixels_per_s"] = benchmark::Counter(samples, benchmark::Counter::kIsRate);
   if (f != render::Fidelity::Functional) {
     st.counters["cycles"] = benchmark::Counter(cycles, benchmark::Counter::kAvgIterations);
