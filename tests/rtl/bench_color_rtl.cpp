@@ -1,11 +1,12 @@
 // Speed of the verilated colour write unit stepped in its C++ loop: model cycles per wall
-// second on a long stream and through process_span() (which drains after every span), and the
+// and per CPU second on a long stream and through process_span() (which drains after every span), and the
 // unit's cycles per sample.
 //   rg1_rtl_color_bench [samples]   (default 4,000,000)
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <vector>
 
 #include "rtl_model/core/color_unit.h"
@@ -19,6 +20,13 @@ using rg1::rtl::ColorUnitRtl;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// CPU time of this process: on a shared machine, wall time measures the other users too.
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
 }
 
 }  // namespace
@@ -43,11 +51,13 @@ int main(int argc, char** argv) {
   {
     ColorUnitRtl rtl;
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpu_seconds();
     const rg1::rtl::ColorRtlStats st = rtl.run(v.data(), n, mem);
-    const double s = seconds_since(t0);
-    std::printf("stream: %u samples, %llu cycles (%.4f cycles/sample), %.3f s: %.2f M cycles/s, %.2f M samples/s\n", n,
+    const double s = seconds_since(t0), cpu = cpu_seconds() - c0;
+    std::printf("stream: %u samples, %llu cycles (%.4f cycles/sample), %.3f s: %.2f M cycles/s, %.2f M samples/s; "
+                "%.2f M cycles per CPU second\n", n,
                 static_cast<unsigned long long>(st.cycles), static_cast<double>(st.cycles) / n, s,
-                static_cast<double>(st.cycles) / s / 1e6, n / s / 1e6);
+                static_cast<double>(st.cycles) / s / 1e6, n / s / 1e6, static_cast<double>(st.cycles) / cpu / 1e6);
   }
   // process_span, as shade_span calls it, every sample passing Z.
   for (uint32_t len : {8u, 32u, 128u}) {
@@ -69,6 +79,7 @@ int main(int argc, char** argv) {
     const uint32_t spans = n / len;
     uint64_t cycles = 0;
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpu_seconds();
     for (uint32_t k = 0; k < spans; ++k) {
       cs.addr = (k * len % (kRow - len)) * 2;
       cs.y = static_cast<int>(k);
@@ -76,10 +87,10 @@ int main(int argc, char** argv) {
       rtl.process_span(cs, mem, r);
       cycles += r.cycles;
     }
-    const double s = seconds_since(t0);
-    std::printf("spans of %3u: %.4f cycles/sample, %.2f M cycles/s, %.2f M samples/s\n", len,
-                static_cast<double>(cycles) / (spans * len), static_cast<double>(cycles) / s / 1e6,
-                spans * static_cast<double>(len) / s / 1e6);
+    const double s = seconds_since(t0), cpu = cpu_seconds() - c0;
+    std::printf("spans of %3u: %.4f cycles/sample, %.2f M cycles/s, %.2f M samples/s; %.2f M cycles per CPU second\n",
+                len, static_cast<double>(cycles) / (spans * len), static_cast<double>(cycles) / s / 1e6,
+                spans * static_cast<double>(len) / s / 1e6, static_cast<double>(cycles) / cpu / 1e6);
   }
   return 0;
 }

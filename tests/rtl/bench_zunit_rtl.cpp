@@ -1,10 +1,11 @@
-// Speed of the verilated Z unit stepped in its C++ loop: model cycles per wall second, and the
-// unit's cycles per sample against memory latency and span length.
+// Speed of the verilated Z unit stepped in its C++ loop: model cycles per wall and per CPU
+// second, and the unit's cycles per sample against memory latency and span length.
 //   rg1_rtl_bench [samples] [--stream]   (default 4,000,000; --stream: the first figure only)
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <cstring>
 #include <vector>
 
@@ -21,6 +22,13 @@ using rg1::rtl::ZUnitRtl;
 
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+}
+
+// CPU time of this process: on a shared machine, wall time measures the other users too.
+double cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec) * 1e-9;
 }
 
 }  // namespace
@@ -40,13 +48,14 @@ int main(int argc, char** argv) {
   {
     ZUnitRtl rtl;
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpu_seconds();
     const rg1::rtl::ZRtlStats st = rtl.run(v.data(), n, mem, pass.data());
-    const double s = seconds_since(t0);
+    const double s = seconds_since(t0), cpu = cpu_seconds() - c0;
     std::printf("stream, L=1: %u samples, %llu cycles (%.4f cycles/sample), %.3f s: "
-                "%.2f M cycles/s, %.2f M samples/s\n",
+                "%.2f M cycles/s, %.2f M samples/s; %.2f M cycles per CPU second\n",
                 n, static_cast<unsigned long long>(st.cycles),
                 static_cast<double>(st.cycles) / n, s, static_cast<double>(st.cycles) / s / 1e6,
-                n / s / 1e6);
+                n / s / 1e6, static_cast<double>(st.cycles) / cpu / 1e6);
   }
 
   if (stream_only) return 0;
@@ -61,6 +70,7 @@ int main(int argc, char** argv) {
     const uint32_t spans = n / len;
     uint64_t cycles = 0;
     const auto t0 = std::chrono::steady_clock::now();
+    const double c0 = cpu_seconds();
     for (uint32_t k = 0; k < spans; ++k) {
       zs.addr = (k * len % (kRow - len)) * 2;
       zs.z = int64_t{(k * 40503u) & 0xFFFF} << 24;
@@ -68,10 +78,10 @@ int main(int argc, char** argv) {
       rtl.process_span(zs, mem, p.data(), r);
       cycles += r.cycles;
     }
-    const double s = seconds_since(t0);
-    std::printf("spans of %3u, L=1: %.4f cycles/sample, %.2f M cycles/s, %.2f M samples/s\n", len,
-                static_cast<double>(cycles) / (spans * len), static_cast<double>(cycles) / s / 1e6,
-                spans * static_cast<double>(len) / s / 1e6);
+    const double s = seconds_since(t0), cpu = cpu_seconds() - c0;
+    std::printf("spans of %3u, L=1: %.4f cycles/sample, %.2f M cycles/s, %.2f M samples/s; %.2f M cycles per CPU second\n",
+                len, static_cast<double>(cycles) / (spans * len), static_cast<double>(cycles) / s / 1e6,
+                spans * static_cast<double>(len) / s / 1e6, static_cast<double>(cycles) / cpu / 1e6);
   }
 
   const uint32_t m = n < 200000 ? n : 200000;
