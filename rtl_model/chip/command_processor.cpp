@@ -7,6 +7,7 @@
 #include "rtl_model/core/clip.h"
 #include "rtl_model/core/color.h"
 #include "rtl_model/core/raster.h"
+#include "rtl_model/core/resolve_unit.h"
 #include "rtl_model/core/setup_if.h"
 
 namespace rg1::chip {
@@ -358,65 +359,27 @@ void CommandProcessor::clear(uint32_t what, WorkItem& w) {
 
 void CommandProcessor::resolve(WorkItem& w) {
   const DrawState ds = decode_draw_state();
-  const int W = ds.setup.width, H = ds.setup.height, n = ds.pattern.count;
-  const bool rgb565 = ds.pixel.rgb565;
-  const uint32_t cb = core::color_bytes(rgb565);
-  const uint32_t out_base = reg(COLOR_BASE + 4 * back_), out_pitch = reg(COLOR_STRIDE);
-  if (!mem_.contains(ds.pixel.color_base, ds.color_plane_bytes * static_cast<uint32_t>(n)) ||
-      !mem_.contains(out_base, out_pitch * static_cast<uint32_t>(H - 1) + static_cast<uint32_t>(W) * cb)) {
+  core::ResolveJob j;
+  j.sample_base = ds.pixel.color_base;
+  j.plane_bytes = ds.color_plane_bytes;
+  j.sample_pitch = ds.pixel.color_pitch;
+  j.out_base = reg(COLOR_BASE + 4 * back_);
+  j.out_pitch = reg(COLOR_STRIDE);
+  j.width = static_cast<uint32_t>(ds.setup.width);
+  j.height = static_cast<uint32_t>(ds.setup.height);
+  j.mode = static_cast<core::AaMode>(fb_format::AA.get(reg(FB_FORMAT)));
+  j.count = static_cast<uint32_t>(ds.pattern.count);
+  j.rgb565 = ds.pixel.rgb565;
+  j.dither = ds.pixel.dither;
+  core::ResolveUnitCore core;
+  core::ResolveUnit& unit = units_.resolve ? *units_.resolve : static_cast<core::ResolveUnit&>(core);
+  core::ResolveResult r;
+  if (!unit.resolve(j, mem_, r)) {
     ++memory_faults_;
     return;
   }
-  auto sample = [&](int s, int x, int y, uint32_t rgb[3]) {
-    const uint8_t* p = mem_.raw(ds.pixel.color_base + static_cast<uint32_t>(s) * ds.color_plane_bytes +
-                                static_cast<uint32_t>(y) * ds.pixel.color_pitch + static_cast<uint32_t>(x) * cb);
-    if (rgb565) {
-      uint16_t v;
-      std::memcpy(&v, p, 2);
-      uint8_t c8[3];
-      core::unpack565(v, c8);
-      for (int k = 0; k < 3; ++k) rgb[k] = c8[k];
-    } else {
-      for (int k = 0; k < 3; ++k) rgb[k] = p[k];
-    }
-  };
-  const bool quincunx = static_cast<core::AaMode>(fb_format::AA.get(reg(FB_FORMAT))) == core::AaMode::Quincunx;
-  for (int y = 0; y < H; ++y) {
-    for (int x = 0; x < W; ++x) {
-      uint32_t acc[3] = {0, 0, 0}, c[3];
-      uint32_t out[3];
-      if (quincunx) {
-        // 1/2 centre + 1/8 for each of the four corners; corners past the last row or column
-        // repeat the edge (docs/arithmetic.md, Supersampling).
-        sample(0, x, y, c);
-        for (int k = 0; k < 3; ++k) acc[k] = 4 * c[k];
-        const int xs[2] = {x, x + 1 < W ? x + 1 : x}, ys[2] = {y, y + 1 < H ? y + 1 : y};
-        for (int j = 0; j < 2; ++j)
-          for (int i = 0; i < 2; ++i) {
-            sample(1, xs[i], ys[j], c);
-            for (int k = 0; k < 3; ++k) acc[k] += c[k];
-          }
-        for (int k = 0; k < 3; ++k) out[k] = (acc[k] + 4) / 8;
-      } else {
-        for (int s = 0; s < n; ++s) {
-          sample(s, x, y, c);
-          for (int k = 0; k < 3; ++k) acc[k] += c[k];
-        }
-        for (int k = 0; k < 3; ++k) out[k] = (acc[k] + static_cast<uint32_t>(n) / 2) / static_cast<uint32_t>(n);
-      }
-      uint8_t* dst = mem_.raw(out_base + static_cast<uint32_t>(y) * out_pitch + static_cast<uint32_t>(x) * cb);
-      if (rgb565) {
-        const uint16_t v = core::pack565(out[0], out[1], out[2], ds.pixel.dither, x, y);
-        std::memcpy(dst, &v, 2);
-      } else {
-        const uint32_t v = core::pack8888(out[0], out[1], out[2]);
-        std::memcpy(dst, &v, 4);
-      }
-    }
-  }
-  const uint32_t px = static_cast<uint32_t>(W * H);
-  cnt_.add(Counter::RESOLVED_PIXELS, px);
-  w.resolved_pixels = px;
+  cnt_.add(Counter::RESOLVED_PIXELS, r.pixels);
+  w.resolved_pixels = r.pixels;
 }
 
 void CommandProcessor::restart_flip_chain(uint32_t buffers) {

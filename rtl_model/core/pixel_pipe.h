@@ -16,6 +16,7 @@ namespace rg1::core {
 
 class Rasterizer;  // rtl_model/core/raster_if.h
 class SetupUnit;   // rtl_model/core/setup_if.h
+class ResolveUnit; // rtl_model/core/resolve_unit.h
 
 // The unit implementations shade_span() runs, and the setup and interpolator the command
 // processor sets up and walks triangles with; nullptr is the C++ core. The rtl fidelity installs verilated twins
@@ -26,6 +27,7 @@ struct PixelUnits {
   FogUnit* fog = nullptr;
   Rasterizer* raster = nullptr;
   SetupUnit* setup = nullptr;  // setup's integer half (setup_fixed); the binary32 front stays C++
+  ResolveUnit* resolve = nullptr;  // the AA resolve at a SWAP (the command processor's)
 };
 
 struct PixelState {

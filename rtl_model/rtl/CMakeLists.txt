@@ -98,3 +98,10 @@ rg1_rtl_unit(fog TOP rg1_fog LINT Rtl.LintFog WRAPPER fog_rtl.cpp SV
   ${RG1_RTL_REGS_PKG}
   ${CMAKE_CURRENT_SOURCE_DIR}/rg1_fog_pkg.sv
   ${CMAKE_CURRENT_SOURCE_DIR}/rg1_fog.sv)
+# The AA resolve: box and quincunx filters over the sample planes into the display buffer,
+# with colour write's packing (rg1_resolve, rg1_color_pkg).
+rg1_rtl_unit(resolve TOP rg1_resolve LINT Rtl.LintResolve WRAPPER resolve_rtl.cpp SV
+  ${RG1_RTL_REGS_PKG}
+  ${CMAKE_CURRENT_SOURCE_DIR}/rg1_color_pkg.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rg1_resolve_pkg.sv
+  ${CMAKE_CURRENT_SOURCE_DIR}/rg1_resolve.sv)

@@ -42,6 +42,8 @@ void ApproxChip::use_units(const std::vector<TimedUnit*>& units) {
     t->install(slots);
     if (t->beside()) {
       cp_.recorder().use_fog_clocks(t);
+    } else if (t->resolves()) {
+      cp_.recorder().use_resolve_clocks(t);
     } else {
       cp_.recorder().use_unit_clocks(t->unit(), t);
     }

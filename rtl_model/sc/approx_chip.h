@@ -52,6 +52,7 @@ class ApproxChip : public sc_core::sc_module, private chip::ImmediateSource, pri
   TimingSnapshot snapshot() const;
   // Cycles the fog unit (beside the Z unit, no stage of its own) was busy so far.
   uint64_t fog_busy_cycles() const { return cp_.recorder().fog_busy(); }
+  uint64_t resolve_busy_cycles() const { return cp_.recorder().resolve_busy(); }
   // History for reports that list every frame and region (rg1 render --report, --stats): with
   // it the chip keeps every flip record, every counter at each flip and every region; without
   // it (the default) only the flip count, the frame-time range, the last FlipLog::kRecent flips

@@ -24,6 +24,10 @@ class TimedUnit {
   // unit beside the Z unit): the stage then takes the longer of the two per span, and the unit
   // keeps its own busy count (WorkRecorder::fog_busy()).
   virtual bool beside() const { return false; }
+  // True for the AA resolve: its clocks time the resolve batch of each SWAP (charged to
+  // unit(), colour write's stage), not spans, and it keeps its own busy count
+  // (WorkRecorder::resolve_busy()).
+  virtual bool resolves() const { return false; }
 };
 
 }  // namespace rg1::sc

@@ -186,7 +186,15 @@ bool WorkRecorder::resolve_batch(const chip::WorkItem& w, WorkBatch& b) {
   b.last = true;
   // Colour write reads every sample of a pixel, one per cycle per pipe, and writes the pixel;
   // sample planes and the output stream through memory a row at a time.
-  b.cycles[kColor] = pipe_cycles(1, samples, cfg_.pixel_pipes);
+  uint64_t cycles = pipe_cycles(1, samples, cfg_.pixel_pipes);
+  if (resolve_timed_) {
+    // The processor has just resolved through the unit: its clocks since the last resolve.
+    const uint64_t now = resolve_timed_->clocks();
+    cycles = now - resolve_seen_;
+    resolve_seen_ = now;
+  }
+  resolve_busy_ += cycles;
+  b.cycles[kColor] = cycles;
   b.mem[kColorRead] = {samples * cb, ceil_div(samples * cb, cfg_.memory.row_bytes)};
   const uint64_t out = uint64_t{w.resolved_pixels} * cb;
   b.mem[kColorWrite] = {out, ceil_div(out, cfg_.memory.row_bytes)};

@@ -31,13 +31,21 @@ class WorkRecorder final : public chip::WorkObserver {
   // Traffic of one host write through the memory aperture.
   MemTraffic host_write(uint32_t offset, uint32_t bytes);
   // A unit that keeps its own time (the verilated RTL): its clock count, read around each span
-  // (the interpolator's around each input triangle), replaces that unit's cost model. Clears and resolves stay on the cost model. Not owned;
+  // (the interpolator's around each input triangle), replaces that unit's cost model. Clears stay on the cost model (resolves: use_resolve_clocks). Not owned;
   // nullptr returns the unit to the cost model.
   void use_unit_clocks(Unit u, const TimedUnit* t) { timed_[u] = t; }
   // The fog unit's, which works beside the Z unit (TimedUnit::beside()); nullptr: its cost model.
   void use_fog_clocks(const TimedUnit* t) { fog_timed_ = t; }
   // Cycles the fog unit was busy (its clocks or its cost model), summed over every fogged span.
   uint64_t fog_busy() const { return fog_busy_; }
+  // The AA resolve's (TimedUnit::resolves()): its clocks, read around each resolve, replace the
+  // resolve's cost model; nullptr: its cost model.
+  void use_resolve_clocks(const TimedUnit* t) {
+    resolve_timed_ = t;
+    if (t) resolve_seen_ = t->clocks();
+  }
+  // Cycles the resolves took (their clocks or their cost model), summed over every SWAP.
+  uint64_t resolve_busy() const { return resolve_busy_; }
   // With a pin-level memory model: every batch also carries its bursts (WorkBatch::bursts), cut
   // for `mc` (copied; nullptr: none, the arithmetic path's default).
   void record_bursts(const mem::MemCtlConfig* mc);
@@ -67,6 +75,8 @@ class WorkRecorder final : public chip::WorkObserver {
   std::array<uint64_t, kUnitCount> clocks_seen_{};
   const TimedUnit* fog_timed_ = nullptr;
   uint64_t fog_seen_ = 0, fog_busy_ = 0;
+  const TimedUnit* resolve_timed_ = nullptr;
+  uint64_t resolve_seen_ = 0, resolve_busy_ = 0;
   // Bursts (record_bursts): the controller's geometry, and where the draw's index and vertex
   // streams have got to (the recorder sees fetch counts, not addresses).
   bool bursts_ = false;

@@ -8,6 +8,6 @@ add_library(rg1_render STATIC render.cpp render_approx.cpp rtl_units.cpp timing_
   sweep.cpp csv_writer.cpp tunables.cpp chip_file.cpp pareto.cpp)
 target_link_libraries(rg1_render PUBLIC rg1_player rg1_driver rg1_scene rg1_compare rg1_golden PkgConfig::GLM
   nlohmann_json::nlohmann_json
-  PRIVATE fmt::fmt rg1_core rg1_sc rg1_approx rg1_traces rg1_capture rg1_rtl_zunit rg1_rtl_color rg1_rtl_raster rg1_rtl_setup rg1_rtl_fog rg1_rtl_memctl rg1_mem rg1_options)
+  PRIVATE fmt::fmt rg1_core rg1_sc rg1_approx rg1_traces rg1_capture rg1_rtl_zunit rg1_rtl_color rg1_rtl_raster rg1_rtl_setup rg1_rtl_fog rg1_rtl_resolve rg1_rtl_memctl rg1_mem rg1_options)
 # Named chip presets (rg1 render --chip NAME) are read from the project's chips/ folder.
 target_compile_definitions(rg1_render PRIVATE RG1_CHIPS_DIR="${PROJECT_SOURCE_DIR}/chips")

@@ -79,6 +79,7 @@ struct TimingResult {
   uint64_t trace_events = 0;
   double wall_seconds = 0;       // the timed run's, as RenderResult::wall_seconds
   uint64_t fog_busy_cycles = 0;  // the fog unit's, which works beside the Z unit (no stage of its own)
+  uint64_t resolve_busy_cycles = 0;  // the AA resolves', part of colour write's busy cycles
 };
 
 struct RenderResult {

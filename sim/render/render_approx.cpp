@@ -164,6 +164,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
     t.end = chip.snapshot();
     if (at_quiet) at_quiet(chip.processor());
     t.fog_busy_cycles = chip.fog_busy_cycles();
+    t.resolve_busy_cycles = chip.resolve_busy_cycles();
     chip.detach_observers();  // the traces end with this snapshot, not with the bookkeeping after it
     run_records = cap.records.size();
     t.host_bus_ps = hb.bus_ps();

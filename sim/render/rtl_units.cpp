@@ -6,6 +6,7 @@
 #include "rtl_model/rtl/color_rtl.h"
 #include "rtl_model/rtl/fog_rtl.h"
 #include "rtl_model/rtl/raster_rtl.h"
+#include "rtl_model/rtl/resolve_rtl.h"
 #include "rtl_model/rtl/memctl_rtl.h"
 #include "rtl_model/rtl/setup_rtl.h"
 #include "rtl_model/rtl/zunit_rtl.h"
@@ -22,12 +23,14 @@ class Traceable {
 };
 
 // A verilated unit as a TimedUnit: `Slot` is its place among the chip's unit implementations;
-// kBeside marks a unit that works beside kUnit in its stage (the fog unit beside Z).
-template <class Rtl, sc::Unit kUnit, auto Slot, bool kBeside = false>
+// kBeside marks a unit that works beside kUnit in its stage (the fog unit beside Z), kResolve
+// the AA resolve (timed per SWAP, charged to kUnit).
+template <class Rtl, sc::Unit kUnit, auto Slot, bool kBeside = false, bool kResolve = false>
 class RtlUnit final : public sc::TimedUnit, public Traceable {
  public:
   sc::Unit unit() const override { return kUnit; }
   bool beside() const override { return kBeside; }
+  bool resolves() const override { return kResolve; }
   void install(core::PixelUnits& slots) override { slots.*Slot = &rtl_; }
   uint64_t clocks() const override { return rtl_.cycles(); }
   void trace_to(const std::string& path) override { rtl_.trace_to(path); }
@@ -66,6 +69,8 @@ const std::vector<RtlUnitInfo>& rtl_unit_table() {
        &make<RtlUnit<rtl::ColorUnitRtl, sc::kColor, &core::PixelUnits::color>>},
       {"setup", sc::kSetup, "triangle setup (rg1_setup.sv)",
        &make<RtlUnit<rtl::SetupRtl, sc::kSetup, &core::PixelUnits::setup>>},
+      {"resolve", sc::kColor, "AA resolve, in colour write's stage (rg1_resolve.sv)",
+       &make<RtlUnit<rtl::ResolveUnitRtl, sc::kColor, &core::PixelUnits::resolve, false, true>>, false, true},
   };
   return t;
 }
@@ -155,7 +160,7 @@ RtlUnitSet make_rtl_units(const std::vector<std::string>& names) {
     const RtlUnitInfo* u = find_rtl_unit(n);
     if (!u) throw std::invalid_argument("unknown RTL unit '" + n + "' (choose from: " + rtl_unit_names() + ")");
     for (const auto& have : set.units)
-      if (have->unit() == u->unit && have->beside() == u->beside) throw std::invalid_argument("RTL unit '" + n + "' asked for twice");
+      if (have->unit() == u->unit && have->beside() == u->beside && have->resolves() == u->resolve) throw std::invalid_argument("RTL unit '" + n + "' asked for twice");
     set.units.push_back(u->make());
   }
   return set;

@@ -19,6 +19,7 @@ struct RtlUnitInfo {
   const char* what;   // for --help and reports
   std::unique_ptr<sc::TimedUnit> (*make)();
   bool beside = false;  // works beside `unit` in its stage (TimedUnit::beside()): the fog unit
+  bool resolve = false;  // times the AA resolve of each SWAP (TimedUnit::resolves())
 };
 
 // Every RTL unit that exists, in pipeline order.

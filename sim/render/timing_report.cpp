@@ -140,6 +140,8 @@ RtlComparison compare_rtl(const RenderResult& r) {
     if (const RtlUnitInfo* u = find_rtl_unit(name)) {
       if (u->beside) {
         c.units.push_back(row(name, t.fog_busy_cycles, a.fog_busy_cycles));
+      } else if (u->resolve) {
+        c.units.push_back(row(name, t.resolve_busy_cycles, a.resolve_busy_cycles));
       } else {
         c.units.push_back(row(name, t.end.unit[u->unit].busy, a.end.unit[u->unit].busy));
       }

@@ -10,9 +10,10 @@ add_executable(rg1_memctl_calibrate calibrate_memctl.cpp)
 target_link_libraries(rg1_memctl_calibrate PRIVATE rg1_options rg1_memctl_calibration rg1_rtl_memctl rg1_scene)
 
 add_executable(rg1_rtl_tests test_zunit_rtl.cpp test_chip_with_rtl_zunit.cpp test_chip_with_rtl_raster.cpp test_color_rtl.cpp
-  test_raster_rtl.cpp test_memctl_rtl.cpp test_setup_rtl.cpp test_chip_with_rtl_setup.cpp test_fog_rtl.cpp)
+  test_raster_rtl.cpp test_memctl_rtl.cpp test_setup_rtl.cpp test_chip_with_rtl_setup.cpp test_fog_rtl.cpp
+  test_resolve_rtl.cpp test_chip_with_rtl_resolve.cpp)
 target_link_libraries(rg1_rtl_tests PRIVATE rg1_options GTest::gtest GTest::gtest_main
-  rg1_rtl_zunit rg1_rtl_color rg1_rtl_raster rg1_rtl_memctl rg1_rtl_setup rg1_rtl_fog rg1_mem rg1_memctl_calibration
+  rg1_rtl_zunit rg1_rtl_color rg1_rtl_raster rg1_rtl_memctl rg1_rtl_setup rg1_rtl_fog rg1_rtl_resolve rg1_mem rg1_memctl_calibration
   rg1_sc_costs rg1_core rg1_player rg1_scene rg1_driver)
 target_include_directories(rg1_rtl_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rg1_rtl_tests PRIVATE RG1_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -29,6 +30,8 @@ add_executable(rg1_rtl_raster_bench bench_raster_rtl.cpp)
 target_link_libraries(rg1_rtl_raster_bench PRIVATE rg1_options rg1_rtl_raster)
 add_executable(rg1_rtl_setup_bench bench_setup_rtl.cpp)
 target_link_libraries(rg1_rtl_setup_bench PRIVATE rg1_options rg1_rtl_setup)
+add_executable(rg1_rtl_resolve_bench bench_resolve_rtl.cpp)
+target_link_libraries(rg1_rtl_resolve_bench PRIVATE rg1_options rg1_rtl_resolve)
 
 # SDRAM controller model speed, RTL and C++ reference: run by hand, quoted in docs/rtl.md.
 add_executable(rg1_memctl_bench bench_memctl_rtl.cpp)
