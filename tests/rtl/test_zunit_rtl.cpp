@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <limits>
 #include <random>
@@ -258,10 +259,14 @@ TEST(Rtl, ZUnitStallsOnMemoryAndOutputChangeTimeOnly) {
 TEST(Rtl, ZUnitRandomStreamsAgreeWithTheCore) {
   // Random samples in a small window (so same-word hazards are frequent), random formats,
   // functions, enables and depths near the stored ones, under random latency and stalls.
+  // The count is RG1_RTL_ZUNIT_VECTORS (default 150 000); the full run of docs/rtl.md is
+  //   RG1_RTL_ZUNIT_VECTORS=1000000 build/tests/rtl/rg1_rtl_tests --gtest_filter='Rtl.ZUnit*'
   std::mt19937_64 rng(2024);
+  const char* e = std::getenv("RG1_RTL_ZUNIT_VECTORS");
+  const uint64_t want = e && std::strtoull(e, nullptr, 10) ? std::strtoull(e, nullptr, 10) : 150000;
   uint64_t samples = 0;
   int run = 0;
-  while (samples < 150000) {
+  while (samples < want) {
     const uint32_t window = 16u << (rng() % 6);  // 16 .. 512 bytes
     const bool mixed = (rng() % 4) == 0;         // both formats over the same bytes
     const bool fixed_z24 = (rng() & 1) != 0;

@@ -52,7 +52,7 @@ TEST(Rtl, FidelityRendersTheDemoIdentically) {
   const render::RenderResult f = render_as(s, render::Fidelity::Functional, o);
   const render::RenderResult r = render_as(s, render::Fidelity::Rtl, o);  // every RTL unit
   EXPECT_EQ(f.frames.back(), r.frames.back());
-  EXPECT_EQ(r.rtl_units, (std::vector<std::string>{"raster", "zunit", "fog", "color", "setup", "memory"}));
+  EXPECT_EQ(r.rtl_units, (std::vector<std::string>{"raster", "zunit", "fog", "color", "setup", "resolve", "memory"}));
   expect_rtl_timed(r, {sc::kRaster, sc::kZunit, sc::kColor, sc::kSetup});
   // Deterministic: the same cycles again.
   const render::RenderResult again = render_as(s, render::Fidelity::Rtl, o);
@@ -174,6 +174,63 @@ TEST(Rtl, FidelityWithTheRtlFogUnitRendersFogIdentically) {
   const render::RenderResult r = render_rtl(d, {"fog"});
   EXPECT_EQ(r.timing->fog_busy_cycles, 0u);
   EXPECT_EQ(r.approx_reference->fog_busy_cycles, 0u);
+}
+
+// The AA resolve as RTL (--rtl resolve), in every filter and format: the image and the work are
+// functional's, and the resolve row compares its clocks with its cost model's one sample a
+// clock: a box reads exactly its samples (+5 clocks a frame to drain), quincunx 3 a pixel and
+// 2 more a row (it keeps the corner pair it shares with the next pixel) against the model's 2.
+TEST(Rtl, FidelityWithTheRtlResolveRendersEveryFilterIdentically) {
+  struct Case {
+    scene::AAMode aa;
+    int jitter;
+    scene::ColorFormat format;
+  } const cases[] = {
+      {scene::AAMode::Rotated4, 0, scene::ColorFormat::RGBA8888},
+      {scene::AAMode::Grid4x4, 0, scene::ColorFormat::RGB565},
+      {scene::AAMode::Random, 3, scene::ColorFormat::RGB565},
+      {scene::AAMode::Quincunx, 0, scene::ColorFormat::RGB565},
+  };
+  for (const Case& c : cases) {
+    scene::Scene s = scene_file("scenes/aa_edges.json");
+    s.viewport = {160, 120};
+    s.state.aa = c.aa;
+    s.state.color_format = c.format;
+    s.state.jitter.clear();
+    for (int i = 0; i < c.jitter; ++i) s.state.jitter.push_back({(i * 5 + 3) % 16, (i * 7 + 1) % 16});
+    const std::string what = "aa " + std::to_string(static_cast<int>(c.aa));
+    render::RenderOptions o;
+    o.swap_interval = 0;
+    const render::RenderResult f = render_as(s, render::Fidelity::Functional, o);
+    const render::RenderResult r = render_rtl(s, {"resolve"});
+    expect_same_work(f, r, what);
+    ASSERT_TRUE(r.timing && r.approx_reference) << what;
+    const uint64_t pixels = r.counters.at("resolved_pixels"), frames = pixels / (160 * 120);
+    ASSERT_GT(frames, 0u) << what;
+    const uint64_t count = c.aa == scene::AAMode::Grid4x4 ? 16 : c.aa == scene::AAMode::Random ? 3 : c.aa == scene::AAMode::Quincunx ? 2 : 4;
+    const uint64_t reads = c.aa == scene::AAMode::Quincunx ? 3 * pixels + 2 * 120 * frames : count * pixels;
+    EXPECT_EQ(r.approx_reference->resolve_busy_cycles, count * pixels) << what;
+    EXPECT_EQ(r.timing->resolve_busy_cycles, reads + 5 * frames) << what;
+    // The resolve runs in colour write's stage: its clocks replace the model's there, and colour
+    // write's spans are the cost model's in both runs.
+    EXPECT_EQ(r.timing->end.unit[sc::kColor].busy - r.timing->resolve_busy_cycles,
+              r.approx_reference->end.unit[sc::kColor].busy - r.approx_reference->resolve_busy_cycles)
+        << what;
+    const render::RtlComparison cmp = render::compare_rtl(r);
+    ASSERT_EQ(cmp.units.size(), 1u) << what;
+    EXPECT_EQ(cmp.units[0].unit, "resolve");
+    EXPECT_EQ(cmp.units[0].rtl, r.timing->resolve_busy_cycles);
+    EXPECT_EQ(cmp.units[0].approx, r.approx_reference->resolve_busy_cycles);
+    const render::RenderResult all = render_rtl(s, {});
+    expect_same_work(f, all, what + ", every RTL unit");
+    EXPECT_EQ(all.timing->resolve_busy_cycles, r.timing->resolve_busy_cycles) << what;
+  }
+  // Without AA nothing is resolved and the unit never runs.
+  scene::Scene d = scene_file("scenes/demo.json");
+  d.viewport = {160, 120};
+  const render::RenderResult r = render_rtl(d, {"resolve"});
+  EXPECT_EQ(r.timing->resolve_busy_cycles, 0u);
+  EXPECT_EQ(r.approx_reference->resolve_busy_cycles, 0u);
 }
 
 // Every clock the RTL interpolator runs is charged to the interpolator, triangles with no
