@@ -274,7 +274,7 @@ TEST(Rtl, ReportHasAnInterpolatorRow) {
   s.viewport = {160, 120};
   const render::RenderResult r = render_rtl(s, {});
   const render::RtlComparison cmp = render::compare_rtl(r);
-  ASSERT_EQ(cmp.units.size(), 6u);  // raster, zunit, fog, color, setup, memory
+  ASSERT_EQ(cmp.units.size(), 7u);  // raster, zunit, fog, color, setup, resolve, memory
   const render::RtlComparison::Row& raster = cmp.units[0];
   EXPECT_EQ(raster.unit, "raster");
   EXPECT_EQ(raster.rtl, r.timing->end.unit[sc::kRaster].busy);
@@ -293,20 +293,21 @@ TEST(Rtl, ReportHasAnInterpolatorRow) {
 }
 
 TEST(Rtl, UnitListIsParsedAgainstTheTable) {
-  EXPECT_EQ(render::parse_rtl_units(""), (std::vector<std::string>{"raster", "zunit", "fog", "color", "setup", "memory"}));
-  EXPECT_EQ(render::parse_rtl_units("all"), (std::vector<std::string>{"raster", "zunit", "fog", "color", "setup", "memory"}));
+  EXPECT_EQ(render::parse_rtl_units(""), (std::vector<std::string>{"raster", "zunit", "fog", "color", "setup", "resolve", "memory"}));
+  EXPECT_EQ(render::parse_rtl_units("all"), (std::vector<std::string>{"raster", "zunit", "fog", "color", "setup", "resolve", "memory"}));
   EXPECT_EQ(render::parse_rtl_units("setup,raster"), (std::vector<std::string>{"raster", "setup"}));
   EXPECT_EQ(render::parse_rtl_units("fog,zunit"), (std::vector<std::string>{"zunit", "fog"}));
   EXPECT_EQ(render::parse_rtl_units("color, zunit"), (std::vector<std::string>{"zunit", "color"}));
   EXPECT_EQ(render::parse_rtl_units("color,raster"), (std::vector<std::string>{"raster", "color"}));
   EXPECT_EQ(render::parse_rtl_units("color,color"), (std::vector<std::string>{"color"}));
-  EXPECT_THROW(render::parse_rtl_units("zunit,resolve"), std::invalid_argument);
+  EXPECT_EQ(render::parse_rtl_units("resolve,color"), (std::vector<std::string>{"color", "resolve"}));
+  EXPECT_THROW(render::parse_rtl_units("zunit,blitter"), std::invalid_argument);
   EXPECT_THROW(render::parse_rtl_units("zunit,"), std::invalid_argument);
   try {
-    render::parse_rtl_units("resolve");
-    ADD_FAILURE() << "resolve is not an RTL unit yet";
+    render::parse_rtl_units("blitter");
+    ADD_FAILURE() << "blitter is not an RTL unit";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("raster, zunit, fog, color"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("raster, zunit, fog, color, setup, resolve"), std::string::npos) << e.what();
   }
   EXPECT_THROW(render::make_rtl_units({"nope"}), std::invalid_argument);
   // One row per unit, each one building the unit it names.
@@ -316,10 +317,11 @@ TEST(Rtl, UnitListIsParsedAgainstTheTable) {
     core::PixelUnits slots;
     t->install(slots);
     EXPECT_EQ(int{slots.zunit != nullptr} + int{slots.color != nullptr} + int{slots.raster != nullptr} +
-                  int{slots.setup != nullptr} + int{slots.fog != nullptr},
+                  int{slots.setup != nullptr} + int{slots.fog != nullptr} + int{slots.resolve != nullptr},
               1)
         << u.name;
     EXPECT_EQ(t->beside(), u.beside) << u.name;
+    EXPECT_EQ(t->resolves(), u.resolve) << u.name;
     EXPECT_EQ(t->clocks(), 0u) << u.name;
   }
 }

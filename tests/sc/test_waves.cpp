@@ -105,7 +105,7 @@ TEST(Waves, RtlRenderWritesAnFstPerUnitAndAVcd) {
     rtl::test::FstHeader h;
     ASSERT_TRUE(rtl::test::read_fst_header(fst, h)) << fst;
     EXPECT_EQ(h.timescale, -9);
-    if (unit == "fog") {  // the quad has no fog: the fog unit is never clocked
+    if (unit == "fog" || unit == "resolve") {  // the quad has no fog and no AA: neither unit is clocked
       EXPECT_EQ(h.end_time, 0u) << fst;
       continue;
     }
