@@ -52,7 +52,7 @@ TEST(Rtl, FidelityRendersTheDemoIdentically) {
   const render::RenderResult f = render_as(s, render::Fidelity::Functional, o);
   const render::RenderResult r = render_as(s, render::Fidelity::Rtl, o);  // every RTL unit
   EXPECT_EQ(f.frames.back(), r.frames.back());
-  EXPECT_EQ(r.rtl_units, (std::vector<std::string>{"raster", "zunit", "fog", "color", "setup", "memory"}));
+  EXPECT_EQ(r.rtl_units, (std::vector<std::string>{"raster", "zunit", "fog", "color", "setup", "resolve", "memory"}));
   expect_rtl_timed(r, {sc::kRaster, sc::kZunit, sc::kColor, sc::kSetup});
   // Deterministic: the same cycles again.
   const render::RenderResult again = render_as(s, render::Fidelity::Rtl, o);
@@ -178,6 +178,63 @@ TEST(Rtl, FidelityWithTheRtlFogUnitRendersFogIdentically) {
   EXPECT_EQ(r.approx_reference->fog_busy_cycles, 0u);
 }
 
+// The AA resolve as RTL (--rtl resolve), in every filter and format: the image and the work are
+// functional's, and the resolve row compares its clocks with its cost model's one sample a
+// clock: a box reads exactly its samples (+5 clocks a frame to drain), quincunx 3 a pixel and
+// 2 more a row (it keeps the corner pair it shares with the next pixel) against the model's 2.
+TEST(Rtl, FidelityWithTheRtlResolveRendersEveryFilterIdentically) {
+  struct Case {
+    scene::AAMode aa;
+    int jitter;
+    scene::ColorFormat format;
+  } const cases[] = {
+      {scene::AAMode::Rotated4, 0, scene::ColorFormat::RGBA8888},
+      {scene::AAMode::Grid4x4, 0, scene::ColorFormat::RGB565},
+      {scene::AAMode::Random, 3, scene::ColorFormat::RGB565},
+      {scene::AAMode::Quincunx, 0, scene::ColorFormat::RGB565},
+  };
+  for (const Case& c : cases) {
+    scene::Scene s = scene_file("scenes/aa_edges.json");
+    s.viewport = {160, 120};
+    s.state.aa = c.aa;
+    s.state.color_format = c.format;
+    s.state.jitter.clear();
+    for (int i = 0; i < c.jitter; ++i) s.state.jitter.push_back({(i * 5 + 3) % 16, (i * 7 + 1) % 16});
+    const std::string what = "aa " + std::to_string(static_cast<int>(c.aa));
+    render::RenderOptions o;
+    o.swap_interval = 0;
+    const render::RenderResult f = render_as(s, render::Fidelity::Functional, o);
+    const render::RenderResult r = render_rtl(s, {"resolve"});
+    expect_same_work(f, r, what);
+    ASSERT_TRUE(r.timing && r.approx_reference) << what;
+    const uint64_t pixels = r.counters.at("resolved_pixels"), frames = pixels / (160 * 120);
+    ASSERT_GT(frames, 0u) << what;
+    const uint64_t count = c.aa == scene::AAMode::Grid4x4 ? 16 : c.aa == scene::AAMode::Random ? 3 : c.aa == scene::AAMode::Quincunx ? 2 : 4;
+    const uint64_t reads = c.aa == scene::AAMode::Quincunx ? 3 * pixels + 2 * 120 * frames : count * pixels;
+    EXPECT_EQ(r.approx_reference->resolve_busy_cycles, count * pixels) << what;
+    EXPECT_EQ(r.timing->resolve_busy_cycles, reads + 5 * frames) << what;
+    // The resolve runs in colour write's stage: its clocks replace the model's there, and colour
+    // write's spans are the cost model's in both runs.
+    EXPECT_EQ(r.timing->end.unit[sc::kColor].busy - r.timing->resolve_busy_cycles,
+              r.approx_reference->end.unit[sc::kColor].busy - r.approx_reference->resolve_busy_cycles)
+        << what;
+    const render::RtlComparison cmp = render::compare_rtl(r);
+    ASSERT_EQ(cmp.units.size(), 1u) << what;
+    EXPECT_EQ(cmp.units[0].unit, "resolve");
+    EXPECT_EQ(cmp.units[0].rtl, r.timing->resolve_busy_cycles);
+    EXPECT_EQ(cmp.units[0].approx, r.approx_reference->resolve_busy_cycles);
+    const render::RenderResult all = render_rtl(s, {});
+    expect_same_work(f, all, what + ", every RTL unit");
+    EXPECT_EQ(all.timing->resolve_busy_cycles, r.timing->resolve_busy_cycles) << what;
+  }
+  // Without AA nothing is resolved and the unit never runs.
+  scene::Scene d = scene_file("scenes/demo.json");
+  d.viewport = {160, 120};
+  const render::RenderResult r = render_rtl(d, {"resolve"});
+  EXPECT_EQ(r.timing->resolve_busy_cycles, 0u);
+  EXPECT_EQ(r.approx_reference->resolve_busy_cycles, 0u);
+}
+
 // Every clock the RTL interpolator runs is charged to the interpolator, triangles with no
 // covered sample included, and nothing else is: its busy cycles are the RTL's clock count.
 TEST(Rtl, FidelityChargesTheInterpolatorItsRtlClocks) {
@@ -219,7 +276,7 @@ TEST(Rtl, ReportHasAnInterpolatorRow) {
   s.viewport = {160, 120};
   const render::RenderResult r = render_rtl(s, {});
   const render::RtlComparison cmp = render::compare_rtl(r);
-  ASSERT_EQ(cmp.units.size(), 6u);  // raster, zunit, fog, color, setup, memory
+  ASSERT_EQ(cmp.units.size(), 7u);  // raster, zunit, fog, color, setup, resolve, memory
   const render::RtlComparison::Row& raster = cmp.units[0];
   EXPECT_EQ(raster.unit, "raster");
   EXPECT_EQ(raster.rtl, r.timing->end.unit[sc::kRaster].busy);
@@ -238,20 +295,21 @@ TEST(Rtl, ReportHasAnInterpolatorRow) {
 }
 
 TEST(Rtl, UnitListIsParsedAgainstTheTable) {
-  EXPECT_EQ(render::parse_rtl_units(""), (std::vector<std::string>{"raster", "zunit", "fog", "color", "setup", "memory"}));
-  EXPECT_EQ(render::parse_rtl_units("all"), (std::vector<std::string>{"raster", "zunit", "fog", "color", "setup", "memory"}));
+  EXPECT_EQ(render::parse_rtl_units(""), (std::vector<std::string>{"raster", "zunit", "fog", "color", "setup", "resolve", "memory"}));
+  EXPECT_EQ(render::parse_rtl_units("all"), (std::vector<std::string>{"raster", "zunit", "fog", "color", "setup", "resolve", "memory"}));
   EXPECT_EQ(render::parse_rtl_units("setup,raster"), (std::vector<std::string>{"raster", "setup"}));
   EXPECT_EQ(render::parse_rtl_units("fog,zunit"), (std::vector<std::string>{"zunit", "fog"}));
   EXPECT_EQ(render::parse_rtl_units("color, zunit"), (std::vector<std::string>{"zunit", "color"}));
   EXPECT_EQ(render::parse_rtl_units("color,raster"), (std::vector<std::string>{"raster", "color"}));
   EXPECT_EQ(render::parse_rtl_units("color,color"), (std::vector<std::string>{"color"}));
-  EXPECT_THROW(render::parse_rtl_units("zunit,resolve"), std::invalid_argument);
+  EXPECT_EQ(render::parse_rtl_units("resolve,color"), (std::vector<std::string>{"color", "resolve"}));
+  EXPECT_THROW(render::parse_rtl_units("zunit,blitter"), std::invalid_argument);
   EXPECT_THROW(render::parse_rtl_units("zunit,"), std::invalid_argument);
   try {
-    render::parse_rtl_units("resolve");
-    ADD_FAILURE() << "resolve is not an RTL unit yet";
+    render::parse_rtl_units("blitter");
+    ADD_FAILURE() << "blitter is not an RTL unit";
   } catch (const std::invalid_argument& e) {
-    EXPECT_NE(std::string(e.what()).find("raster, zunit, fog, color"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("raster, zunit, fog, color, setup, resolve"), std::string::npos) << e.what();
   }
   EXPECT_THROW(render::make_rtl_units({"nope"}), std::invalid_argument);
   // One row per unit, each one building the unit it names.
@@ -261,10 +319,11 @@ TEST(Rtl, UnitListIsParsedAgainstTheTable) {
     core::PixelUnits slots;
     t->install(slots);
     EXPECT_EQ(int{slots.zunit != nullptr} + int{slots.color != nullptr} + int{slots.raster != nullptr} +
-                  int{slots.setup != nullptr} + int{slots.fog != nullptr},
+                  int{slots.setup != nullptr} + int{slots.fog != nullptr} + int{slots.resolve != nullptr},
               1)
         << u.name;
     EXPECT_EQ(t->beside(), u.beside) << u.name;
+    EXPECT_EQ(t->resolves(), u.resolve) << u.name;
     EXPECT_EQ(t->clocks(), 0u) << u.name;
   }
 }
