@@ -56,12 +56,6 @@ FogCoeffs linear_coeffs(float start, float end, float d_max) {
   return c;
 }
 
-uint32_t f9_from_fraction(uint32_t e) {  // f = 1 − e, e in u1.24: f9 = floor(f·256 + 1/2)
-  return ((kFogRatioOne - e) + (1u << 15)) >> 16;
-}
-
-uint32_t clamp_f9(int64_t v) { return static_cast<uint32_t>(v < 0 ? 0 : (v > 256 ? 256 : v)); }
-
 }  // namespace
 
 FogCoeffs fog_coeffs(FogKind kind, bool per_pixel, float start, float end, float density, float d_max) {
@@ -107,30 +101,14 @@ uint32_t fog_f9(const FogCoeffs& c, int64_t v, int64_t q) {
       return 0;
     case FogFunc::Vertex:
       return fog_f9_vertex(v);
-    case FogFunc::Linear: {
-      const uint32_t r = fog_ratio(v, q);
-      // g as the RTL's 37-bit port sees it; then g·r fits 61 bits. The 64-bit sum wraps as the
-      // RTL's adder does (in range, fog.h, it never wraps).
-      const int64_t g = static_cast<int64_t>(static_cast<uint64_t>(c.g) << 27) >> 27;
-      const int64_t f = static_cast<int64_t>(static_cast<uint64_t>(c.a) + static_cast<uint64_t>(g * int64_t{r}));
-      return clamp_f9(static_cast<int64_t>(static_cast<uint64_t>(f) + (uint64_t{1} << 31)) >> 32);
-    }
+    case FogFunc::Linear:
+      return fog_f9_of_ratio<FogFunc::Linear>(fog_ports(c), fog_ratio(v, q));
     case FogFunc::Step:
-      return int64_t{fog_ratio(v, q)} >= c.a ? 256u : 0u;
+      return fog_f9_of_ratio<FogFunc::Step>(fog_ports(c), fog_ratio(v, q));
     case FogFunc::Exp:
-    case FogFunc::Exp2: {
-      const uint64_t k = static_cast<uint64_t>(c.a) & static_cast<uint64_t>(kFogKMax);  // the 40-bit port
-      const uint64_t kr = (k * fog_ratio(v, q)) >> 24;
-      uint64_t x = 0;
-      if (c.func == FogFunc::Exp) {
-        x = kr < kFogXMax ? kr : kFogXMax;
-      } else {
-        const uint64_t y = kr < kFogYMax ? kr : kFogYMax;
-        const uint64_t y2 = (y * y) >> 16;
-        x = y2 < kFogXMax ? y2 : kFogXMax;
-      }
-      return f9_from_fraction(fog_exp2_neg(static_cast<uint32_t>(x)));
-    }
+      return fog_f9_of_ratio<FogFunc::Exp>(fog_ports(c), fog_ratio(v, q));
+    case FogFunc::Exp2:
+      return fog_f9_of_ratio<FogFunc::Exp2>(fog_ports(c), fog_ratio(v, q));
   }
   return 0;
 }

@@ -65,6 +65,65 @@ inline uint32_t fog_f9_vertex(int64_t v) {
   return static_cast<uint32_t>(fa < 0 ? 0 : (fa > 256 ? 256 : fa));
 }
 
+// fog_ratio() without the 128-bit division, for the span loops: one binary64 division and an
+// exact integer correction. With 0 < dq < q, N = dq·2^24 and q both exact in binary64 (dq < 2^40,
+// q < 2^53), the correctly rounded quotient lies within 2^-29 of N/q < 2^24, and rounding is
+// monotonic, so its floor t is floor(N/q) or one more; N − t·q, exact in wrapping 64-bit
+// arithmetic since its true value lies in (−q, q), says which. Other operands go to fog_ratio().
+// FogCore.RatioFastPathMatchesTheDivision holds it to fog_ratio() on random and boundary operands.
+// The division and correction alone, for operands known to satisfy 0 < dq < q, dq < 2^40, q < 2^53.
+inline uint32_t fog_ratio_in_range(int64_t dq, int64_t q) {
+  const uint64_t n = static_cast<uint64_t>(dq) << 24;
+  uint64_t t = static_cast<uint64_t>(static_cast<double>(dq) * 16777216.0 / static_cast<double>(q));
+  if (static_cast<int64_t>(n - t * static_cast<uint64_t>(q)) < 0) --t;
+  return static_cast<uint32_t>(t);
+}
+inline uint32_t fog_ratio_fast(int64_t dq, int64_t q) {
+  if (q <= 0 || dq <= 0) return 0;
+  if (dq >= q) return 1u << 24;
+  if (dq >= (int64_t{1} << 40) || q >= (int64_t{1} << 53)) return fog_ratio(dq, q);
+  return fog_ratio_in_range(dq, q);
+}
+
+// The constants as the unit's ports see them: g sign-extended from its 37-bit port, K masked to
+// its 40-bit port. fog_f9_of_ratio() takes them so; a span loop converts them once.
+inline FogCoeffs fog_ports(const FogCoeffs& c) {
+  FogCoeffs p = c;
+  if (c.func == FogFunc::Linear) p.g = static_cast<int64_t>(static_cast<uint64_t>(c.g) << 27) >> 27;
+  if (c.func == FogFunc::Exp || c.func == FogFunc::Exp2)
+    p.a = static_cast<int64_t>(static_cast<uint64_t>(c.a) & static_cast<uint64_t>(kFogKMax));
+  return p;
+}
+
+// One sample's per-pixel f9 from its ratio r (fog_ratio()) for a fixed function, so a span loop
+// specialised on the function has no switch; fog_f9() is the same with the switch. `c` as
+// fog_ports() gives it.
+template <FogFunc kFunc>
+inline uint32_t fog_f9_of_ratio(const FogCoeffs& c, uint32_t r) {
+  static_assert(kFunc != FogFunc::Off && kFunc != FogFunc::Vertex, "per-pixel functions only");
+  if constexpr (kFunc == FogFunc::Linear) {
+    // g from the 37-bit port: g·r fits 61 bits. The 64-bit sum wraps as the RTL's adder does (in
+    // range, see above, it never wraps).
+    const int64_t f = static_cast<int64_t>(static_cast<uint64_t>(c.a) + static_cast<uint64_t>(c.g * int64_t{r}));
+    const int64_t v = static_cast<int64_t>(static_cast<uint64_t>(f) + (uint64_t{1} << 31)) >> 32;
+    return static_cast<uint32_t>(v < 0 ? 0 : (v > 256 ? 256 : v));
+  } else if constexpr (kFunc == FogFunc::Step) {
+    return int64_t{r} >= c.a ? 256u : 0u;
+  } else {
+    const uint64_t kr = (static_cast<uint64_t>(c.a) * r) >> 24;
+    uint64_t x = 0;
+    if constexpr (kFunc == FogFunc::Exp) {
+      x = kr < kFogXMax ? kr : kFogXMax;
+    } else {
+      const uint64_t y = kr < kFogYMax ? kr : kFogYMax;
+      const uint64_t y2 = (y * y) >> 16;
+      x = y2 < kFogXMax ? y2 : kFogXMax;
+    }
+    // f = 1 − e, e in u1.24: f9 = floor(f·256 + 1/2)
+    return ((kFogRatioOne - fog_exp2_neg(static_cast<uint32_t>(x))) + (1u << 15)) >> 16;
+  }
+}
+
 // One sample's f9 in 0..256. `v` is the fog plane value (Vertex: the 0.16 fog amount with the
 // plane's 16 extra bits) or DQ (per pixel), `q` the Q plane value (per pixel only).
 uint32_t fog_f9(const FogCoeffs& c, int64_t v, int64_t q);

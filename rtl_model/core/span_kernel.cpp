@@ -8,6 +8,7 @@
 #include "rtl_model/core/color.h"
 #include "rtl_model/core/color_unit.h"
 #include "rtl_model/core/fmath.h"
+#include "rtl_model/core/fog.h"
 
 namespace rg1::core {
 
@@ -46,9 +47,15 @@ inline uint32_t depth_outcome(uint32_t zin, uint32_t stored) {
          static_cast<uint32_t>(zin > stored) << 2;
 }
 
+constexpr bool per_pixel(SpanFog f) { return f != SpanFog::kNone && f != SpanFog::kVertex; }
+constexpr FogFunc fog_func(SpanFog f) {
+  return f == SpanFog::kLinear ? FogFunc::Linear
+                               : (f == SpanFog::kStep ? FogFunc::Step : (f == SpanFog::kExp ? FogFunc::Exp : FogFunc::Exp2));
+}
+
 template <SpanZ kZ, SpanFog kFog, bool kRgb565, bool kClamp>
-void fused_loop(const Span& s, const Triangle& t, const PixelState& ps, uint8_t* zrow, uint8_t* crow, uint32_t n,
-                uint32_t& passed) {
+void fused_loop(const Span& s, const Triangle& t, const PixelState& ps, const FogCoeffs& fc, uint8_t* zrow,
+                uint8_t* crow, uint32_t n, uint32_t& passed) {
   constexpr int64_t kZMax = kZ == SpanZ::kZ24 ? 0xFFFFFF : 0xFFFF;
   const uint32_t func = depth_func_bits(ps);
   const bool zwrite = ps.depth_write;
@@ -58,14 +65,41 @@ void fused_loop(const Span& s, const Triangle& t, const PixelState& ps, uint8_t*
   int64_t z = s.start[kPlaneZ] + kHalf, r = s.start[kPlaneR] + kHalf, g = s.start[kPlaneG] + kHalf,
           b = s.start[kPlaneB] + kHalf;
   const int64_t dz = t.plane[kPlaneZ].dx, dr = t.plane[kPlaneR].dx, dg = t.plane[kPlaneG].dx, db = t.plane[kPlaneB].dx;
-  int64_t f = 0, df = 0;
+  // The fog plane (per vertex, pre-biased), or DQ and Q as the fog unit reads them (per pixel).
+  int64_t f = 0, df = 0, q = 0, dq = 0;
   if constexpr (kFog == SpanFog::kVertex) {
     f = s.start[kPlaneFog] + kHalf;
     df = t.plane[kPlaneFog].dx;
   }
+  // Per pixel: when 0 < DQ < Q, DQ < 2^40 and Q < 2^53 hold at both ends of the span they hold
+  // at every sample (the planes, and DQ − Q, are affine along it), so no sample needs the
+  // ratio's range tests.
+  [[maybe_unused]] bool ratio_in_range = false;
+  [[maybe_unused]] const FogCoeffs ports = fog_ports(fc);
+  if constexpr (per_pixel(kFog)) {
+    f = s.start[kPlaneDQ];
+    df = t.plane[kPlaneDQ].dx;
+    q = s.start[kPlaneQ];
+    dq = t.plane[kPlaneQ].dx;
+    const int64_t nm1 = static_cast<int64_t>(n) - 1;
+    constexpr int64_t kStepMax = int64_t{1} << 48;  // keeps f + nm1·df exact (nm1 < 2^11)
+    if (df > -kStepMax && df < kStepMax && dq > -kStepMax && dq < kStepMax && f > -kStepMax && f < kStepMax &&
+        q > -kStepMax && q < kStepMax) {
+      const int64_t f1 = f + nm1 * df, q1 = q + nm1 * dq;
+      ratio_in_range = f > 0 && f1 > 0 && f < q && f1 < q1 && f < (int64_t{1} << 40) && f1 < (int64_t{1} << 40) &&
+                       q < (int64_t{1} << 53) && q1 < (int64_t{1} << 53);
+    }
+  }
+  // DQ and Q flat along the span (a floor row seen without roll: w is the same across it): one
+  // fog amount for every sample, so the division leaves the loop.
+  [[maybe_unused]] const bool fog_flat = per_pixel(kFog) && df == 0 && dq == 0;
+  [[maybe_unused]] uint32_t flat_f9 = 0;
+  if constexpr (per_pixel(kFog)) {
+    if (fog_flat) flat_f9 = fog_f9_of_ratio<fog_func(kFog)>(ports, fog_ratio_fast(f, q));
+  }
   uint32_t count = 0;
   // Planes a key leaves out are dead stores here, which the compiler drops.
-  for (uint32_t i = 0; i < n; ++i, z += dz, r += dr, g += dg, b += db, f += df) {
+  for (uint32_t i = 0; i < n; ++i, z += dz, r += dr, g += dg, b += db, f += df, q += dq) {
     if constexpr (kZ != SpanZ::kNone) {
       using Word = std::conditional_t<kZ == SpanZ::kZ24, uint32_t, uint16_t>;
       const int64_t zr = z >> kFracBits;
@@ -89,9 +123,16 @@ void fused_loop(const Span& s, const Triangle& t, const PixelState& ps, uint8_t*
       cg = static_cast<uint32_t>(g >> kFracBits);
       cb = static_cast<uint32_t>(b >> kFracBits);
     }
-    if constexpr (kFog == SpanFog::kVertex) {
-      const int64_t fr = f >> kFracBits;
-      const uint32_t a = static_cast<uint32_t>(kClamp ? clamp_to(fr, kFogFull) : fr);
+    if constexpr (kFog != SpanFog::kNone) {
+      uint32_t a;
+      if constexpr (kFog == SpanFog::kVertex) {
+        const int64_t fr = f >> kFracBits;
+        a = static_cast<uint32_t>(kClamp ? clamp_to(fr, kFogFull) : fr);
+      } else {
+        a = fog_flat ? flat_f9
+                     : fog_f9_of_ratio<fog_func(kFog)>(ports, ratio_in_range ? fog_ratio_in_range(f, q)
+                                                                              : fog_ratio_fast(f, q));
+      }
       cr = fog_blend(cr, fog_r, a);
       cg = fog_blend(cg, fog_g, a);
       cb = fog_blend(cb, fog_b, a);
@@ -107,17 +148,19 @@ void fused_loop(const Span& s, const Triangle& t, const PixelState& ps, uint8_t*
   passed = count;
 }
 
-using LoopFn = void (*)(const Span&, const Triangle&, const PixelState&, uint8_t*, uint8_t*, uint32_t, uint32_t&);
+using LoopFn = void (*)(const Span&, const Triangle&, const PixelState&, const FogCoeffs&, uint8_t*, uint8_t*,
+                        uint32_t, uint32_t&);
 
-// The table of loops, indexed by key_index(): z (3) x fog (2) x rgb565 (2) x clamp (2).
-constexpr size_t kLoops = 24;
+// The table of loops, indexed by key_index(): z (3) x fog (6) x rgb565 (2) x clamp (2).
+constexpr size_t kFogPaths = 6;
+constexpr size_t kLoops = 3 * kFogPaths * 4;
 constexpr size_t key_index(SpanZ z, SpanFog fog, bool rgb565, bool clamp) {
-  return ((static_cast<size_t>(z) * 2 + static_cast<size_t>(fog)) * 2 + (rgb565 ? 1 : 0)) * 2 + (clamp ? 1 : 0);
+  return ((static_cast<size_t>(z) * kFogPaths + static_cast<size_t>(fog)) * 2 + (rgb565 ? 1 : 0)) * 2 + (clamp ? 1 : 0);
 }
 template <size_t kIndex>
 constexpr LoopFn loop_at() {
-  constexpr auto z = static_cast<SpanZ>(kIndex / 8);
-  constexpr auto fog = static_cast<SpanFog>(kIndex / 4 % 2);
+  constexpr auto z = static_cast<SpanZ>(kIndex / (4 * kFogPaths));
+  constexpr auto fog = static_cast<SpanFog>(kIndex / 4 % kFogPaths);
   return fused_loop<z, fog, (kIndex / 2 % 2) != 0, (kIndex % 2) != 0>;
 }
 template <size_t... kI>
@@ -125,59 +168,140 @@ constexpr std::array<LoopFn, sizeof...(kI)> make_loops(std::index_sequence<kI...
   return {loop_at<kI>()...};
 }
 constexpr std::array<LoopFn, kLoops> kLoopTable = make_loops(std::make_index_sequence<kLoops>{});
-static_assert(key_index(SpanZ::kZ24, SpanFog::kVertex, true, true) == kLoops - 1, "table covers every key");
+static_assert(key_index(SpanZ::kZ24, SpanFog::kExp2, true, true) == kLoops - 1, "table covers every key");
+
+SpanFog fog_path(const PixelState& ps, const FogCoeffs& fc) {
+  if (!ps.fog) return SpanFog::kNone;
+  if (!ps.fog_per_pixel) return SpanFog::kVertex;
+  switch (fc.func) {
+    case FogFunc::Linear: return SpanFog::kLinear;
+    case FogFunc::Step: return SpanFog::kStep;
+    case FogFunc::Exp: return SpanFog::kExp;
+    case FogFunc::Exp2: return SpanFog::kExp2;
+    case FogFunc::Off:
+    case FogFunc::Vertex: break;
+  }
+  return SpanFog::kNone;  // f9 = 0 everywhere: fog_blend(c, F, 0) == c
+}
 
 }  // namespace
 
-SpanKey span_key(const Span& s, const Triangle& t, const PixelState& ps) {
-  SpanKey k;
+namespace {
+
+// True when no sample of the span needs the clamp (span_key()'s `clamp` is the negation).
+bool span_in_range(const Span& s, const Triangle& t, bool need_z, bool z24, bool vertex_fog) {
   const int64_t nm1 = s.x1 - s.x0 - 1;
-  const bool need_z = ps.depth_test || ps.depth_write;
-  k.z = !need_z ? SpanZ::kNone : (ps.z24 ? SpanZ::kZ24 : SpanZ::kZ16);
-  k.fog = ps.fog ? SpanFog::kVertex : SpanFog::kNone;  // per-pixel fog never gets here
-  k.rgb565 = ps.rgb565;
   bool in = stays_in(s.start[kPlaneR], t.plane[kPlaneR].dx, nm1, 255) &
             stays_in(s.start[kPlaneG], t.plane[kPlaneG].dx, nm1, 255) &
             stays_in(s.start[kPlaneB], t.plane[kPlaneB].dx, nm1, 255);
-  if (need_z) in = in & stays_in(s.start[kPlaneZ], t.plane[kPlaneZ].dx, nm1, ps.z24 ? 0xFFFFFFu : 0xFFFFu);
-  if (k.fog == SpanFog::kVertex) in = in & stays_in(s.start[kPlaneFog], t.plane[kPlaneFog].dx, nm1, kFogFull);
-  k.clamp = !in;
+  if (need_z) in = in & stays_in(s.start[kPlaneZ], t.plane[kPlaneZ].dx, nm1, z24 ? 0xFFFFFFu : 0xFFFFu);
+  if (vertex_fog) in = in & stays_in(s.start[kPlaneFog], t.plane[kPlaneFog].dx, nm1, kFogFull);
+  return in;
+}
+
+// The state's part of fused_span_applies(): no installed unit (the RTL is driven by the
+// reference path), no fault bias.
+bool fused_state(const PixelState& ps) {
+  return !(ps.units.zunit || ps.units.color || ps.units.fog || ps.color_bias_lsb != 0);
+}
+
+// The fog unit's constants, as the reference forms them per span.
+FogCoeffs span_fog_coeffs(const Triangle& t, const PixelState& ps) {
+  return ps.fog && ps.fog_per_pixel ? fog_coeffs(ps.fog_kind, true, ps.fog_start, ps.fog_end, ps.fog_density, t.fog_dmax)
+                                    : FogCoeffs{};
+}
+
+}  // namespace
+
+SpanKey span_key(const Span& s, const Triangle& t, const PixelState& ps, const FogCoeffs& fog) {
+  SpanKey k;
+  const bool need_z = ps.depth_test || ps.depth_write;
+  k.z = !need_z ? SpanZ::kNone : (ps.z24 ? SpanZ::kZ24 : SpanZ::kZ16);
+  k.fog = fog_path(ps, fog);
+  k.rgb565 = ps.rgb565;
+  k.clamp = !span_in_range(s, t, need_z, ps.z24, k.fog == SpanFog::kVertex);
   return k;
 }
 
 bool fused_span_applies(const Span& s, const PixelState& ps, uint32_t zaddr, uint32_t caddr) {
-  // Per-pixel fog is the fixed-point fog unit's (docs/arithmetic.md, FogUnitCore), which these
-  // loops do not repeat: such spans, and any installed unit, take the reference path.
-  if (ps.units.zunit || ps.units.color || ps.units.fog || (ps.fog && ps.fog_per_pixel) || ps.color_bias_lsb != 0 ||
-      s.x1 <= s.x0)
-    return false;
+  if (!fused_state(ps) || s.x1 <= s.x0) return false;
   if (!(ps.depth_test || ps.depth_write)) return true;
   const uint64_t n = static_cast<uint64_t>(s.x1 - s.x0);
   const uint64_t zend = zaddr + n * depth_bytes(ps.z24), cend = caddr + n * color_bytes(ps.rgb565);
   return zend <= caddr || cend <= zaddr;
 }
 
-bool shade_span(const Span& s, const Triangle& t, const PixelState& ps, VideoMemory& mem, Counters& cnt) {
+SpanShader::SpanShader(const Triangle& t, const PixelState& ps, const VideoMemory& mem)
+    : t_(t), ps_(ps), fused_(fused_state(ps)), need_z_(ps.depth_test || ps.depth_write), z24_(ps.z24),
+      zb_(depth_bytes(ps.z24)), cb_(color_bytes(ps.rgb565)) {
+  if (!fused_) return;
+  check_rows(mem);
+  fc_ = span_fog_coeffs(t, ps);
+  const SpanFog fog = fog_path(ps, fc_);
+  vertex_fog_ = fog == SpanFog::kVertex;
+  const SpanZ z = !need_z_ ? SpanZ::kNone : (ps.z24 ? SpanZ::kZ24 : SpanZ::kZ16);
+  loop_ = key_index(z, fog, ps.rgb565, false);
+}
+
+void SpanShader::check_rows(const VideoMemory& mem) {
+  // The rows of every span inside the bounding box lie in [first, last) of each plane: when both
+  // ranges are in memory, apart, aligned and no row is longer than kMaxSpan, no span inside the
+  // box can fail shade()'s per-span tests, which it then skips.
+  const Rect& b = t_.bbox;
+  if (!fused_ || b.empty() || b.x0 < 0 || b.y0 < 0 || static_cast<uint32_t>(b.x1 - b.x0) > kMaxSpan) return;
+  auto range = [&](uint32_t base, uint32_t pitch, uint32_t bytes, uint64_t& first, uint64_t& last) {
+    first = base + uint64_t(uint32_t(b.y0)) * pitch + uint64_t(uint32_t(b.x0)) * bytes;
+    last = base + uint64_t(uint32_t(b.y1 - 1)) * pitch + uint64_t(uint32_t(b.x1)) * bytes;
+    // shade() forms addresses in 32 bits: the box must not wrap them.
+    return last <= UINT32_MAX && last <= mem.size();
+  };
+  uint64_t c0, c1, z0 = 0, z1 = 0;
+  if (!range(ps_.color_base, ps_.color_pitch, cb_, c0, c1)) return;
+  if (need_z_) {
+    if (!range(ps_.depth_base, ps_.depth_pitch, zb_, z0, z1)) return;
+    if (ps_.depth_base % zb_ != 0 || ps_.depth_pitch % zb_ != 0) return;
+    if (!(z1 <= c0 || c1 <= z0)) return;
+  }
+  rows_ok_ = true;
+}
+
+bool SpanShader::shade(const Span& s, VideoMemory& mem, Counters& cnt) const {
+  const PixelState& ps = ps_;
+  if (!fused_ || s.x1 <= s.x0) return shade_span_reference(s, t_, ps, mem, cnt);
   const uint32_t n = static_cast<uint32_t>(s.x1 - s.x0);
-  const uint32_t zb = depth_bytes(ps.z24), cb = color_bytes(ps.rgb565);
-  const uint32_t zaddr = ps.depth_base + static_cast<uint32_t>(s.y) * ps.depth_pitch + static_cast<uint32_t>(s.x0) * zb;
-  const uint32_t caddr = ps.color_base + static_cast<uint32_t>(s.y) * ps.color_pitch + static_cast<uint32_t>(s.x0) * cb;
-  if (!fused_span_applies(s, ps, zaddr, caddr)) return shade_span_reference(s, t, ps, mem, cnt);
-  const bool need_z = ps.depth_test || ps.depth_write;
+  const uint32_t zaddr = ps.depth_base + static_cast<uint32_t>(s.y) * ps.depth_pitch + static_cast<uint32_t>(s.x0) * zb_;
+  const uint32_t caddr = ps.color_base + static_cast<uint32_t>(s.y) * ps.color_pitch + static_cast<uint32_t>(s.x0) * cb_;
+  const Rect& b = t_.bbox;
+  if (rows_ok_ && s.y >= b.y0 && s.y < b.y1 && s.x0 >= b.x0 && s.x1 <= b.x1) {
+    run(s, mem, cnt, zaddr, caddr, n);
+    return true;
+  }
+  if (need_z_) {
+    // Rows that overlap go to the reference, which finishes the Z row before it writes colour.
+    const uint64_t zend = zaddr + uint64_t{n} * zb_, cend = caddr + uint64_t{n} * cb_;
+    if (!(zend <= caddr || cend <= zaddr)) return shade_span_reference(s, t_, ps, mem, cnt);
+  }
   // The reference's refusals: a row outside memory, a misaligned depth row (ZUnitCore's check).
-  if (n > kMaxSpan || (need_z && (!mem.contains(zaddr, n * zb) || zaddr % zb != 0)) || !mem.contains(caddr, n * cb)) {
+  if (n > kMaxSpan || (need_z_ && (!mem.contains(zaddr, n * zb_) || zaddr % zb_ != 0)) || !mem.contains(caddr, n * cb_)) {
     return false;
   }
-  const SpanKey k = span_key(s, t, ps);
+  run(s, mem, cnt, zaddr, caddr, n);
+  return true;
+}
+
+void SpanShader::run(const Span& s, VideoMemory& mem, Counters& cnt, uint32_t zaddr, uint32_t caddr, uint32_t n) const {
+  const bool clamp = !span_in_range(s, t_, need_z_, z24_, vertex_fog_);
   uint32_t passed = 0;
-  kLoopTable[key_index(k.z, k.fog, k.rgb565, k.clamp)](s, t, ps, need_z ? mem.raw(zaddr) : nullptr, mem.raw(caddr), n,
-                                                         passed);
+  kLoopTable[loop_ + (clamp ? 1 : 0)](s, t_, ps_, fc_, need_z_ ? mem.raw(zaddr) : nullptr, mem.raw(caddr), n, passed);
   cnt.add(Counter::SAMPLES_RASTERIZED, n);
-  cnt.add(Counter::Z_FAILED, need_z ? n - passed : 0);
-  cnt.add(Counter::Z_WRITES, need_z && ps.depth_write ? passed : 0);
+  cnt.add(Counter::Z_FAILED, need_z_ ? n - passed : 0);
+  cnt.add(Counter::Z_WRITES, need_z_ && ps_.depth_write ? passed : 0);
   cnt.add(Counter::SAMPLES_WRITTEN, passed);
   cnt.add(Counter::SPANS);
-  return true;
+}
+
+bool shade_span(const Span& s, const Triangle& t, const PixelState& ps, VideoMemory& mem, Counters& cnt) {
+  return SpanShader(t, ps, mem).shade(s, mem, cnt);
 }
 
 }  // namespace rg1::core

@@ -10,6 +10,7 @@
 #include <cstdint>
 
 #include "rtl_model/core/counters.h"
+#include "rtl_model/core/fog.h"
 #include "rtl_model/core/memory.h"
 #include "rtl_model/core/pixel_pipe.h"
 #include "rtl_model/core/raster.h"
@@ -17,8 +18,9 @@
 namespace rg1::core {
 
 enum class SpanZ : uint8_t { kNone, kZ16, kZ24 };
-// Per-pixel fog is the fixed-point fog unit's (fog.h) and takes the reference path.
-enum class SpanFog : uint8_t { kNone, kVertex };
+// Per vertex, or per pixel with the fog unit's fixed-point function (fog.h) of the span's
+// triangle; per-pixel fog of kind Off blends with f9 = 0, which leaves the colour: kNone.
+enum class SpanFog : uint8_t { kNone, kVertex, kLinear, kStep, kExp, kExp2 };
 
 // What selects the loop. Depth test off is the same loop as the test with DepthFunc::Always, and
 // test and write both off is kNone; clamp is false when every sample's rounded values lie in
@@ -31,13 +33,36 @@ struct SpanKey {
 };
 
 // True when the fused path can run this span: the C++ Z, fog and colour cores (no RTL unit
-// installed), no per-pixel fog, no fault bias, a non-empty span, and colour and depth rows that
-// do not overlap (the reference finishes the Z row before it writes colour).
+// installed), no fault bias, a non-empty span, and colour and depth rows that do not overlap
+// (the reference finishes the Z row before it writes colour).
 bool fused_span_applies(const Span& s, const PixelState& ps, uint32_t zaddr, uint32_t caddr);
 
-// The key of a span that fused_span_applies() accepted.
-SpanKey span_key(const Span& s, const Triangle& t, const PixelState& ps);
+// The key of a span that fused_span_applies() accepted. `fog` is the fog unit's constants for
+// the span's triangle (fog_coeffs(), per pixel only; FogFunc::Off otherwise).
+SpanKey span_key(const Span& s, const Triangle& t, const PixelState& ps, const FogCoeffs& fog);
 
-// shade_span() itself (pixel_pipe.h) is defined in span_kernel.cpp, beside the loops it picks.
+// shade_span() for the spans of one triangle at one sample offset: what depends only on the
+// state and the triangle (whether the fused path applies, the fog unit's constants, the loop
+// family of the key) is decided once, and a span adds only its addresses, the memory and
+// overlap checks and the clamp test. shade() is shade_span() exactly; shade_span() itself
+// (pixel_pipe.h) is one SpanShader for one span. t and ps must outlive the shader.
+class SpanShader {
+ public:
+  // `mem` is the memory later shade() calls write (its size decides what the checks can skip).
+  SpanShader(const Triangle& t, const PixelState& ps, const VideoMemory& mem);
+  bool shade(const Span& s, VideoMemory& mem, Counters& cnt) const;
+
+ private:
+  void check_rows(const VideoMemory& mem);
+  void run(const Span& s, VideoMemory& mem, Counters& cnt, uint32_t zaddr, uint32_t caddr, uint32_t n) const;
+
+  const Triangle& t_;
+  const PixelState& ps_;
+  bool fused_, need_z_, z24_, vertex_fog_ = false;
+  bool rows_ok_ = false;  // every span inside t's bounding box passes the per-span tests
+  uint32_t zb_, cb_;
+  FogCoeffs fc_;
+  size_t loop_ = 0;  // index of the key's unclamped loop; the clamped one follows it
+};
 
 }  // namespace rg1::core

@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <random>
 
+#include "rtl_model/core/fixed.h"
 #include "rtl_model/core/fog.h"
 
 namespace {
@@ -69,6 +70,40 @@ TEST(FogCore, RatioIsTheFlooredQuotientClamped) {
   EXPECT_EQ(fog_ratio(5, -3), 0u);
   EXPECT_EQ(fog_ratio(1, 3), 5592405u);  // floor(2^24 / 3)
   EXPECT_EQ(fog_ratio(INT64_MAX - 1, INT64_MAX), (1u << 24) - 1);
+}
+
+// The span loops' ratio (one binary64 division and a correction) against the 128-bit division,
+// on random operands of every magnitude and on quotients within a few units of an integer, where
+// the rounded binary64 quotient lands on the integer above.
+TEST(FogCore, RatioFastPathMatchesTheDivision) {
+  using rg1::core::fog_ratio;
+  using rg1::core::fog_ratio_fast;
+  std::mt19937_64 rng(0xf06ab);
+  const int64_t edges[] = {INT64_MIN, -1, 0, 1, 2, (int64_t{1} << 40) - 1, int64_t{1} << 40, (int64_t{1} << 40) + 1,
+                           (int64_t{1} << 53) - 1, int64_t{1} << 53, INT64_MAX - 1, INT64_MAX};
+  for (int64_t a : edges)
+    for (int64_t b : edges) ASSERT_EQ(fog_ratio_fast(a, b), fog_ratio(a, b)) << a << " / " << b;
+  int near_integer = 0;
+  for (int c = 0; c < 400000; ++c) {
+    const int bits = 1 + static_cast<int>(rng() % 56);
+    const int64_t q = 1 + static_cast<int64_t>(rng() >> (64 - bits));
+    int64_t dq;
+    if (c % 2 == 0) {
+      dq = static_cast<int64_t>(rng() % static_cast<uint64_t>(q + 2)) - 1;
+    } else {
+      // dq·2^24 = k·q + e with e a few units off 0: the quotient sits just below or above k.
+      const uint64_t k = rng() % (1u << 24);
+      const int64_t e = static_cast<int64_t>(rng() % 7) - 3;
+      const rg1::core::i128 n = static_cast<rg1::core::i128>(k) * q + e;
+      dq = static_cast<int64_t>(n >> 24);
+    }
+    const uint32_t exact = fog_ratio(dq, q);
+    ASSERT_EQ(fog_ratio_fast(dq, q), exact) << dq << " / " << q;
+    // The cases the correction is for: the rounded quotient's floor is one too many.
+    if (dq > 0 && dq < q && q < (int64_t{1} << 53))
+      near_integer += static_cast<uint64_t>(static_cast<double>(dq) * 16777216.0 / static_cast<double>(q)) != exact;
+  }
+  EXPECT_GT(near_integer, 100);  // the directed half reached them
 }
 
 TEST(FogCore, PerVertexRoundsThePlane) {

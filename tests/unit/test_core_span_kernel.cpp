@@ -45,6 +45,12 @@ struct Harness {
     ps.depth_pitch = kWidth * depth_bytes(ps.z24);
     ps.color_base = 1u << 15;
     ps.color_pitch = kWidth * color_bytes(ps.rgb565);
+    if (u(4) == 0) {
+      // Planes anywhere, aligned or not: overlapping each other, running past the end of memory,
+      // so that the per-triangle row check (SpanShader) meets every refusal of the per-span one.
+      ps.depth_base = u(kMem);
+      ps.color_base = u(kMem);
+    }
     const uint32_t fog = u(3);
     ps.fog = fog != 0;
     ps.fog_per_pixel = fog == 2;
@@ -159,7 +165,10 @@ TEST(Pixel, FusedSpanMatchesReferenceAtClampBounds) {
                            static_cast<uint32_t>(s.x0) * depth_bytes(ps.z24);
     const uint32_t caddr = ps.color_base + static_cast<uint32_t>(s.y) * ps.color_pitch +
                            static_cast<uint32_t>(s.x0) * color_bytes(ps.rgb565);
-    if (fused_span_applies(s, ps, zaddr, caddr)) (span_key(s, t, ps).clamp ? clamped : unclamped)++;
+    const FogCoeffs fc = ps.fog && ps.fog_per_pixel
+                             ? fog_coeffs(ps.fog_kind, true, ps.fog_start, ps.fog_end, ps.fog_density, t.fog_dmax)
+                             : FogCoeffs{};
+    if (fused_span_applies(s, ps, zaddr, caddr)) (span_key(s, t, ps, fc).clamp ? clamped : unclamped)++;
     expect_same(s, t, ps, base, "case " + std::to_string(c));
     if (HasFatalFailure()) return;
   }
