@@ -97,7 +97,85 @@ V3 light_vertex(const TnlState& s, V3 p, V3 n) {
   return clamp01(c);
 }
 
-ClipVertex transform_and_light(const TnlState& s, const VertexIn& in) {
+TnlLighting prepare_lighting(const TnlState& s) {
+  TnlLighting p;
+  p.base = s.emissive + s.ambient * s.global_ambient;
+  p.shininess = max_nan_lo(s.shininess, 0.0f);
+  p.spec_needs_ndotl = s.spec_needs_ndotl;
+  p.local_viewer = s.local_viewer;
+  for (uint32_t i = 0; i < s.lights.size(); ++i) {
+    if (!((s.light_mask >> i) & 1u)) continue;
+    const LightState& l = s.lights[i];
+    TnlLighting::Light& o = p.lights[static_cast<size_t>(p.count++)];
+    o.kind = l.kind;
+    o.position = l.position;
+    o.l_dir = normalize(V3{} - l.direction);
+    o.h_dir = normalize(o.l_dir + V3{0.0f, 0.0f, 1.0f});
+    o.axis = normalize(l.direction);
+    o.diffuse = s.diffuse * l.diffuse;
+    o.specular = s.specular * l.specular;
+    // pow_core(x, y) with x = max(n·H, 0) < 2 and 0 <= y < 128 is finite (y·log2 x < 128): n
+    // and H come out of normalize(), at most √1.5 long even where v·v is a denormal. So
+    // specular ⊗ pow is a zero of some sign; adding it changes at most the sign of a zero, which
+    // the final clamp01 makes +0 either way, and a NaN or infinite attenuation scale gives NaN
+    // with or without it.
+    o.specular_on = !(o.specular.x == 0.0f && o.specular.y == 0.0f && o.specular.z == 0.0f && p.shininess < 128.0f);
+    o.att0 = l.att0;
+    o.att1 = l.att1;
+    o.att2 = l.att2;
+    o.range = l.range;
+    o.falloff = max_nan_lo(l.falloff, 0.0f);
+  }
+  return p;
+}
+
+namespace {
+
+// light_term() with the per-draw constants of TnlLighting: the same operations in the same order.
+V3 light_term_prepared(const TnlLighting& s, const TnlLighting::Light& l, V3 p, V3 n, V3 v) {
+  V3 L, h;
+  float scale = 1.0f;
+  if (l.kind == LightKind::Directional) {
+    L = l.l_dir;
+  } else {
+    const V3 to_light = l.position - p;
+    const float d2 = dot(to_light, to_light);
+    const float d = __builtin_sqrtf(d2);
+    if (!(d <= l.range)) return {};
+    const float atten = (l.att0 + l.att1 * d) + l.att2 * d2;
+    if (!(atten > 0.0f) || !is_finite(atten)) return {};
+    L = normalize(to_light);
+    scale = rcp(atten);
+    if (l.kind == LightKind::Spot) {
+      if (dot(l.axis, l.axis) == 0.0f) return {};
+      const float cos_a = max_nan_lo(0.0f - dot(L, l.axis), 0.0f);
+      scale = pow_core(cos_a, l.falloff) * scale;
+    }
+  }
+  const float n_dot_l = dot(n, L);
+  const float diff = max_nan_lo(n_dot_l, 0.0f);
+  if (!l.specular_on) return (l.diffuse * diff) * scale;
+  float spec = 0.0f;
+  if (n_dot_l > 0.0f || !s.spec_needs_ndotl) {
+    h = (l.kind == LightKind::Directional && !s.local_viewer) ? l.h_dir : normalize(L + v);
+    spec = pow_core(max_nan_lo(dot(n, h), 0.0f), s.shininess);
+  }
+  return (l.diffuse * diff + l.specular * spec) * scale;
+}
+
+}  // namespace
+
+V3 light_vertex(const TnlLighting& s, V3 p, V3 n) {
+  const V3 v = s.local_viewer ? normalize(V3{} - p) : V3{0.0f, 0.0f, 1.0f};
+  V3 c = s.base;
+  for (int i = 0; i < s.count; ++i) c = c + light_term_prepared(s, s.lights[static_cast<size_t>(i)], p, n, v);
+  return clamp01(c);
+}
+
+namespace {
+
+// T&L of one vertex; `lit` null lights by the definition.
+ClipVertex tnl_vertex(const TnlState& s, const TnlLighting* lit, const VertexIn& in) {
   const V4 p4 = mul(s.modelview, V4{in.position.x, in.position.y, in.position.z, 1.0f});
   const V3 p{p4.x, p4.y, p4.z};
   ClipVertex out;
@@ -108,7 +186,8 @@ ClipVertex transform_and_light(const TnlState& s, const VertexIn& in) {
   for (int k = 0; k < 4; ++k) out.a[kX + k] = round_to_binary32_sat(out.clip[k]);
   V3 c = s.diffuse;
   if (s.lighting) {
-    c = light_vertex(s, p, normalize(mul(s.normal_matrix, in.normal)));
+    const V3 n = normalize(mul(s.normal_matrix, in.normal));
+    c = lit ? light_vertex(*lit, p, n) : light_vertex(s, p, n);
   } else {
     c = clamp01(c);
   }
@@ -123,6 +202,14 @@ ClipVertex transform_and_light(const TnlState& s, const VertexIn& in) {
     out.a[kFog] = fog_amount(s, d);
   }
   return out;
+}
+
+}  // namespace
+
+ClipVertex transform_and_light(const TnlState& s, const VertexIn& in) { return tnl_vertex(s, nullptr, in); }
+
+ClipVertex transform_and_light(const TnlState& s, const TnlLighting& l, const VertexIn& in) {
+  return tnl_vertex(s, &l, in);
 }
 
 }  // namespace rg1::core

@@ -68,9 +68,38 @@ inline float fog_amount(const TnlState& s, float d) {
   return fog_amount(s.fog, s.fog_start, s.fog_end, s.fog_density, d);
 }
 
-// Lit colour, each channel in [0, 1].
+// Lit colour, each channel in [0, 1]. The definition; light_vertex(TnlLighting, ...) below is
+// the same function with the draw's constants taken out of the vertex loop.
 V3 light_vertex(const TnlState& s, V3 p_eye, V3 n_eye);
 
+// What the lighting formula takes from the state alone, computed once per draw by the very
+// binary32 operations light_vertex() performs at every vertex, so the lit colour is the same bit
+// for bit (Tnl.PreparedLightingMatchesTheDefinition): material ⊗ light products, a directional
+// light's L (and H for an infinite viewer), the spot axis, the clamped exponents.
+struct TnlLighting {
+  struct Light {
+    LightKind kind = LightKind::Directional;
+    V3 position;
+    V3 l_dir, h_dir;  // directional: L, and H when the viewer is infinite
+    V3 axis;          // spot: normalize(direction); zero contributes nothing
+    V3 diffuse, specular;  // material ⊗ light
+    // False when the material ⊗ light specular is zero and the exponent is below 128: then the
+    // specular term is a zero whatever pow gives (a finite value, see tnl.cpp), so it is skipped.
+    bool specular_on = true;
+    float att0 = 1, att1 = 0, att2 = 0, range = 0, falloff = 0;
+  };
+  V3 base;  // emissive + ambient ⊗ global ambient
+  float shininess = 0;
+  bool spec_needs_ndotl = true, local_viewer = true;
+  int count = 0;  // enabled lights, in index order
+  std::array<Light, 8> lights{};
+};
+TnlLighting prepare_lighting(const TnlState& s);
+// n_eye as transform_and_light() passes it, out of normalize() (the pow skip relies on it).
+V3 light_vertex(const TnlLighting& l, V3 p_eye, V3 n_eye);
+
+// T&L of one vertex: the definition, and the same with the draw's lighting constants prepared.
 ClipVertex transform_and_light(const TnlState& s, const VertexIn& v);
+ClipVertex transform_and_light(const TnlState& s, const TnlLighting& l, const VertexIn& v);
 
 }  // namespace rg1::core
