@@ -34,59 +34,74 @@ void divmod_floor(int64_t n, int64_t d, int64_t& q, int64_t& r) {
 }  // namespace
 
 SpanWalker::SpanWalker(const Triangle& t, int ox, int oy) : t_(t), y_(t.bbox.y0) {
-  for (int p = 0; p < t.plane_count; ++p) origin_[p] = plane_at(t, p, t.bbox.x0, t.bbox.y0, ox, oy);
+  for (int p = 0; p < t.plane_count; ++p) row_[p] = plane_at(t, p, t.bbox.x0, t.bbox.y0, ox, oy);
   const int64_t sy = static_cast<int64_t>(t.bbox.y0) * 16 + oy;
   for (int k = 0; k < 3; ++k) {
     // As in span_extent: inside where A*(16*px + ox) + B*sy + C - bias >= 0.
     const int64_t kk = t.A[k] * ox + t.B[k] * sy + t.C[k] - t.bias[k];
     const int64_t step = 16 * t.B[k];  // the change of kk from one row to the next
-    EdgeStep& e = edge_[k];
     if (t.A[k] > 0) {  // px >= ceil(-kk / 16A)
-      e.kind = 1;
+      EdgeStep& e = lower_[nlower_++];
       e.d = 16 * t.A[k];
       divmod_floor(-kk, e.d, e.q, e.r);
       divmod_floor(-step, e.d, e.dq, e.dr);
     } else if (t.A[k] < 0) {  // px <= floor(kk / -16A)
-      e.kind = -1;
+      EdgeStep& e = upper_[nupper_++];
       e.d = -16 * t.A[k];
       divmod_floor(kk, e.d, e.q, e.r);
       divmod_floor(step, e.d, e.dq, e.dr);
     } else {
-      e.kind = 0;
-      e.k = kk;
-      e.dk = step;
+      flat_[nflat_++] = {kk, step};
     }
   }
 }
 
+namespace {
+
+// n += dn with both as quotient and remainder by d: the remainder's carry goes to the quotient.
+// The carry is taken from the sign of d − 1 − r (0 <= r < 2d < 2^62) as arithmetic, not a
+// branch: it flips with the edge's slope from row to row and would be mispredicted.
+inline void step_edge(int64_t& q, int64_t& r, int64_t dq, int64_t dr, int64_t d) {
+  r += dr;
+  const int64_t carry = static_cast<int64_t>(static_cast<uint64_t>(d - 1 - r) >> 63);
+  r -= d & -carry;
+  q += dq + carry;
+}
+
+}  // namespace
+
 bool SpanWalker::next(Span& s) {
+  const int np = t_.plane_count;
   while (y_ < t_.bbox.y1) {
     const int y = y_++;
     int64_t lo = t_.bbox.x0, hi = t_.bbox.x1 - 1;
-    for (EdgeStep& e : edge_) {
-      if (e.kind > 0) {
-        lo = std::max(lo, e.q + (e.r != 0 ? 1 : 0));
-      } else if (e.kind < 0) {
-        hi = std::min(hi, e.q);
-      } else if (e.k < 0) {
-        hi = lo - 1;
-      }
-      // Step to the next row.
-      e.q += e.dq;
-      e.r += e.dr;
-      if (e.r >= e.d) {
-        e.r -= e.d;
-        ++e.q;
-      }
-      e.k += e.dk;
+    for (int i = 0; i < nlower_; ++i) {
+      EdgeStep& e = lower_[i];
+      lo = std::max(lo, e.q + (e.r != 0 ? 1 : 0));
+      step_edge(e.q, e.r, e.dq, e.dr, e.d);
     }
-    if (lo > hi) continue;
+    for (int i = 0; i < nupper_; ++i) {
+      EdgeStep& e = upper_[i];
+      hi = std::min(hi, e.q);
+      step_edge(e.q, e.r, e.dq, e.dr, e.d);
+    }
+    bool outside = false;  // a horizontal edge with the row on its outer side: no pixel
+    for (int i = 0; i < nflat_; ++i) {
+      outside |= flat_[i].k < 0;
+      flat_[i].k += flat_[i].dk;
+    }
+    // The row's plane values: origin + dj·dy summed one row at a time (the same integers).
+    if (outside || lo > hi) {
+      for (int p = 0; p < np; ++p) row_[p] += t_.plane[p].dy;
+      continue;
+    }
     s.y = y;
     s.x0 = static_cast<int>(lo);
     s.x1 = static_cast<int>(hi + 1);
-    const int64_t di = lo - t_.bbox.x0, dj = y - t_.bbox.y0;
-    for (int p = 0; p < t_.plane_count; ++p) {
-      s.start[p] = origin_[p] + di * t_.plane[p].dx + dj * t_.plane[p].dy;
+    const int64_t di = lo - t_.bbox.x0;
+    for (int p = 0; p < np; ++p) {
+      s.start[p] = row_[p] + di * t_.plane[p].dx;
+      row_[p] += t_.plane[p].dy;
     }
     return true;
   }

@@ -24,19 +24,24 @@ class SpanWalker {
  private:
   // One edge's bound on the row's pixels, stepped from row to row exactly: the bound is
   // floor or ceil of n / d where n changes by a constant per row, so quotient and remainder are
-  // carried instead of dividing every row (the edge walker of a period rasterizer).
+  // carried instead of dividing every row (the edge walker of a period rasterizer). The edges
+  // are sorted once per triangle into lower bounds (A > 0), upper bounds (A < 0) and horizontal
+  // ones (A == 0, which keep or drop whole rows), so a row's work has no branch on the kind.
   struct EdgeStep {
-    int kind = 0;        // +1: lower bound (A > 0), -1: upper bound (A < 0), 0: whole rows in or out
-    int64_t d = 1;       // divisor, > 0
+    int64_t d = 1;           // divisor, > 0
     int64_t q = 0, r = 0;    // n = q * d + r, 0 <= r < d
     int64_t dq = 0, dr = 0;  // the per-row change of n, in the same form
-    int64_t k = 0, dk = 0;   // kind 0: the edge function at the row, and its per-row change
+  };
+  struct FlatEdge {
+    int64_t k = 0, dk = 0;  // the edge function at the row, and its per-row change
   };
 
   const Triangle& t_;
   int y_;
-  int64_t origin_[kPlaneCount];  // plane values at (bbox.x0, bbox.y0)
-  EdgeStep edge_[3];
+  int64_t row_[kPlaneCount];  // plane values at (bbox.x0, y_), stepped by dy from row to row
+  EdgeStep lower_[3], upper_[3];
+  FlatEdge flat_[3];
+  int nlower_ = 0, nupper_ = 0, nflat_ = 0;
 };
 
 // Covered pixel range of row `py` at sample offset (ox, oy): [x0, x1), possibly empty. The

@@ -36,19 +36,18 @@ WindowVertex to_window(const ClipVertex& v, int width, int height) {
   return o;
 }
 
-void setup_input(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1,
-                 const ClipVertex& v2, const float* flat_color, SetupInput& in) {
-  const ClipVertex* cv[3] = {&v0, &v1, &v2};
+namespace {
+
+// The vertex attributes in the plane formats, from the vertices and their window depths zw.
+void setup_attributes(const SetupState& s, const ClipVertex* const cv[3], const float zw[3], const float* flat_color,
+                      SetupInput& in) {
   for (int i = 0; i < 3; ++i) {
-    const WindowVertex w = to_window(*cv[i], s.width, s.height);
-    in.xs[i] = w.xs;
-    in.ys[i] = w.ys;
     const ClipVertex& v = *cv[i];
     const float* col = (s.flat && flat_color) ? flat_color : &v.a[kR];
     in.val[kPlaneR][i] = color_fixed(col[0]);
     in.val[kPlaneG][i] = color_fixed(col[1]);
     in.val[kPlaneB][i] = color_fixed(col[2]);
-    in.val[kPlaneZ][i] = z_fixed(w.zw, s.z24);
+    in.val[kPlaneZ][i] = z_fixed(zw[i], s.z24);
     in.val[kPlaneFog][i] = fog_fixed(v.a[kFog]);
     in.val[kPlaneQ][i] = in.val[kPlaneDQ][i] = 0;
   }
@@ -71,7 +70,9 @@ void setup_input(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1
   }
 }
 
-SetupOutcome setup_fixed(const SetupState& s, const SetupInput& in, Triangle& t) {
+// The part of setup_fixed() that needs only the snapped positions: area, culling, orientation
+// (`order`, the primitive's vertex behind each of t's) and the bounding box.
+SetupOutcome setup_geometry(const SetupState& s, const SetupInput& in, Triangle& t, int order[3]) {
   const int64_t signed_area = static_cast<int64_t>(in.xs[1] - in.xs[0]) * (in.ys[2] - in.ys[0]) -
                               static_cast<int64_t>(in.xs[2] - in.xs[0]) * (in.ys[1] - in.ys[0]);
   if (signed_area == 0) return SetupOutcome::ZeroArea;
@@ -79,7 +80,9 @@ SetupOutcome setup_fixed(const SetupState& s, const SetupInput& in, Triangle& t)
   if ((s.cull == CullFace::Back && !t.front) || (s.cull == CullFace::Front && t.front)) {
     return SetupOutcome::CulledBack;
   }
-  int order[3] = {0, 1, 2};
+  order[0] = 0;
+  order[1] = 1;
+  order[2] = 2;
   if (signed_area < 0) std::swap(order[1], order[2]);
   for (int i = 0; i < 3; ++i) {
     t.x[i] = in.xs[order[i]];
@@ -96,7 +99,11 @@ SetupOutcome setup_fixed(const SetupState& s, const SetupInput& in, Triangle& t)
   t.bbox.x1 = std::min({floor_div<int32_t>(xmax, 16) + 1, s.width, s.scissor.x1});
   t.bbox.y1 = std::min({floor_div<int32_t>(ymax, 16) + 1, s.height, s.scissor.y1});
   if (t.bbox.empty()) return SetupOutcome::Offscreen;
+  return SetupOutcome::Ok;
+}
 
+// The rest of setup_fixed(): edge functions, fill-rule bias and the plane equations.
+void setup_planes(const SetupState& s, const SetupInput& in, const int order[3], Triangle& t) {
   for (int k = 0; k < 3; ++k) {
     const int a = k, b = (k + 1) % 3;
     t.A[k] = static_cast<int64_t>(t.y[a]) - t.y[b];
@@ -134,14 +141,50 @@ SetupOutcome setup_fixed(const SetupState& s, const SetupInput& in, Triangle& t)
     pl.dx = static_cast<int64_t>(round_div_i128(pl.nx * 16 * scale, t.area2));
     pl.dy = static_cast<int64_t>(round_div_i128(pl.ny * 16 * scale, t.area2));
   }
+}
+
+}  // namespace
+
+void setup_input(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1,
+                 const ClipVertex& v2, const float* flat_color, SetupInput& in) {
+  const ClipVertex* const cv[3] = {&v0, &v1, &v2};
+  float zw[3];
+  for (int i = 0; i < 3; ++i) {
+    const WindowVertex w = to_window(*cv[i], s.width, s.height);
+    in.xs[i] = w.xs;
+    in.ys[i] = w.ys;
+    zw[i] = w.zw;
+  }
+  setup_attributes(s, cv, zw, flat_color, in);
+}
+
+SetupOutcome setup_fixed(const SetupState& s, const SetupInput& in, Triangle& t) {
+  int order[3];
+  const SetupOutcome o = setup_geometry(s, in, t, order);
+  if (o != SetupOutcome::Ok) return o;
+  setup_planes(s, in, order, t);
   return SetupOutcome::Ok;
 }
 
 SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1,
                             const ClipVertex& v2, const float* flat_color, Triangle& t) {
+  // setup_input() then setup_fixed(), with the culling tests moved before the attributes they
+  // do not read: a culled triangle (half of a closed mesh) quantises nothing.
   SetupInput in;
-  setup_input(s, v0, v1, v2, flat_color, in);
-  return setup_fixed(s, in, t);
+  const ClipVertex* const cv[3] = {&v0, &v1, &v2};
+  float zw[3];
+  for (int i = 0; i < 3; ++i) {
+    const WindowVertex w = to_window(*cv[i], s.width, s.height);
+    in.xs[i] = w.xs;
+    in.ys[i] = w.ys;
+    zw[i] = w.zw;
+  }
+  int order[3];
+  const SetupOutcome o = setup_geometry(s, in, t, order);
+  if (o != SetupOutcome::Ok) return o;
+  setup_attributes(s, cv, zw, flat_color, in);
+  setup_planes(s, in, order, t);
+  return SetupOutcome::Ok;
 }
 
 int64_t plane_at(const Triangle& t, int attr, int px, int py, int ox, int oy) {
