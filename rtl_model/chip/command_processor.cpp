@@ -1,5 +1,6 @@
 #include "rtl_model/chip/command_processor.h"
 
+#include <algorithm>
 #include <cstring>
 #include <iterator>
 #include <stdexcept>
@@ -8,6 +9,7 @@
 #include "rtl_model/core/color.h"
 #include "rtl_model/core/raster.h"
 #include "rtl_model/core/setup_if.h"
+#include "rtl_model/core/span_kernel.h"
 
 namespace rg1::chip {
 
@@ -59,6 +61,24 @@ const ClipVertex& VertexCache::insert(uint32_t index, const ClipVertex& v) {
   next_ = (next_ + 1) % tag_.size();
   if (used_ < tag_.size()) ++used_;
   return data_[slot];
+}
+
+void ShadedVertexMemo::begin_draw(bool enabled) {
+  on_ = enabled;
+  if (++draw_ == 0) {  // the stamps wrapped: forget them all
+    for (Entry& e : e_) e.draw = 0;
+    draw_ = 1;
+  }
+}
+
+const ClipVertex& ShadedVertexMemo::insert(uint32_t index, const ClipVertex& v, uint32_t cache_slot) {
+  if (!on_ || index >= kMaxIndex) return v;
+  if (index >= e_.size()) e_.resize(std::min<size_t>(std::max<size_t>(size_t{index} + 1, e_.size() * 2), kMaxIndex));
+  Entry& e = e_[index];
+  e.v = v;
+  e.draw = draw_;
+  e.slot = cache_slot;
+  return e.v;
 }
 
 float CommandProcessor::reg_f(uint32_t addr) const { return core::u2f(state_[addr / 4]); }
@@ -191,8 +211,24 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
   const core::Clipper clipper(ds.setup.width, ds.setup.height);
   const bool u32 = ib_format::WIDTH.get(reg(IB_FORMAT)) == static_cast<uint32_t>(ib_format::Width::U32);
   const uint32_t ib = reg(IB_BASE), isize = u32 ? 4 : 2;
+  const core::TnlLighting lighting = core::prepare_lighting(ds.tnl);
   VertexCache& cache = vertex_cache_;
   cache.clear();  // a draw starts cold: the index buffer may have changed since the last one
+  {
+    // The memo holds while every sample plane the draw writes ends below the vertex buffer (the
+    // driver's layout: render targets first, meshes after them).
+    const uint64_t wpx = static_cast<uint64_t>(ds.setup.width), h = static_cast<uint64_t>(ds.setup.height);
+    const uint64_t planes = static_cast<uint64_t>(ds.pattern.count);
+    auto end = [&](uint64_t base, uint64_t pitch, uint64_t plane_bytes, uint64_t n, uint64_t bpp) {
+      return base + (n - 1) * plane_bytes + std::max(pitch * h, pitch * (h - 1) + wpx * bpp);
+    };
+    const uint64_t color_end = end(ds.pixel.color_base, ds.pixel.color_pitch, ds.color_plane_bytes, ds.aa ? planes : 1,
+                                   core::color_bytes(ds.pixel.rgb565));
+    const uint64_t depth_end = end(ds.pixel.depth_base, ds.pixel.depth_pitch, ds.depth_plane_bytes, planes,
+                                   core::depth_bytes(ds.pixel.z24));
+    const uint64_t vb = reg(VB_BASE);
+    shaded_.begin_draw(planes >= 1 && h >= 1 && color_end <= vb && depth_end <= vb);
+  }
   if (observer_) observer_->draw_begin(ds);
   for (uint32_t first = 0; first + 3 <= count; first += 3) {
     TriangleWork tw;
@@ -212,16 +248,25 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
       cnt_.add(Counter::VERTICES_IN);
       ++tw.indices;
       if (!ok) break;
-      if (const ClipVertex* hit = cache.find(index)) {
+      // A vertex the memo holds was fetched and shaded by an earlier miss of this draw; the
+      // memo also knows its cache slot, which spares the search of the FIFO's tags.
+      const ClipVertex* done = shaded_.find(index);
+      if (const ClipVertex* hit = done ? cache.find_at(shaded_.cache_slot(index), index) : cache.find(index)) {
         tri[k] = *hit;
         cnt_.add(Counter::VERTEX_CACHE_HITS);
         ++w.cache_hits;
         continue;
       }
-      core::VertexIn vin;
-      ok = fetch_vertex(index, vin);
-      if (!ok) break;
-      tri[k] = cache.insert(index, core::transform_and_light(ds.tnl, vin));
+      const uint32_t slot = cache.next_slot();
+      if (done) {
+        shaded_.set_cache_slot(index, slot);
+        tri[k] = cache.insert(index, *done);
+      } else {
+        core::VertexIn vin;
+        ok = fetch_vertex(index, vin);
+        if (!ok) break;
+        tri[k] = cache.insert(index, shaded_.insert(index, core::transform_and_light(ds.tnl, lighting, vin), slot));
+      }
       cnt_.add(Counter::VERTICES_SHADED);
       ++w.vertices_shaded;
       ++tw.shaded;
@@ -233,7 +278,7 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
     cnt_.add(Counter::TRIANGLES_IN);
     ++w.triangles;
     tw.assembled = true;
-    core::ClipPolygon poly;
+    core::ClipPolygon& poly = clip_poly_;  // kept: a fresh one would zero 720 bytes per triangle
     switch (clipper.clip(tri[0], tri[1], tri[2], poly)) {
       case core::ClipOutcome::NonFinite: cnt_.add(Counter::TRI_NONFINITE); continue;
       case core::ClipOutcome::Rejected: cnt_.add(Counter::TRI_CLIP_REJECTED); continue;
@@ -264,7 +309,7 @@ void CommandProcessor::raster_triangle(const DrawState& ds, const ClipVertex& a,
                                        const ClipVertex& c, const float* flat, WorkItem& w, TriangleWork& tw) {
   cnt_.add(Counter::TRI_SETUP_IN);
   ++tw.pieces;
-  core::Triangle t;
+  core::Triangle& t = tri_;  // setup writes every field a later stage reads
   core::SetupOutcome outcome;
   if (units_.setup) {
     // The binary32 front (window transform, snap, quantisation) stays C++; the integer half
@@ -284,9 +329,9 @@ void CommandProcessor::raster_triangle(const DrawState& ds, const ClipVertex& a,
   cnt_.add(Counter::TRI_RASTERIZED);
   ++tw.rasterized;
   // One lambda for both paths, so the C++ path's per-span work is what it was (inlined).
-  auto shade = [&](const core::Span& span, const core::PixelState& ps) {
+  auto shade = [&](const core::Span& span, const core::SpanShader& shader, const core::PixelState& ps) {
     const SpanWork before = observer_ ? span_counts() : SpanWork{};
-    if (!core::shade_span(span, t, ps, mem_, cnt_)) {
+    if (!shader.shade(span, mem_, cnt_)) {
       ++memory_faults_;
       return;
     }
@@ -311,14 +356,15 @@ void CommandProcessor::raster_triangle(const DrawState& ds, const ClipVertex& a,
     raster_spans_.clear();  // kept across triangles: no allocation once it has grown
     core::RasterResult r;
     units_.raster->walk(jobs, static_cast<size_t>(n), raster_spans_, r);
-    for (const core::RasterSpan& s : raster_spans_) shade(s.span, ps[s.job]);
+    for (const core::RasterSpan& s : raster_spans_) shade(s.span, core::SpanShader(t, ps[s.job], mem_), ps[s.job]);
     return;
   }
   for (int si = 0; si < n; ++si) {
     const core::PixelState ps = sample_state(ds, si);
+    const core::SpanShader shader(t, ps, mem_);
     core::SpanWalker walker(t, ds.pattern.s[si].x, ds.pattern.s[si].y);
     core::Span span;
-    while (walker.next(span)) shade(span, ps);
+    while (walker.next(span)) shade(span, shader, ps);
   }
 }
 

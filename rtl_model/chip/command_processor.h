@@ -9,6 +9,7 @@
 
 #include "rtl_model/chip/host_if.h"
 #include "rtl_model/chip/work_observer.h"
+#include "rtl_model/core/clip.h"
 #include "rtl_model/core/counters.h"
 #include "rtl_model/core/memory.h"
 #include "rtl_model/core/pixel_pipe.h"
@@ -45,6 +46,12 @@ class VertexCache {
  public:
   explicit VertexCache(uint32_t entries);  // entries >= 1
   const core::ClipVertex* find(uint32_t index) const;
+  // find() when the slot `index` was last inserted at is known: the cache's tags are unique, so
+  // the index is held at that slot or nowhere.
+  const core::ClipVertex* find_at(uint32_t slot, uint32_t index) const {
+    return slot < used_ && tag_[slot] == index ? &data_[slot] : nullptr;
+  }
+  uint32_t next_slot() const { return static_cast<uint32_t>(next_); }  // where insert() puts the next one
   const core::ClipVertex& insert(uint32_t index, const core::ClipVertex& v);
   void clear() { used_ = next_ = 0; }
 
@@ -52,6 +59,36 @@ class VertexCache {
   std::vector<uint32_t> tag_;
   std::vector<core::ClipVertex> data_;
   size_t used_ = 0, next_ = 0;
+};
+
+// Every vertex one draw has shaded, by index. T&L is a pure function of the draw's state and
+// the vertex, so a vertex the FIFO cache above has evicted comes out the same when it misses
+// again: the simulator shades it once and the cache's tags still decide what counts (and what
+// the timing models charge) as shaded. Only valid while the draw cannot write its own vertex
+// buffer, which the command processor checks per draw.
+class ShadedVertexMemo {
+ public:
+  static constexpr uint32_t kMaxIndex = 1u << 21;  // larger indices are shaded at every miss
+  void begin_draw(bool enabled);
+  const core::ClipVertex* find(uint32_t index) const {
+    return on_ && index < e_.size() && e_[index].draw == draw_ ? &e_[index].v : nullptr;
+  }
+  // The vertex (a reference to the memo's copy, or `v` itself when the memo does not keep it);
+  // `cache_slot` is where the FIFO cache put it.
+  const core::ClipVertex& insert(uint32_t index, const core::ClipVertex& v, uint32_t cache_slot);
+  // The cache slot of a vertex find() returned.
+  uint32_t cache_slot(uint32_t index) const { return e_[index].slot; }
+  void set_cache_slot(uint32_t index, uint32_t slot) { e_[index].slot = slot; }
+
+ private:
+  struct Entry {
+    core::ClipVertex v;
+    uint32_t draw = 0;  // the draw that shaded v
+    uint32_t slot = 0;  // the FIFO cache's slot it was last inserted at
+  };
+  std::vector<Entry> e_;
+  uint32_t draw_ = 0;
+  bool on_ = false;
 };
 
 class CommandProcessor {
@@ -103,6 +140,11 @@ class CommandProcessor {
   std::vector<core::RasterSpan> raster_spans_;  // one triangle's spans from units_.raster (reused)
   WorkObserver* observer_ = nullptr;
   VertexCache vertex_cache_;
+  ShadedVertexMemo shaded_;
+  // Scratch kept across triangles, since a fresh one is zeroed: the clipper's output (720
+  // bytes) and the set-up triangle (about 600).
+  core::ClipPolygon clip_poly_;
+  core::Triangle tri_;
 };
 
 }  // namespace rg1::chip
