@@ -9,6 +9,7 @@
 #include <cstring>
 #include <ctime>
 #include <memory>
+#include <regex>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,10 @@ struct Options {
   int lp_threads = 1;
   bool gl = true;  // false: the chip alone, e.g. under callgrind, where llvmpipe's JIT crawls
 };
+
+// Video memory of every chip the benchmark builds (--memory-mib): the default board's 4 MiB, more
+// for the scaling runs' large targets and meshes.
+uint32_t g_memory_bytes = 4u << 20;
 
 // What the chip is asked to draw: the state decoded at a CMD_DRAW and the mesh it names, taken
 // from the chip's own registers so the micro-benchmarks see exactly the frame's work.
@@ -111,9 +116,9 @@ class BenchBus final : public driver::Mmio {
 struct ChipRig {
   chip::FunctionalChip chip;
   BenchBus bus{chip};
-  driver::Device dev{bus, 4u << 20};
+  driver::Device dev{bus, g_memory_bytes};
   render::ScenePlayer player;
-  explicit ChipRig(const scene::Scene& s) : chip({4u << 20, 0}), player(s, dev) { player.upload(); }
+  explicit ChipRig(const scene::Scene& s) : chip({g_memory_bytes, 0}), player(s, dev) { player.upload(); }
   // Frames until every colour buffer (up to triple buffering) has been drawn once, so that the
   // timed frames do not pay for first touches of fresh video memory.
   void warm_up() {
@@ -160,6 +165,7 @@ void chip_frame(benchmark::State& st) {
 void chip_render_scene(benchmark::State& st, render::Fidelity f) {
   render::RenderOptions o;
   o.fidelity = f;
+  o.memory_bytes = g_memory_bytes;
   o.swap_interval = 0;
   double wall = 0, samples = 0, chip_s = 0, cycles = 0;
   for (auto _ : st) {
@@ -335,11 +341,13 @@ void per_item(benchmark::State& st, uint64_t items_per_iteration, const char* it
 void core_tnl(benchmark::State& st) {
   const FrameWork& w = *g_work;
   for (auto _ : st) {
-    for (const DrawCapture& d : w.draws)
+    for (const DrawCapture& d : w.draws) {
+      const core::TnlLighting lit = core::prepare_lighting(d.ds.tnl);  // once per draw, as the chip does
       for (const core::VertexIn& v : d.vertices) {
-        core::ClipVertex out = core::transform_and_light(d.ds.tnl, v);
+        core::ClipVertex out = core::transform_and_light(d.ds.tnl, lit, v);
         benchmark::DoNotOptimize(out);
       }
+    }
   }
   per_item(st, w.vertices, "vertex", "vertices");
 }
@@ -397,7 +405,7 @@ using ShadeSpanFn = bool (*)(const core::Span&, const core::Triangle&, const cor
 // cleared state before each pass (not timed), so every pass passes and fails as the frame did.
 void time_shade_span(benchmark::State& st, ShadeSpanFn fn) {
   const FrameWork& w = *g_work;
-  core::VideoMemory mem(4u << 20);
+  core::VideoMemory mem(g_memory_bytes);
   core::Counters cnt;
   const core::PixelState& p0 = w.draws.front().ds.pixel;
   for (auto _ : st) {
@@ -443,7 +451,7 @@ void proto_shade_span(benchmark::State& st) {
 // worthless. Returns an empty string or what differs.
 std::string check_shade_span(const FrameWork& w) {
   if (w.draws.empty()) return "the scene draws nothing";
-  core::VideoMemory a(4u << 20), b(4u << 20);
+  core::VideoMemory a(g_memory_bytes), b(g_memory_bytes);
   core::Counters ca, cb;
   const core::PixelState& p0 = w.draws.front().ds.pixel;
   std::memcpy(a.raw(p0.depth_base), w.cleared_depth.data(), w.cleared_depth.size());
@@ -478,11 +486,16 @@ int run(int argc, char** argv) {
                   "  --chip-png    write the chip's frame 0 (render_scene, functional) as PNG\n"
                   "  --lp-threads  LP_NUM_THREADS for llvmpipe (default 1)\n"
                   "  --no-gl       chip benchmarks only, no OSMesa context (for profiling)\n"
+                  "  --memory-mib  video memory of the chips in MiB (default 4)\n"
                   "Google Benchmark's flags (docs/benchmarks.md):\n");
       std::fflush(stdout);
       break;
     }
   }
+  // The per-core benchmarks need one frame's work captured stage by stage, which for a scene of
+  // a million triangles is hundreds of MB: captured only when the filter can select them.
+  std::string filter;
+  for (int i = 1; i < argc; ++i) take(argv[i], "--benchmark_filter", filter);
   benchmark::Initialize(&argc, argv);
   Options opt;
   for (int i = 1; i < argc; ++i) {
@@ -495,6 +508,13 @@ int run(int argc, char** argv) {
       opt.chip_png = v;
     } else if (take(argv[i], "--lp-threads", v)) {
       opt.lp_threads = std::stoi(v);
+    } else if (take(argv[i], "--memory-mib", v)) {
+      const int mib = std::stoi(v);
+      if (mib < 1 || mib > 16) {  // the chip's aperture
+        std::fprintf(stderr, "rg1_bench: --memory-mib takes 1..16, not '%s'\n", v.c_str());
+        return 2;
+      }
+      g_memory_bytes = static_cast<uint32_t>(mib) << 20;
     } else if (std::strcmp(argv[i], "--no-gl") == 0) {
       opt.gl = false;
     } else {
@@ -524,13 +544,22 @@ int run(int argc, char** argv) {
     rig.player.frame(0);
     g_chip_samples_per_frame = static_cast<double>(rig.samples_written());
   }
-  const render::RenderResult chip_image = render::render_scene(s, {});
+  render::RenderOptions image_options;
+  image_options.memory_bytes = g_memory_bytes;
+  const render::RenderResult chip_image = render::render_scene(s, image_options);
   if (!opt.chip_png.empty()) write_png(opt.chip_png, chip_image.frames.front());
-  FrameWork work = build_frame_work(s);
+  bool need_work = filter.empty() || filter == "all" || filter[0] == '-';
+  if (!need_work) {
+    const std::regex re(filter);
+    for (const char* name : {"core/tnl", "core/clip", "core/setup", "core/span_walker", "core/shade_span",
+                             "core/shade_span_reference", "proto/shade_span"})
+      need_work = need_work || std::regex_search(name, re);
+  }
+  FrameWork work = need_work ? build_frame_work(s) : FrameWork{};
   g_work = &work;
   // A prototype that no longer matches the chip (the chip changed under it) is skipped with the
   // reason rather than failing the run: it is evidence for a proposal, not part of the chip.
-  g_span_error = check_shade_span(work);
+  g_span_error = need_work ? check_shade_span(work) : "not captured (--benchmark_filter)";
 
   benchmark::AddCustomContext("scene", opt.scene);
   benchmark::AddCustomContext("chip_samples_per_frame", std::to_string(static_cast<uint64_t>(g_chip_samples_per_frame)));
