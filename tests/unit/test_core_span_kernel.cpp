@@ -160,6 +160,7 @@ TEST(Pixel, FusedSpanMatchesReferenceAtClampBounds) {
     t.plane[kPlaneQ].dx = static_cast<int64_t>(h.u(1u << 12)) - (1 << 11);
     s.start[kPlaneDQ] = static_cast<int64_t>(h.u(1u << 24));
     t.plane[kPlaneDQ].dx = static_cast<int64_t>(h.u(1u << 12)) - (1 << 11);
+    if (h.u(8) == 0) t.plane[kPlaneQ].dx = t.plane[kPlaneDQ].dx = 0;  // per-pixel fog flat along the span
     if (h.u(16) == 0) t.plane[kPlaneR].dx = int64_t{1} << (47 + h.u(3));  // around the overflow guard
     const uint32_t zaddr = ps.depth_base + static_cast<uint32_t>(s.y) * ps.depth_pitch +
                            static_cast<uint32_t>(s.x0) * depth_bytes(ps.z24);
