@@ -94,8 +94,17 @@ void fused_loop(const Span& s, const Triangle& t, const PixelState& ps, const Fo
   // fog amount for every sample, so the division leaves the loop.
   [[maybe_unused]] const bool fog_flat = per_pixel(kFog) && df == 0 && dq == 0;
   [[maybe_unused]] uint32_t flat_f9 = 0;
+  // Otherwise, for a span in range, every sample's f9 first, in a loop of independent divisions
+  // with no branch, which the core overlaps; the main loop then reads them.
+  [[maybe_unused]] uint16_t f9s[per_pixel(kFog) ? kMaxSpan : 1];
   if constexpr (per_pixel(kFog)) {
-    if (fog_flat) flat_f9 = fog_f9_of_ratio<fog_func(kFog)>(ports, fog_ratio_fast(f, q));
+    if (fog_flat) {
+      flat_f9 = fog_f9_of_ratio<fog_func(kFog)>(ports, fog_ratio_fast(f, q));
+    } else if (ratio_in_range) {
+      int64_t fv = f, qv = q;
+      for (uint32_t i = 0; i < n; ++i, fv += df, qv += dq)
+        f9s[i] = static_cast<uint16_t>(fog_f9_of_ratio<fog_func(kFog)>(ports, fog_ratio_in_range(fv, qv)));
+    }
   }
   uint32_t count = 0;
   // Planes a key leaves out are dead stores here, which the compiler drops.
@@ -129,9 +138,7 @@ void fused_loop(const Span& s, const Triangle& t, const PixelState& ps, const Fo
         const int64_t fr = f >> kFracBits;
         a = static_cast<uint32_t>(kClamp ? clamp_to(fr, kFogFull) : fr);
       } else {
-        a = fog_flat ? flat_f9
-                     : fog_f9_of_ratio<fog_func(kFog)>(ports, ratio_in_range ? fog_ratio_in_range(f, q)
-                                                                              : fog_ratio_fast(f, q));
+        a = fog_flat ? flat_f9 : (ratio_in_range ? f9s[i] : fog_f9_of_ratio<fog_func(kFog)>(ports, fog_ratio_fast(f, q)));
       }
       cr = fog_blend(cr, fog_r, a);
       cg = fog_blend(cg, fog_g, a);
