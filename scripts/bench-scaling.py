@@ -13,7 +13,7 @@ uploaded); approx is
 takes the upload of the meshes and the chip's construction out. Prints a Markdown table and a
 least-squares fit t = t0 + c*N per family and fidelity.
 
-Usage: scripts/bench-scaling.py BUILD_DIR [--repetitions N] [--quick]
+Usage: scripts/bench-scaling.py BUILD_DIR|RG1_BENCH [--repetitions N] [--quick]
 """
 import argparse
 import json
@@ -64,7 +64,8 @@ def run(bench, path, flt, reps):
                          check=True, capture_output=True, text=True).stdout
     res = {}
     for b in json.loads(out)["benchmarks"]:
-        if b.get("aggregate_name") == "median":
+        # With one repetition Google Benchmark reports the run alone, no aggregates.
+        if b.get("aggregate_name") == "median" or (reps == 1 and b.get("run_type") == "iteration"):
             res[b["run_name"].split("/")[0] + "/" + b["run_name"].split("/")[1]] = b
     return res
 
@@ -86,11 +87,11 @@ def fit(xs, ys):
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("build")
+    ap.add_argument("build", help="a build directory, or the rg1_bench binary itself")
     ap.add_argument("--repetitions", type=int, default=3)
     ap.add_argument("--quick", action="store_true", help="the two smallest points of each family (a smoke test)")
     a = ap.parse_args()
-    bench = os.path.join(a.build, "sim", "bench", "rg1_bench")
+    bench = a.build if os.path.isfile(a.build) else os.path.join(a.build, "sim", "bench", "rg1_bench")
     tris = QUICK_TRIANGLES if a.quick else TRIANGLES
     views = QUICK_VIEWPORTS if a.quick else VIEWPORTS
     rows = []

@@ -16,3 +16,9 @@ target_link_libraries(rg1_bench PRIVATE rg1_gl_reference rg1_render rg1_function
 # matches the chip or a crash shows in the test suite; the figures themselves are not judged.
 add_test(NAME Bench.Smoke COMMAND rg1_bench --benchmark_min_time=0.01)
 set_tests_properties(Bench.Smoke PROPERTIES TIMEOUT 120)
+
+# The scaling table's script (scripts/bench-scaling.py, docs/benchmarks.md) on its two smallest
+# points per family: the generated scenes load and every benchmark it reads reports.
+add_test(NAME Bench.ScalingSmoke
+  COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/scripts/bench-scaling.py $<TARGET_FILE:rg1_bench> --quick --repetitions 1)
+set_tests_properties(Bench.ScalingSmoke PROPERTIES TIMEOUT 300 ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
