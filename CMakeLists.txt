@@ -12,6 +12,15 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE RelWithDebInfo CACHE STRING "Build type" FORCE)
 endif()
+# Line tables are what backtraces, sanitizer reports and perf need; full debug information makes
+# every compile about a quarter slower (docs/build.md). -DRG1_DEBUG_INFO=full for gdb's locals.
+set(RG1_DEBUG_INFO lines CACHE STRING "Debug information in -g builds: lines (-g1) or full (-g)")
+set_property(CACHE RG1_DEBUG_INFO PROPERTY STRINGS lines full)
+if(RG1_DEBUG_INFO STREQUAL "lines")
+  add_compile_options(-g1)  # after the build type's -g on the command line, so it wins
+elseif(NOT RG1_DEBUG_INFO STREQUAL "full")
+  message(FATAL_ERROR "RG1_DEBUG_INFO is lines or full, not '${RG1_DEBUG_INFO}'")
+endif()
 
 option(RG1_SANITIZE "Build with ASan + UBSan (+ float-cast-overflow)" OFF)
 option(RG1_WERROR "Treat warnings in the project's own code as errors" ON)
