@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -100,10 +101,10 @@ class Page {
   void note(const std::string& text) { body_ += "<p class=\"note\">" + escape(text) + "</p>\n"; }
 
   // A chart drawn by the page's script from `spec` (see kScript for its fields).
-  void chart(nlohmann::json spec, bool wide = false) {
+  void chart(nlohmann::json spec, bool wide = false, const std::string& css_class = "") {
     spec["id"] = "chart-" + std::to_string(charts_.size());
-    body_ += fmt::format("<div class=\"chart{}\"><canvas id=\"{}\"></canvas></div>\n", wide ? " wide" : "",
-                         spec["id"].get<std::string>());
+    body_ += fmt::format("<div class=\"chart{}{}\"><canvas id=\"{}\"></canvas></div>\n", wide ? " wide" : "",
+                         css_class.empty() ? "" : " " + css_class, spec["id"].get<std::string>());
     charts_.push_back(std::move(spec));
   }
   void begin_grid() { body_ += "<div class=\"grid\">\n"; }
@@ -119,11 +120,15 @@ class Page {
     body_ += "</div>\n";
   }
 
+  // The run's regions, for the "regions" chart and the strips of charts with markers.
+  void regions(nlohmann::json r) { regions_ = std::move(r); }
+
   std::string finish() const;
 
  private:
   std::string title_, body_;
   nlohmann::json charts_ = nlohmann::json::array();
+  nlohmann::json regions_ = nlohmann::json::array();
 };
 
 const char* const kStyle = R"(
@@ -138,6 +143,7 @@ figure img { width: 100%; height: auto; image-rendering: pixelated; border: 1px 
 figcaption { color: #555; font-size: 0.9em; }
 .grid { display: grid; grid-template-columns: repeat(auto-fill, minmax(420px, 1fr)); gap: 0.5em 1.5em; }
 .chart { position: relative; height: 210px; } .chart.wide { height: 380px; grid-column: 1 / -1; }
+.chart.wide.lanes { height: 170px; }
 table { border-collapse: collapse; margin: 0.5em 0; font-size: 13px; }
 th, td { padding: 2px 7px; border-bottom: 1px solid #e4e4e4; text-align: right; white-space: nowrap; }
 th { background: #f2f2f2; position: sticky; top: 0; } td.l, th.l { text-align: left; }
@@ -147,16 +153,77 @@ tr.frame td { background: #eef4fb; }
 )";
 
 // Draws every chart of the page from its specification, then checks what rendered.
-//   spec: {id, title, kind: "area" (stacked steps) | "line" (steps) | "scatter", x, y (axis
-//   titles), ymax (optional), xs (shared x values of the steps: n + 1 interval bounds),
+//   spec: {id, title, kind: "area" (stacked steps) | "line" (steps) | "scatter" | "regions"
+//   (one lane of floating bars per region kind), x, y (axis titles), ymax (optional), xs
+//   (shared x values of the steps: n + 1 interval bounds), markers (draw the regions' strip),
 //   series: [{label, color, y: [n values]} | {label, color, line, points: [{x, y, label}]}]}
-// The check: every series of every chart drew points at finite positions, each canvas holds ink, each image decoded (naturalWidth),
-// and nothing reached window.onerror or console.error; the verdict goes into #rg1-check (and
-// to the embedding page, if any, as a message).
+//   The regions (#rg1-regions: [{kind, lane, label, b, e, color}], ms) are drawn as the
+//   "regions" chart's bars and, on every chart with `markers`, as a strip along the top of its
+//   plot area, one row per lane (a kind, or one of its rows where its regions overlap), so
+//   each busy/starved pattern lines up with the draw or clear causing it.
+// The check: every series of every chart drew points at finite positions, each canvas holds
+// ink, every region drew its bar (one pixel wide at least) and its strip mark on each chart
+// with markers (the pixel in the middle of each mark wider than 3 px has the region's colour),
+// each image decoded (naturalWidth), and nothing reached window.onerror or console.error; the
+// verdict goes into #rg1-check (and to the embedding page, if any, as a message).
 const char* const kScript = R"(
 (function () {
   'use strict';
   var charts = [];
+  var regions = JSON.parse(document.getElementById('rg1-regions').textContent);
+  // One lane per kind and overlap (the page's writer assigned them), in order of appearance.
+  var lanes = [];
+  regions.forEach(function (r) { if (lanes.indexOf(r.lane) < 0) lanes.push(r.lane); });
+  lanes.sort(function (a, b) {
+    var ka = regions.find(function (r) { return r.lane === a; }).kind, kb = regions.find(function (r) { return r.lane === b; }).kind;
+    var oa = regions.findIndex(function (r) { return r.kind === ka; }), ob = regions.findIndex(function (r) { return r.kind === kb; });
+    return oa !== ob ? oa - ob : (a < b ? -1 : 1);
+  });
+  var kStripRow = 3;  // px per lane in the strip
+  // Where a region's strip mark goes on chart c: null when it lies outside the x range.
+  function stripRect(c, r) {
+    var a = c.chartArea, x = c.scales.x;
+    var x0 = Math.max(a.left, x.getPixelForValue(r.b)), x1 = Math.min(a.right, x.getPixelForValue(r.e));
+    if (!(x1 >= x0)) return null;
+    return {x: x0, y: a.top + kStripRow * lanes.indexOf(r.lane), w: Math.max(1, x1 - x0), h: kStripRow};
+  }
+  var strip = {
+    id: 'rg1RegionStrip',
+    afterDatasetsDraw: function (c) {
+      var g = c.ctx, n = 0;
+      g.save();
+      regions.forEach(function (r) {
+        var q = stripRect(c, r);
+        if (!q) return;
+        g.fillStyle = r.color;
+        g.fillRect(q.x, q.y, q.w, q.h);
+        n++;
+      });
+      g.restore();
+      c.$rg1Marks = n;
+    }
+  };
+  function laneChart(s) {
+    var ds = lanes.map(function (k) {
+      var mine = regions.filter(function (r) { return r.lane === k; });
+      return {label: k, backgroundColor: mine.map(function (r) { return r.color; }), borderWidth: 0, minBarLength: 1, grouped: false,
+              barPercentage: 0.9, categoryPercentage: 1,
+              data: mine.map(function (r) { return {x: [r.b, r.e], y: k, label: r.label}; })};
+    });
+    charts.push(new Chart(document.getElementById(s.id), {
+      type: 'bar',
+      data: {labels: lanes, datasets: ds},
+      options: {
+        animation: false, responsive: true, maintainAspectRatio: false, indexAxis: 'y',
+        plugins: {title: {display: true, text: s.title}, legend: {display: false},
+                  tooltip: {callbacks: {label: function (c) {
+                    return c.raw.label + ': ' + c.raw.x[0].toFixed(3) + ' to ' + c.raw.x[1].toFixed(3) + ' ms';
+                  }}}},
+        scales: {x: {type: 'linear', min: s.xs[0], max: s.xs[s.xs.length - 1], title: {display: true, text: s.x}},
+                 y: {type: 'category', labels: lanes}}
+      }
+    }));
+  }
   function steps(xs, ys) {
     var pts = [];
     if (!ys.length) return pts;
@@ -164,6 +231,7 @@ const char* const kScript = R"(
     return pts;
   }
   function draw(s) {
+    if (s.kind === 'regions') return laneChart(s);
     var stacked = s.kind === 'area', scatter = s.kind === 'scatter';
     var datasets = s.series.map(function (d, i) {
       return {
@@ -179,6 +247,7 @@ const char* const kScript = R"(
     charts.push(new Chart(document.getElementById(s.id), {
       type: scatter ? 'scatter' : 'line',
       data: {datasets: datasets},
+      plugins: s.markers ? [strip] : [],
       options: {
         animation: false, responsive: true, maintainAspectRatio: false,
         interaction: scatter ? {mode: 'nearest', intersect: true} : {mode: 'index', intersect: false},
@@ -200,10 +269,48 @@ const char* const kScript = R"(
         if (!drawn.length) problems.push(c.canvas.id + ' "' + d.label + '": no points drawn');
       });
     });
+    // Each canvas read back once (a second readback makes Chromium log a console warning).
+    var readback = {};
+    function pixels(cv) {
+      if (!readback[cv.id]) readback[cv.id] = cv.getContext('2d').getImageData(0, 0, cv.width, cv.height);
+      return readback[cv.id];
+    }
+    // Every region drew: its bar in the lanes, its mark in the strip of each chart with markers.
+    var marks = 0;
+    charts.forEach(function (c) {
+      var id = c.canvas.id;
+      if (c.config.type === 'bar') {
+        c.data.datasets.forEach(function (d, i) {
+          var bars = c.getDatasetMeta(i).data;
+          if (bars.length !== d.data.length) problems.push(id + ' "' + d.label + '": ' + bars.length + ' of ' + d.data.length + ' bars');
+          bars.forEach(function (b, k) {
+            if (!(isFinite(b.x) && isFinite(b.base) && Math.abs(b.x - b.base) >= 1))
+              problems.push(id + ' ' + d.data[k].label + ': no bar drawn');
+          });
+        });
+        return;
+      }
+      if (c.$rg1Marks === undefined) return;
+      var inRange = regions.filter(function (r) { return stripRect(c, r); });
+      if (c.$rg1Marks !== inRange.length || !inRange.length)
+        problems.push(id + ': ' + c.$rg1Marks + ' region marks drawn of ' + inRange.length);
+      var img = pixels(c.canvas), dpr = c.currentDevicePixelRatio || 1;
+      inRange.forEach(function (r) {
+        var q = stripRect(c, r);
+        if (q.w <= 3) return;  // too thin to sample apart from its neighbours' edges
+        var at = 4 * (Math.floor((q.y + q.h / 2) * dpr) * img.width + Math.floor((q.x + q.w / 2) * dpr));
+        var p = img.data.slice(at, at + 4);
+        var want = [1, 3, 5].map(function (o) { return parseInt(r.color.substr(o, 2), 16); });
+        if (p[3] !== 255 || want.some(function (v, j) { return Math.abs(v - p[j]) > 2; }))
+          problems.push(id + ' ' + r.label + ': its mark is not on the canvas (pixel ' + Array.prototype.join.call(p, ',') + ')');
+        else
+          marks++;
+      });
+    });
     var canvases = document.querySelectorAll('canvas');
     canvases.forEach(function (cv) {
       if (!cv.width || !cv.height) { problems.push(cv.id + ': zero size'); return; }
-      var px = cv.getContext('2d').getImageData(0, 0, cv.width, cv.height).data, ink = 0;
+      var px = pixels(cv).data, ink = 0;
       for (var i = 3; i < px.length; i += 4) if (px[i]) ink++;
       if (!ink) problems.push(cv.id + ': blank');
     });
@@ -215,12 +322,16 @@ const char* const kScript = R"(
     el.setAttribute('data-status', problems.length ? 'fail' : 'ok');
     el.setAttribute('data-charts', String(canvases.length));
     el.setAttribute('data-images', String(images.length));
+    el.setAttribute('data-regions', String(regions.length));
+    el.setAttribute('data-marks', String(marks));
     el.textContent = problems.length ? 'page check failed: ' + problems.join('; ')
-                                     : 'page check: ' + canvases.length + ' charts and ' + images.length + ' images rendered';
+                                     : 'page check: ' + canvases.length + ' charts, ' + images.length + ' images and ' +
+                                       regions.length + ' regions (' + marks + ' marks sampled) rendered';
     // A page that embeds this one (the browser test opens several pages at once) gets the verdict.
     if (window.parent !== window)
       window.parent.postMessage({rg1Check: el.getAttribute('data-status'), text: el.textContent,
-                                 charts: canvases.length, images: images.length}, '*');
+                                 charts: canvases.length, images: images.length, regions: regions.length,
+                                 marks: marks}, '*');
   }
   try {
     JSON.parse(document.getElementById('rg1-charts').textContent).forEach(draw);
@@ -252,6 +363,7 @@ std::string Page::finish() const {
   o += "\n</script>\n</head>\n<body>\n<h1>" + escape(title_) + "</h1>\n" + body_;
   o += "<p id=\"rg1-check\" data-status=\"pending\">page check: not run (scripts disabled?)</p>\n";
   o += "<script type=\"application/json\" id=\"rg1-charts\">" + script_json(charts_) + "</script>\n";
+  o += "<script type=\"application/json\" id=\"rg1-regions\">" + script_json(regions_) + "</script>\n";
   o += std::string("<script>") + kScript + "</script>\n</body>\n</html>\n";
   return o;
 }
@@ -318,13 +430,51 @@ void stretch_table(Page& p, const std::vector<traces::SummaryRow>& rows, const n
   p.html(h + "</table>\n");
 }
 
-// The timeline's tracks as charts: each unit's states stacked (they add up to 100 %), memory
-// busy, bandwidth per client stacked.
-void timeline_charts(Page& p, const traces::Timeline& t) {
+// A region's colour by kind, every second one of a kind lighter: back-to-back draws overlap
+// (the next starts while the last one's pixels drain), and alternate shades keep them apart.
+const char* region_color(const std::string& kind, size_t nth) {
+  const bool light = nth % 2 == 1;
+  if (kind == "draw") return light ? "#6baed6" : "#1f77b4";
+  if (kind == "clear") return light ? "#c49c94" : "#8c564b";
+  if (kind == "resolve") return light ? "#f7b6d2" : "#e377c2";
+  if (kind == "swap") return light ? "#dbdb8d" : "#bcbd22";
+  return light ? "#c7c7c7" : "#7f7f7f";
+}
+
+// The timeline's tracks as charts: the regions (draws, clears, resolves, swaps) as lanes, then
+// each unit's states stacked (they add up to 100 %), memory busy, bandwidth per client stacked,
+// each with the regions' strip along its top.
+void timeline_charts(Page& p, const traces::Timeline& t, const std::vector<traces::SummaryRow>& regions) {
   nlohmann::json xs = nlohmann::json::array();
   const nlohmann::json tj = traces::to_json(t);
   xs.push_back(tj["begin_ms"]);
   for (const auto& x : tj["end_ms"]) xs.push_back(x);
+  // Each region goes in the first lane of its kind free at its start, so overlapping regions
+  // (a draw starts while the last one drains) never hide each other.
+  std::map<std::string, std::vector<double>> lane_end;
+  std::vector<size_t> lane_of;
+  for (const traces::SummaryRow& r : regions) {
+    std::vector<double>& ends = lane_end[r.kind];
+    size_t l = 0;
+    while (l < ends.size() && ends[l] > r.begin_ms) ++l;
+    if (l == ends.size()) ends.push_back(0);
+    ends[l] = r.end_ms;
+    lane_of.push_back(l);
+  }
+  nlohmann::json marks = nlohmann::json::array();
+  std::map<std::string, size_t> nth;
+  for (size_t i = 0; i < regions.size(); ++i) {
+    const traces::SummaryRow& r = regions[i];
+    const std::string lane = lane_end[r.kind].size() == 1 ? r.kind : fmt::format("{} ({})", r.kind, lane_of[i] + 1);
+    marks.push_back({{"kind", r.kind}, {"lane", lane}, {"label", r.label}, {"b", std::round(r.begin_ms * 1e6) / 1e6},
+                     {"e", std::round(r.end_ms * 1e6) / 1e6}, {"color", region_color(r.kind, nth[r.kind]++)}});
+  }
+  const bool markers = !marks.empty();
+  if (markers)
+    p.chart({{"title", "regions: draws, clears, resolves and swaps (hover for each)"}, {"kind", "regions"},
+             {"x", "simulated ms"}, {"xs", xs}, {"series", nlohmann::json::array()}},
+            true, "lanes");
+  p.regions(std::move(marks));
   p.begin_grid();
   for (const nlohmann::json& tr : tj["tracks"]) {
     const std::string name = tr["name"];
@@ -334,7 +484,8 @@ void timeline_charts(Page& p, const traces::Timeline& t) {
                            {"kind", states || bandwidth ? "area" : "line"},
                            {"x", "simulated ms"},
                            {"y", tr["series"][0]["unit"]},
-                           {"xs", xs}};
+                           {"xs", xs},
+                           {"markers", markers}};
     if (states || tr["series"][0]["unit"] == "%") spec["ymax"] = 100;
     nlohmann::json series = nlohmann::json::array();
     size_t i = 0;
@@ -412,15 +563,18 @@ std::string render_page(const nlohmann::json& rep, const std::vector<PageImage>&
     p.note("No timing: the functional fidelity runs the cores without time (rg1 render --fidelity approx).");
     return p.finish();
   }
+  const traces::Summary s = traces::summarize(rep);
   if (!timeline.tracks.empty() && !timeline.end_ms.empty()) {
     p.heading("Timeline");
     p.note(fmt::format("Each unit's share of its time working, starved of input, blocked by a full output FIFO and "
                        "waiting for memory, and the memory's busy share and bandwidth per client, in {} intervals: "
                        "the counter samples (rg1 render --trace-interval), thinned evenly when there are more than {}.",
                        timeline.end_ms.size(), max_intervals));
-    timeline_charts(p, timeline);
+    p.note("The regions chart shows when each draw, clear, resolve and swap ran; the coloured strip along the top of "
+           "every chart below marks the same stretches (one row per lane, same colours), so a unit's busy or starved "
+           "spell can be read against the draw that caused it.");
+    timeline_charts(p, timeline, s.regions);
   }
-  const traces::Summary s = traces::summarize(rep);
   const nlohmann::json no_errors = nlohmann::json::array();
   p.heading("Frames");
   p.note("Busy share of each unit per frame; the limiter (most cycles of its own work) is highlighted, the margin is "

@@ -7,28 +7,30 @@ set(RG1_HTML_OUT ${CMAKE_CURRENT_BINARY_DIR})
 set(RG1_HTML_ENV SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
 set(RG1_HTML_PAGES "")
 
-# rg1_html_page(NAME CHARTS IMAGES RG1_ARGS...): `rg1 RG1_ARGS... --html NAME.html` makes a page
-# with CHARTS charts and IMAGES images, all of which must render.
-function(rg1_html_page name charts images)
+# rg1_html_page(NAME CHARTS IMAGES REGIONS RG1_ARGS...): `rg1 RG1_ARGS... --html NAME.html` makes
+# a page with CHARTS charts and IMAGES images, all of which must render, and at least REGIONS
+# regions (draws, clears, resolves, swaps) marked on its timeline.
+function(rg1_html_page name charts images regions)
   add_test(NAME Html.Page_${name} COMMAND $<TARGET_FILE:rg1> ${ARGN} --html ${RG1_HTML_OUT}/${name}.html)
   set_tests_properties(Html.Page_${name} PROPERTIES FIXTURES_SETUP rg1_html_pages LABELS html ENVIRONMENT ${RG1_HTML_ENV})
-  set(RG1_HTML_PAGES ${RG1_HTML_PAGES} ${name}:${charts}:${images} PARENT_SCOPE)
+  set(RG1_HTML_PAGES ${RG1_HTML_PAGES} ${name}:${charts}:${images}:${regions} PARENT_SCOPE)
 endfunction()
 
-# render: 6 unit charts, memory busy and bandwidth; chip, golden and the heat map.
-rg1_html_page(demo 8 3 render ${PROJECT_SOURCE_DIR}/scenes/demo.json)
+# render: the regions' lanes, 6 unit charts, memory busy and bandwidth; chip, golden and the heat
+# map; the demo's clear, 3 draws and swap (5 regions).
+rg1_html_page(demo 9 3 5 render ${PROJECT_SOURCE_DIR}/scenes/demo.json)
 # A scene of 4 frames at its own swap interval, so the vsync waits show.
-rg1_html_page(spin 8 3 render ${PROJECT_SOURCE_DIR}/scenes/spin.json)
+rg1_html_page(spin 9 3 12 render ${PROJECT_SOURCE_DIR}/scenes/spin.json)
 # The functional fidelity has no time: the image alone.
-rg1_html_page(functional 0 1 render ${PROJECT_SOURCE_DIR}/tests/cli/tiny.json --fidelity functional --no-golden)
+rg1_html_page(functional 0 1 0 render ${PROJECT_SOURCE_DIR}/tests/cli/tiny.json --fidelity functional --no-golden)
 # quality: the error-against-frame-time chart of its configurations.
-rg1_html_page(quality 1 0 quality ${PROJECT_SOURCE_DIR}/tests/cli/tiny.json --samples-per-axis 2)
+rg1_html_page(quality 1 0 0 quality ${PROJECT_SOURCE_DIR}/tests/cli/tiny.json --samples-per-axis 2)
 # sweep-merge: the error-against-frame-time chart of a small sweep made first.
 add_test(NAME Html.Setup_Sweep
   COMMAND $<TARGET_FILE:rg1> sweep ${PROJECT_SOURCE_DIR}/tests/cli/tiny.json --set pipes=1,2 --set aa=none,quincunx
           --out-dir ${RG1_HTML_OUT}/sweep)
 set_tests_properties(Html.Setup_Sweep PROPERTIES FIXTURES_SETUP rg1_html_sweep LABELS html ENVIRONMENT ${RG1_HTML_ENV})
-rg1_html_page(sweep 1 0 sweep-merge ${RG1_HTML_OUT}/sweep --csv ${RG1_HTML_OUT}/sweep.csv)
+rg1_html_page(sweep 1 0 0 sweep-merge ${RG1_HTML_OUT}/sweep --csv ${RG1_HTML_OUT}/sweep.csv)
 set_tests_properties(Html.Page_sweep PROPERTIES FIXTURES_REQUIRED rg1_html_sweep)
 
 add_test(NAME Html.BrowserCheck

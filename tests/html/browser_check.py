@@ -1,13 +1,15 @@
 #!/usr/bin/env python3
 """Opens rg1's HTML reports in headless Chromium and fails unless every chart and image rendered.
 
-Usage: browser_check.py OUT_DIR NAME:CHARTS:IMAGES...
+Usage: browser_check.py OUT_DIR NAME:CHARTS:IMAGES[:REGIONS]...
 Each OUT_DIR/NAME.html (written by `rg1 ... --html`) is loaded, all of them at once in one
 Chromium run (`chromium --headless --dump-dom` on an index page that holds each in an iframe:
 Chromium's start-up is most of the time). The test fails on any console message of a page
 (Chromium logs them as CONSOLE lines with --enable-logging=stderr), and unless each page's own
 check (sim/report/html_report.h) reported "ok" (every chart has points and ink on its canvas,
-every image decoded, no script error) with CHARTS charts and IMAGES images. Exits 77 (ctest:
+every image decoded, every region's bar and timeline marks drawn, no script error) with CHARTS
+charts and IMAGES images, and at least REGIONS regions (draws, clears, resolves, swaps) marked on
+the timeline, each wider than 3 px found in its colour on every timeline chart. Exits 77 (ctest:
 skipped) when no Chromium is installed; scripts/setup.sh installs Debian's `chromium`. Set
 RG1_CHROMIUM to use another binary.
 """
@@ -50,24 +52,24 @@ def main():
     out_dir = os.path.abspath(sys.argv[1])
     pages = []
     for spec in sys.argv[2:]:
-        name, charts, images = spec.split(":")
-        pages.append((name, int(charts), int(images)))
+        name, charts, images, *regions = spec.split(":")
+        pages.append((name, int(charts), int(images), int(regions[0]) if regions else 0))
     browser = find_chromium()
     if not browser:
         print("SKIP: no Chromium found (install Debian's chromium: scripts/setup.sh), so the HTML reports "
               "were not checked in a browser", flush=True)
         return 77
     failed = False
-    for name, _, _ in pages:
+    for name, *_ in pages:
         path = os.path.join(out_dir, name + ".html")
         if not os.path.exists(path):
             print(f"FAIL: {path} was not written")
             return 1
         print(f"{name}.html: {os.path.getsize(path)} bytes")
-    frames = "\n".join(f'<iframe src="{html.escape(n)}.html" width="1400" height="900"></iframe>' for n, _, _ in pages)
+    frames = "\n".join(f'<iframe src="{html.escape(n)}.html" width="1400" height="900"></iframe>' for n, *_ in pages)
     index = os.path.join(out_dir, "check_index.html")
     with open(index, "w") as f:
-        f.write(INDEX.format(frames=frames, names=json.dumps([n for n, _, _ in pages])))
+        f.write(INDEX.format(frames=frames, names=json.dumps([n for n, *_ in pages])))
     # A profile of its own, no GPU or sandbox (CI runs as root in a container), and a virtual-time
     # budget so every page's load handler has run before the DOM is dumped.
     profile = os.path.join(out_dir, "chromium-profile")
@@ -91,7 +93,7 @@ def main():
         print("FAIL: no verdict in the DOM chromium dumped")
         return 1
     got = json.loads(html.unescape(m.group(2)) or "{}")
-    for name, charts, images in pages:
+    for name, charts, images, regions in pages:
         v = got.get(name)
         if not v:
             print(f"FAIL: {name}.html never reported its check (a script did not run)")
@@ -103,7 +105,10 @@ def main():
         if v["charts"] != charts or v["images"] != images:
             print(f"FAIL: {name}.html has {v['charts']} charts and {v['images']} images, expected {charts} and {images}")
             failed = True
-    print("FAILED" if failed else "ok: every page rendered every chart and image, no console message")
+        if v["regions"] < regions or (regions and not v["marks"]):
+            print(f"FAIL: {name}.html marked {v['regions']} regions ({v['marks']} sampled), expected at least {regions}")
+            failed = True
+    print("FAILED" if failed else "ok: every page rendered every chart, image and region mark, no console message")
     return 1 if failed else 0
 
 
