@@ -3,13 +3,14 @@
 # Idempotent: packages already installed are left alone, and with nothing missing it changes
 # nothing and needs no network. Runs apt-get as root (directly, or through sudo if present).
 # libjs-chart.js is the HTML report's charting library (compiled into rg1, cmake/chartjs.cmake);
-# chromium runs the report's browser test (tests/html).
+# chromium runs the report's browser test (tests/html); libplplot-dev draws the Pareto plot
+# (rg1 sweep-merge --pareto, sim/render/pareto_plot.h).
 set -eu
 
 PACKAGES="build-essential cmake ninja-build pkg-config python3 git
   verilator libsystemc-dev libglm-dev googletest libgtest-dev libgmock-dev libbenchmark-dev
   nlohmann-json3-dev libcli11-dev libpng-dev libfmt-dev libosmesa6-dev
-  libjs-chart.js chromium"
+  libjs-chart.js chromium libplplot-dev"
 
 missing=""
 for p in $PACKAGES; do

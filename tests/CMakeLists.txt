@@ -3,7 +3,7 @@
 file(GLOB RG1_UNIT_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/unit/*.cpp)
 add_executable(rg1_unit_tests ${RG1_UNIT_TEST_SOURCES})
 target_link_libraries(rg1_unit_tests PRIVATE rg1_options GTest::gtest GTest::gtest_main
-  rg1_scene rg1_compare rg1_golden rg1_render rg1_driver rg1_functional rg1_core rg1_capture rg1_cli)
+  rg1_scene rg1_compare rg1_golden rg1_render rg1_pareto_plot rg1_driver rg1_functional rg1_core rg1_capture rg1_cli)
 target_include_directories(rg1_unit_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_definitions(rg1_unit_tests PRIVATE
   RG1_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
@@ -45,6 +45,13 @@ add_test(NAME Sweep.ResumeAndShards
           ${CMAKE_CURRENT_BINARY_DIR}/sweep_resume_shards ${PROJECT_SOURCE_DIR}/scenes/aa_edges.json
           ${PROJECT_SOURCE_DIR}/scenes/lights.json)
 set_tests_properties(Sweep.ResumeAndShards PROPERTIES ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+
+# The Pareto plot PLplot draws: valid SVG showing every point of the front's table, the
+# dominated ones faded.
+add_test(NAME Sweep.ParetoPlot
+  COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/sweep_pareto_plot.py $<TARGET_FILE:rg1>
+          ${CMAKE_CURRENT_BINARY_DIR}/sweep_pareto_plot ${PROJECT_SOURCE_DIR}/scenes/demo.json)
+set_tests_properties(Sweep.ParetoPlot PROPERTIES ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
 
 # The table of tunables in docs/exploration.md is the registry's (rg1 chip --markdown).
 add_test(NAME Tunables.DocsUpToDate

@@ -28,6 +28,7 @@
 #include "sim/cli/subcommand.h"
 #include "sim/render/csv_writer.h"
 #include "sim/render/pareto.h"
+#include "sim/render/pareto_plot.h"
 #include "sim/render/sweep.h"
 #include "sim/render/tunables.h"
 #include "sim/report/html_report.h"
@@ -296,10 +297,9 @@ void write_pareto(const std::map<size_t, nlohmann::json>& points, const std::str
   }
   f.close();
   if (!f) throw std::runtime_error("cannot write " + prefix + ".csv");
-  std::ofstream svg(prefix + ".svg");
-  svg << render::pareto_svg(by_frame, front, "Pareto front: image error against the ideal vs simulated frame time",
-                            "simulated frame time (ms)", "mean absolute error vs ideal (LSB)");
-  if (!svg) throw std::runtime_error("cannot write " + prefix + ".svg");
+  render::write_pareto_plot(prefix + ".svg", by_frame, front,
+                            {"image error against the ideal vs simulated frame time", "simulated frame time (ms)",
+                             "mean absolute error vs ideal (LSB)"});
   out << "rg1 sweep-merge: Pareto front of " << on << " of " << rows.size() << " points -> " << prefix << ".csv, " << prefix
       << ".svg\n";
 }

@@ -103,7 +103,9 @@ TEST(HtmlReport, CarriesChartJsAndAChartPerTrack) {
   EXPECT_GT(chartjs_bytes(), 100000u);
   EXPECT_NE(page.find("Chart.js v3.9.1"), std::string::npos);
   EXPECT_GT(page.size(), chartjs_bytes());
-  EXPECT_EQ(count(page, "<canvas"), 4u);  // cp, tnl, memory, bandwidth
+  EXPECT_EQ(count(page, "<canvas"), 5u);  // the regions' lanes, cp, tnl, memory, bandwidth
+  EXPECT_NE(page.find("\"kind\":\"regions\""), std::string::npos);
+  EXPECT_EQ(count(page, "\"markers\":true"), 4u);  // every track chart carries the regions' strip
   // Nothing loaded from elsewhere.
   EXPECT_EQ(page.find("<script src"), std::string::npos);
   EXPECT_EQ(page.find("<link"), std::string::npos);
@@ -125,9 +127,11 @@ TEST(HtmlReport, TextFromTheReportIsEscaped) {
   const std::string page = render_page(rep, {}, timeline_of_two_samples(), 400);
   EXPECT_EQ(page.find("<b>x"), std::string::npos);
   EXPECT_NE(page.find("&lt;/script&gt;&lt;b&gt;x&lt;/b&gt;&quot;'&amp;"), std::string::npos);
-  // The error catcher, Chart.js, the chart data and the page's script: four elements, four ends.
-  EXPECT_EQ(count(page, "<script"), 4u);
-  EXPECT_EQ(count(page, "</script>"), 4u);
+  // The error catcher, Chart.js, the chart data, the regions and the page's script: five
+  // elements, five ends; the region's label is in the regions' JSON, '<' escaped.
+  EXPECT_EQ(count(page, "<script"), 5u);
+  EXPECT_EQ(count(page, "</script>"), 5u);
+  EXPECT_NE(page.find("\"label\":\"\\u003c/script>\\u003cb>x"), std::string::npos);
 
   nlohmann::json points = nlohmann::json::array();
   for (int i = 0; i < 2; ++i)
@@ -136,7 +140,7 @@ TEST(HtmlReport, TextFromTheReportIsEscaped) {
   const std::string sweep = sweep_page(std::vector<nlohmann::json>(points.begin(), points.end()));
   EXPECT_EQ(sweep.find("<b>x"), std::string::npos);
   EXPECT_NE(sweep.find("aa=\\u003c/script>\\u003cb>x"), std::string::npos);  // the chart's label, in its JSON
-  EXPECT_EQ(count(sweep, "</script>"), 4u);
+  EXPECT_EQ(count(sweep, "</script>"), 5u);
 }
 
 TEST(HtmlReport, SweepChartsErrorAgainstFrameTimeWithTheFront) {
