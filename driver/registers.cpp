@@ -40,6 +40,7 @@ std::string rule_text(const RegInfo& r, const char* what) {
       case RuleKind::kMin: return "must be at least " + std::to_string(k.value);
       case RuleKind::kMax: return "must be at most " + std::to_string(k.value);
       case RuleKind::kAlign: return "must be a multiple of " + std::to_string(k.value);
+      case RuleKind::kPlaced: break;  // check_value never names it
     }
   }
   return std::string("field ") + what + " holds a value its enum does not define";

@@ -1,6 +1,7 @@
 #include "driver/validator.h"
 
 #include <cstdio>
+#include <functional>
 
 #include "rg1/regs.h"
 #include "rtl_model/regs/reg_info.h"
@@ -19,8 +20,9 @@ std::string hex(uint32_t v) {
 
 bool in_memory(uint32_t addr) { return addr >= MEMORY_BASE && addr - MEMORY_BASE < MEMORY_SIZE; }
 
-// The first field or rule of `r` that `v` breaks, in words, or "".
-std::string broken_rule(const RegInfo& r, uint32_t v) {
+// The first field or rule of `r` that `v` breaks, in words, or "". `written(addr)`: whether
+// the register at addr was written before (for the rules on the stream).
+std::string broken_rule(const RegInfo& r, uint32_t v, const std::function<bool(uint32_t)>& written) {
   if (r.field_count > 0 && (v & ~r.defined_mask) != 0) return "reserved bits " + hex(v & ~r.defined_mask) + " set";
   for (uint32_t i = 0; i < r.field_count; ++i) {
     const FieldInfo& f = r.fields[i];
@@ -45,6 +47,16 @@ std::string broken_rule(const RegInfo& r, uint32_t v) {
       case RuleKind::kAlign:
         if (k.value != 0 && x % k.value != 0) return "rule align:" + std::to_string(k.value) + ": " + std::to_string(x) + " is not a multiple";
         break;
+      case RuleKind::kPlaced:
+        for (uint32_t n = 0; n < x; ++n)
+          if (!written(k.value + 4 * n)) {
+            const RegInfo* a = find_register(k.value + 4 * n);
+            const std::string name = a ? a->name : hex(k.value + 4 * n);
+            std::string array = name.substr(0, name.find('['));
+            return "rule placed:" + array + ": " + std::to_string(x) + " needs " + array + "[0.." + std::to_string(x - 1) +
+                   "] written first, and " + name + " was not (that buffer would lie at address 0)";
+          }
+        break;
     }
   }
   return "";
@@ -61,7 +73,7 @@ std::string AccessRules::check_write(uint32_t addr, uint32_t data) {
     const RegInfo* r = find_register(addr);
     if (!r) return "write of " + hex(data) + " to unmapped address " + hex(addr);
     if (r->access == Access::kRO) return std::string("write of ") + hex(data) + " to " + r->name + ", which is read-only";
-    const std::string why = broken_rule(*r, data);
+    const std::string why = broken_rule(*r, data, [&](uint32_t a) { return written_[a / 4]; });
     if (!why.empty()) return std::string("write of ") + hex(data) + " to " + r->name + ": " + why;
     fifo = r->path == Path::kFifo;
   }
@@ -71,6 +83,7 @@ std::string AccessRules::check_write(uint32_t addr, uint32_t data) {
              " with no free command FIFO entry known (read STATUS.FIFO_FREE first)";
     --fifo_free_;
   }
+  if (!in_memory(addr)) written_[addr / 4] = true;
   return "";
 }
 

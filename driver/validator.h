@@ -2,7 +2,8 @@
 // the rules of rg1_regs.json before it passes it on: the address decodes (a register, or the
 // memory aperture, 4-byte aligned), the access type allows it (no write of a read-only
 // register, no read of a write-only one), no reserved bit is set, every enum field holds a
-// defined value, the register's rules hold (nonzero, min, max, align), and no FIFO write goes
+// defined value, the register's rules hold (nonzero, min, max, align; placed: the array words a
+// value needs were written before, as BUFFER_COUNT's COLOR_BASE[0..N-1]), and no FIFO write goes
 // out without a free entry known from the last STATUS read (an overrun stalls the bus on
 // hardware). The first violation throws ValidationError with the register, the field or rule,
 // the value and the host's simulated time; the access does not reach the chip.
@@ -11,8 +12,10 @@
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "driver/mmio.h"
+#include "rg1/regs.h"
 
 namespace rg1::driver {
 
@@ -35,6 +38,8 @@ class AccessRules {
 
  private:
   uint32_t fifo_free_ = 512;  // STATUS_RESET: the FIFO starts empty
+  // Which register words were written (for rules such as placed:COLOR_BASE on BUFFER_COUNT).
+  std::vector<bool> written_ = std::vector<bool>(regs::MEMORY_BASE / 4, false);
 };
 
 class ValidatingMmio final : public Mmio {

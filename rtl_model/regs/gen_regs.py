@@ -19,7 +19,11 @@ import sys
 
 GENERATED = "Generated from rtl_model/regs/rg1_regs.json by rtl_model/regs/gen_regs.py; do not edit."
 ACCESS = {"ro": "kRO", "wo": "kWO", "rw": "kRW", "rw1c": "kRW1C"}
-RULE_KINDS = {"nonzero": "kNonZero", "min": "kMin", "max": "kMax", "align": "kAlign"}
+RULE_KINDS = {"nonzero": "kNonZero", "min": "kMin", "max": "kMax", "align": "kAlign", "placed": "kPlaced"}
+# Rules on the stream of writes, not on one value: the chip cannot drop a write for them, the
+# validator (driver/validator.h) and rg1 dump check them. "placed:ARRAY": a value N needs
+# ARRAY[0] .. ARRAY[N-1] each written since reset.
+STREAM_RULES = {"placed"}
 
 
 class SpecError(Exception):
@@ -228,7 +232,12 @@ def gen_table(spec, words):
             kind = parts[0]
             if kind not in RULE_KINDS:
                 raise SpecError(f"{reg['name']}: unknown rule {r}")
-            if kind == "nonzero":
+            if kind == "placed":
+                arr = [x for x in spec["registers"] if x["name"] == parts[1] and x.get("count", 1) > 1]
+                if len(parts) != 2 or not arr:
+                    raise SpecError(f"{reg['name']}: rule {r} does not name a register array")
+                fld, val = None, num(arr[0]["offset"])
+            elif kind == "nonzero":
                 fld, val = parts[1], 0
             elif len(parts) == 3:
                 fld, val = parts[1], num(parts[2])
@@ -314,10 +323,17 @@ def gen_md(spec, words):
             bits = f"{shift + width - 1}:{shift}" if width > 1 else f"{shift}"
             vals = ", ".join(f"{k}={v}" for k, v in f["enum"].items()) if "enum" in f else ""
             o.append(f"| {bits} | {f['name']} | {vals} | {md_escape(f['doc'])} |")
-        if reg.get("rules"):
+        value_rules = [r for r in reg.get("rules", []) if r.split(":")[0] not in STREAM_RULES]
+        stream_rules = [r for r in reg.get("rules", []) if r.split(":")[0] in STREAM_RULES]
+        if value_rules:
             o.append("")
             o.append("Checked on write (a violation counts in BAD_VALUE_COUNT and the write is dropped): " +
-                     ", ".join(f"`{r}`" for r in reg["rules"]) + ".")
+                     ", ".join(f"`{r}`" for r in value_rules) + ".")
+        if stream_rules:
+            o.append("")
+            o.append("Checked by the validator (`rg1 render --validate`, marked by `rg1 dump`) against the writes "
+                     "before it: " + ", ".join(f"`{r}`" for r in stream_rules) +
+                     " (`placed:ARRAY`: a value N needs ARRAY[0] .. ARRAY[N-1] each written since reset).")
         o.append("")
     c = spec["counters"]
     o += ["## Performance counters", "", md_escape(c["doc"]), "", "| offset | name | unit | counts |", "|---|---|---|---|"]

@@ -46,6 +46,8 @@ const char* check_value(const RegInfo& reg, uint32_t value) {
       case RuleKind::kAlign:
         if (r.value != 0 && v % r.value != 0) return "align";
         break;
+      case RuleKind::kPlaced:  // needs the writes before this one: the validator's
+        break;
     }
   }
   return nullptr;

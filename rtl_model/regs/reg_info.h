@@ -8,7 +8,10 @@ namespace rg1::regs {
 
 enum class Access : uint8_t { kRO, kWO, kRW, kRW1C };
 enum class Path : uint8_t { kImmediate, kFifo };
-enum class RuleKind : uint8_t { kNonZero, kMin, kMax, kAlign };
+// kPlaced is a rule on the stream, not the value: a value N needs the N first words of the
+// register array at `value` (its address) written since reset. check_value cannot know that;
+// the validator (driver/validator.h) checks it.
+enum class RuleKind : uint8_t { kNonZero, kMin, kMax, kAlign, kPlaced };
 
 struct FieldInfo {
   const char* name;

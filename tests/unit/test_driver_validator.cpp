@@ -56,6 +56,31 @@ TEST(DriverValidator, RegisterRules) {
   expect_violation([](driver::Mmio& b) { b.write32(DEPTH_BASE, 32); }, "DEPTH_BASE: rule align:64");
 }
 
+// BUFFER_COUNT = N restarts the flip chain over COLOR_BASE[0..N-1] (docs/driver.md): a buffer
+// of the chain never placed lies at address 0, over whatever is there.
+TEST(DriverValidator, BufferCountNeedsItsColourBuffersPlaced) {
+  expect_violation([](driver::Mmio& b) { b.write32(BUFFER_COUNT, 2); },
+                   "BUFFER_COUNT: rule placed:COLOR_BASE: 2 needs COLOR_BASE[0..1] written first, and COLOR_BASE[0] was not");
+  expect_violation([](driver::Mmio& b) {
+    b.write32(COLOR_BASE, 0);
+    b.write32(COLOR_BASE + 4, 0x40000);
+    b.write32(BUFFER_COUNT, 2);  // double buffering: placed
+    b.write32(BUFFER_COUNT, 3);  // triple, with COLOR_BASE[2] never written
+  }, "COLOR_BASE[2] was not (that buffer would lie at address 0)");
+  // Placed, the same writes pass, and the chip takes them (the rule is the validator's alone).
+  platform::FunctionalBoard board;
+  driver::ValidatingMmio v(board.bus());
+  for (uint32_t i = 0; i < 3; ++i) v.write32(COLOR_BASE + 4 * i, 0x40000 * i);
+  v.write32(BUFFER_COUNT, 3);
+  v.write32(BUFFER_COUNT, 2);
+  EXPECT_EQ(board.chip().host().bad_values(), 0u);
+  // rg1 dump's view of a stream: the same rule from AccessRules.
+  driver::AccessRules rules;
+  EXPECT_NE(rules.check_write(BUFFER_COUNT, 3).find("rule placed:COLOR_BASE"), std::string::npos);
+  for (uint32_t i = 0; i < 3; ++i) EXPECT_EQ(rules.check_write(COLOR_BASE + 4 * i, 0x40000 * i), "");
+  EXPECT_EQ(rules.check_write(BUFFER_COUNT, 3), "");
+}
+
 TEST(DriverValidator, FifoOverrun) {
   // 512 entries are free at reset; the 513th write without a STATUS read could overrun.
   expect_violation([](driver::Mmio& b) {
