@@ -62,6 +62,7 @@ std::string header_json(const Capture& c) {
   nlohmann::json j = {{"rg1_version", c.rg1_version.empty() ? std::string(tool_version()) : c.rg1_version},
                       {"fidelity", c.fidelity},
                       {"config", c.config}};
+  if (!c.trimmed.is_null()) j["trimmed"] = c.trimmed;
   return j.dump();
 }
 
@@ -169,6 +170,13 @@ Capture parse_capture(const std::string& b, const std::string& path) {
     if (!v.is_number() && !v.is_array() && !v.is_string())
       bad(path, kFixedHeaderBytes, "the header's config value \"" + k + "\" is not a number, string or list");
   c.config = *cfg;
+  const auto trimmed = meta.find("trimmed");
+  if (trimmed != meta.end()) {
+    if (!trimmed->is_object() || !trimmed->contains("prologue") || !(*trimmed)["prologue"].is_number_unsigned() ||
+        (*trimmed)["prologue"].get<uint64_t>() > count)
+      bad(path, kFixedHeaderBytes, "the header's \"trimmed\" is not an object with a \"prologue\" record count within the capture");
+    c.trimmed = *trimmed;
+  }
 
   c.records.reserve(count);
   for (size_t i = 0; i < count; ++i) {

@@ -6,7 +6,8 @@
 //
 // File format (.rg1cap, little-endian), documented in docs/capture.md:
 //   header  "RG1CAP\r\n", u32 version (2), u32 memory_bytes, u32 flags (0), u32 n,
-//           n bytes of JSON: {"rg1_version", "fidelity", "config": {tunable: value}, ...}
+//           n bytes of JSON: {"rg1_version", "fidelity", "config": {tunable: value},
+//           "trimmed" (only in a capture trimmed mid-stream, sim/capture/trim_range.h)}
 //   record  u8 op, u8 result, u8 pad[2], u32 addr, u32 data, u64 time_ps           (20 bytes)
 //   trailer "END!", u64 record count, u32 FNV-1a hash of the header and all records
 #pragma once
@@ -47,6 +48,9 @@ struct Capture {
   std::string rg1_version;
   std::string fidelity = "functional";
   nlohmann::json config = nlohmann::json::object();
+  // A capture trimmed from the middle of another (trim_range.h): {"from", "to", "of",
+  // "prologue"}, its first `prologue` records setting up the state; null otherwise.
+  nlohmann::json trimmed;
   std::vector<Record> records;
 };
 

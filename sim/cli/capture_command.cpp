@@ -16,6 +16,7 @@
 #include "driver/validator.h"
 #include "rtl_model/chip/functional_chip.h"
 #include "sim/capture/capture.h"
+#include "sim/capture/trim_range.h"
 #include "sim/cli/chip_options.h"
 #include "sim/cli/subcommand.h"
 #include "sim/compare/png_io.h"
@@ -32,7 +33,7 @@ namespace {
 struct ReplayArgs {
   std::string file;
   std::optional<std::string> fidelity;  // default: the capture's
-  std::optional<std::string> out, report, stop, trim;
+  std::optional<std::string> out, report, stop, trim, trim_from;
   bool untimed = false, print_state = false;
   ChipArgs chip;  // changes to the hardware the capture was made on
 };
@@ -118,10 +119,17 @@ int run_replay(const ReplayArgs& a) {
 
   const capture::StopAt stop = a.stop ? capture::parse_stop(*a.stop) : capture::StopAt{};
   const size_t end = capture::stop_end(cap, stop, a.file);
+  if (a.trim_from && !a.trim) throw std::invalid_argument("--trim-from needs --trim FILE");
   if (a.trim) {
-    capture::write_capture(*a.trim, capture::trim(cap, end));
-    std::cout << "rg1 replay: " << *a.trim << ": the first " << end << " of " << cap.records.size() << " records (to "
-              << capture::stop_text(stop) << ")\n";
+    const capture::StopAt from = a.trim_from ? capture::parse_stop(*a.trim_from) : capture::StopAt{capture::StopAt::Kind::kRecord, 0};
+    const size_t begin = capture::stop_end(cap, from, a.file);
+    const capture::Capture t = capture::trim_range(cap, begin, end, a.file);
+    capture::write_capture(*a.trim, t);
+    const size_t set_up = capture::prologue_records(t);
+    std::cout << "rg1 replay: " << *a.trim << ": records " << begin << " to " << end << " of " << cap.records.size() << " (after "
+              << capture::stop_text(from) << " to " << capture::stop_text(stop) << ")";
+    if (set_up > 0) std::cout << ", after " << set_up << " records that set up the chip's state there";
+    std::cout << "\n";
   }
 
   // On the hardware the capture was made on, the replay must reproduce every read and, in a
@@ -137,7 +145,13 @@ int run_replay(const ReplayArgs& a) {
   }
   capture::ReplayOptions ro;
   ro.end = end;
-  ro.strict = changed.empty() && !a.untimed;
+  // A capture trimmed mid-stream starts from a set-up that took no time of its own.
+  const size_t set_up = capture::prologue_records(cap);
+  if (set_up > 0)
+    std::cerr << "rg1 replay: note: " << a.file << " holds records " << cap.trimmed.value("from", 0) << " to "
+              << cap.trimmed.value("to", 0) << " of a capture, after " << set_up
+              << " records that set up the chip's state there; it replays untimed\n";
+  ro.strict = changed.empty() && !a.untimed && set_up == 0;
   const bool timed_capture = cap.records.back().time_ps != 0 || (end > 0 && cap.records[end - 1].time_ps != 0);
   ro.check_time = ro.strict && fid != render::Fidelity::Functional && timed_capture;
 
@@ -274,6 +288,9 @@ Subcommand add_replay(CLI::App& app) {
   c->add_option("--stop-at", a->stop, "Stop after record:N, draw:K (its CMD_DRAW) or frame:F (its CMD_SWAP); draws and frames count from 0, as rg1 dump marks them");
   c->add_flag("--print-state", a->print_state, "At the stop, print STATUS and the FIFO level, every state register decoded and the counters");
   c->add_option("--trim", a->trim, "Write the capture up to the stop (or all of it) to this file");
+  c->add_option("--trim-from", a->trim_from,
+                "With --trim: start the trimmed capture after record:N, draw:K or frame:F instead of at the beginning; "
+                "it opens with the writes that put a reset chip into the state the capture had there");
   c->add_flag("--untimed", a->untimed, "Ignore recorded time: reads of time-dependent registers (STATUS, interrupts, counters) are listed, not fatal");
   c->add_option("--out", a->out, "PNG of what scanout shows at the end");
   c->add_option("--report", a->report, "JSON report file");

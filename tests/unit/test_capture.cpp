@@ -8,7 +8,9 @@
 
 #include "rg1/regs.h"
 #include "rtl_model/chip/functional_chip.h"
+#include "driver/validator.h"
 #include "sim/capture/capture.h"
+#include "sim/capture/trim_range.h"
 #include "sim/render/render.h"
 #include "sim/render/tunables.h"
 #include "sim/scene/loader.h"
@@ -288,6 +290,83 @@ TEST(Capture, TheDriverMarksEveryDrawAndFrame) {
   }
   EXPECT_THROW(capture::parse_stop("draw:x"), std::invalid_argument);
   EXPECT_THROW(capture::parse_stop("triangle:1"), std::invalid_argument);
+}
+
+// A range that starts mid-capture: the trimmed file (set-up, then the range's records) replayed on
+// a fresh chip leaves it as the whole capture left it at the range's end: memory, every state
+// register, the buffer on display, the image shown.
+TEST(Capture, ARangeTrimmedFromMidCaptureReplaysToTheSameStateAtItsEnd) {
+  const capture::Capture c = demo_capture();
+  auto registers = [](const chip::FunctionalChip& k) {
+    std::vector<uint32_t> v;
+    for (uint32_t i = 0; i < regs::kRegTableSize; ++i)
+      if (regs::kRegTable[i].path == regs::Path::kFifo) v.push_back(k.processor().reg(regs::kRegTable[i].addr));
+    return v;
+  };
+  auto memory = [](const chip::FunctionalChip& k) {
+    const core::VideoMemory& m = k.processor().memory();
+    return std::vector<uint8_t>(m.raw(0), m.raw(0) + m.size());
+  };
+  const std::pair<const char*, const char*> ranges[] = {{"draw:1", "draw:4"}, {"frame:0", ""}, {"draw:0", "frame:0"}, {"record:7", "draw:2"}};
+  for (const auto& [from, to] : ranges) {
+    SCOPED_TRACE(std::string(from) + " .. " + (*to ? to : "end"));
+    const size_t begin = capture::stop_end(c, capture::parse_stop(from), "demo");
+    const size_t end = *to ? capture::stop_end(c, capture::parse_stop(to), "demo") : c.records.size();
+    const std::string p = tmp("range.rg1cap");
+    capture::write_capture(p, capture::trim_range(c, begin, end, "demo"));
+    const capture::Capture t = capture::read_capture(p);
+    fs::remove(p);
+    const size_t set_up = capture::prologue_records(t);
+    ASSERT_GT(set_up, 0u);
+    EXPECT_EQ(t.records.size(), set_up + (end - begin));
+    EXPECT_EQ(t.trimmed["from"], begin);
+    chip::FunctionalChip whole({c.memory_bytes}), trimmed({c.memory_bytes});
+    render::FunctionalBus whole_bus(whole), trimmed_bus(trimmed);
+    capture::ReplayOptions ro;
+    ro.end = end;
+    capture::replay(c, whole_bus, ro);
+    capture::ReplayOptions untimed;
+    untimed.strict = false;
+    const capture::ReplayStats st = capture::replay(t, trimmed_bus, untimed);
+    EXPECT_EQ(st.bus_errors + st.bad_values, 0u);
+    EXPECT_TRUE(memory(whole) == memory(trimmed));
+    EXPECT_EQ(registers(whole), registers(trimmed));
+    EXPECT_EQ(whole.processor().front_buffer(), trimmed.processor().front_buffer());
+    int w0 = 0, h0 = 0, w1 = 0, h1 = 0;
+    EXPECT_TRUE(whole.capture_front(w0, h0) == trimmed.capture_front(w1, h1));
+    // Only the range's draws were drawn by the trimmed replay.
+    EXPECT_EQ(count_writes(t, regs::CMD_DRAW, t.records.size()), count_writes(c, regs::CMD_DRAW, end) - count_writes(c, regs::CMD_DRAW, begin));
+  }
+  // The prologue itself passes the validator's rules (FIFO credit, BUFFER_COUNT's placed buffers).
+  const capture::Capture t = capture::trim_range(c, capture::stop_end(c, capture::parse_stop("frame:0"), "demo"), c.records.size(), "demo");
+  driver::AccessRules rules;
+  for (size_t i = 0; i < capture::prologue_records(t); ++i) {
+    const capture::Record& r = t.records[i];
+    if (r.op == capture::Op::Write) {
+      EXPECT_EQ(rules.check_write(r.addr, r.data), "") << capture::describe(i, r);
+    } else if (r.op == capture::Op::Read) {
+      EXPECT_EQ(rules.check_read(r.addr), "");
+      rules.read_done(r.addr, r.data, static_cast<driver::BusResult>(r.result));
+    }
+  }
+}
+
+TEST(Capture, ARangeMustStartBeforeItEnds) {
+  const capture::Capture c = demo_capture();
+  const size_t d1 = capture::stop_end(c, capture::parse_stop("draw:1"), "demo");
+  const size_t d3 = capture::stop_end(c, capture::parse_stop("draw:3"), "demo");
+  try {
+    capture::trim_range(c, d3, d1, "demo");
+    FAIL();
+  } catch (const capture::CaptureError& e) {
+    EXPECT_NE(std::string(e.what()).find("its start must come first"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(capture::trim_range(c, 0, c.records.size() + 1, "demo"), capture::CaptureError);
+  // A range from the start is the plain trim: no set-up.
+  EXPECT_EQ(capture::prologue_records(capture::trim_range(c, 0, d1, "demo")), 0u);
+  // Trimming a trimmed capture's middle again is refused with advice.
+  const capture::Capture t = capture::trim_range(c, d1, d3, "demo");
+  EXPECT_THROW(capture::trim_range(t, capture::prologue_records(t) + 1, t.records.size(), "t"), capture::CaptureError);
 }
 
 TEST(Capture, AStopAndItsTrimLeaveTheChipAsTheFullReplayHadItThere) {
