@@ -180,6 +180,7 @@ int run_replay(const ReplayArgs& a) {
         opt.memory_model = rtl.memory.get();
       }
       uint32_t status_at_stop = 0;
+      Image front;
       std::vector<uint32_t> regs_at_quiet;
       const render::RenderResult r = render::run_approx(
           opt, a.file, opt.memory_bytes,
@@ -190,12 +191,15 @@ int run_replay(const ReplayArgs& a) {
             if (a.print_state) (void)bus.read(regs::STATUS, status_at_stop);
           },
           [&](const chip::CommandProcessor& cp) {
+            // The buffer on display once the stream is done: the image of a replay that ends
+            // before any flip of its own (a range trimmed from mid-capture, a stop in frame 0).
+            front.rgba = chip::read_display_buffer(cp, cp.front_buffer(), front.width, front.height);
             if (!a.print_state) return;
             regs_at_quiet.assign(regs::MEMORY_BASE / 4, 0);
             for (uint32_t i = 0; i < regs::kRegTableSize; ++i)
               if (regs::kRegTable[i].path == regs::Path::kFifo) regs_at_quiet[regs::kRegTable[i].addr / 4] = cp.reg(regs::kRegTable[i].addr);
           });
-      if (!r.frames.empty()) img = r.frames.back();
+      img = r.frames.empty() ? front : r.frames.back();
       timing = r.timing;
       if (a.print_state)
         state = state_text([&](uint32_t addr) { return regs_at_quiet[addr / 4]; }, status_at_stop, r.counters);

@@ -65,6 +65,19 @@ rg1_error_test(Replay_NoSuchDraw 1 "there is no draw 99: the capture marks" repl
 rg1_error_test(Dump_ShowsTheDriversMarks 0 "-- draw 0" dump ${cap})
 set_tests_properties(CliError.Replay_StopAtADrawPrintsTheState CliError.Replay_OtherHardwareIsNamed
   CliError.Replay_NoSuchDraw CliError.Dump_ShowsTheDriversMarks PROPERTIES FIXTURES_REQUIRED rg1_cli_capture)
+# A range trimmed from mid-capture of the 4-frame spin scene (after frame 0's swap to frame 2's;
+# on approx to draw 2, mid-frame, where frame 1 is on display) replays to the image the whole
+# capture shows there, and its set-up passes the validator.
+foreach(range "functional;frame:2" "approx;draw:2")
+  list(GET range 0 fid)
+  list(GET range 1 to)
+  add_test(NAME Replay.TrimRange_${fid}
+    COMMAND ${Python3_EXECUTABLE} ${RG1_CLI_DIR}/replay_trim_range.py $<TARGET_FILE:rg1> ${PROJECT_SOURCE_DIR}/scenes/spin.json
+            ${RG1_CLI_OUT}/trim_range_${fid} ${fid} frame:0 ${to})
+  set_tests_properties(Replay.TrimRange_${fid} PROPERTIES LABELS cli ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+endforeach()
+rg1_error_test(Replay_TrimFromNeedsTrim 1 "--trim-from needs --trim FILE" replay ${cap} --trim-from draw:0)
+set_tests_properties(CliError.Replay_TrimFromNeedsTrim PROPERTIES FIXTURES_REQUIRED rg1_cli_capture)
 rg1_error_test(Replay_OldCaptureVersion 1 "v1.rg1cap: offset 8: capture format version 1" replay ${RG1_CLI_DIR}/v1.rg1cap)
 rg1_error_test(Dump_CaptureIsADirectory 1 "the path is a directory, not a regular file" dump ${RG1_CLI_DIR})
 rg1_error_test(Dump_NotACapture 1 "not an RG-1 capture (bad magic)" dump ${tiny})
