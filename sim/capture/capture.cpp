@@ -17,6 +17,10 @@ namespace {
 constexpr char kMagic[8] = {'R', 'G', '1', 'C', 'A', 'P', '\r', '\n'};
 constexpr char kTrailer[4] = {'E', 'N', 'D', '!'};
 constexpr size_t kFixedHeaderBytes = 24, kRecordBytes = 20, kTrailerBytes = 16;
+// Version 3's repeat record (in the file only; read back as the reads it stands for).
+constexpr uint8_t kRepeatOp = 5;
+// What a file's repeat records may expand to: a damaged count must not ask for gigabytes.
+constexpr size_t kMaxRecords = size_t{1} << 26;
 constexpr size_t kMaxListed = 8;  // differences and refused accesses a replay lists
 
 void put32(std::string& b, uint32_t v) {
@@ -70,6 +74,31 @@ std::string header_json(const Capture& c) {
 
 const char* tool_version() { return RG1_VERSION; }
 
+namespace {
+
+// How many records after records[i] repeat it as one run: reads of the same address that
+// returned the same value with the same bus result, each the same step after the one before
+// (a step that fits the repeat record's 32 bits).
+size_t same_read_run(const std::vector<Record>& v, size_t i) {
+  const Record& r = v[i];
+  if (r.op != Op::Read || i + 1 >= v.size()) return 0;
+  const Record& q = v[i + 1];
+  if (q.op != Op::Read || q.addr != r.addr || q.data != r.data || q.result != r.result || q.time_ps < r.time_ps ||
+      q.time_ps - r.time_ps > 0xFFFFFFFFu)
+    return 0;
+  const uint64_t step = q.time_ps - r.time_ps;
+  size_t n = 1;
+  while (i + n + 1 < v.size() && n < 0xFFFFFFFFu) {
+    const Record& x = v[i + n + 1];
+    if (x.op != Op::Read || x.addr != r.addr || x.data != r.data || x.result != r.result || x.time_ps != r.time_ps + step * (n + 1))
+      break;
+    ++n;
+  }
+  return n;
+}
+
+}  // namespace
+
 std::string serialize_capture(const Capture& c) {
   const std::string meta = header_json(c);
   if (meta.size() > kMaxHeaderJsonBytes) throw CaptureError("the capture header's configuration is longer than 64 KiB");
@@ -79,18 +108,31 @@ std::string serialize_capture(const Capture& c) {
   put32(b, 0);
   put32(b, static_cast<uint32_t>(meta.size()));
   b += meta;
-  b.reserve(b.size() + c.records.size() * kRecordBytes + kTrailerBytes);
-  for (const Record& r : c.records) {
-    b.push_back(static_cast<char>(r.op));
-    b.push_back(static_cast<char>(r.result));
+  auto put_record = [&b](uint8_t op, uint8_t result, uint32_t addr, uint32_t data, uint64_t time_ps) {
+    b.push_back(static_cast<char>(op));
+    b.push_back(static_cast<char>(result));
     b.append(2, '\0');
-    put32(b, r.addr);
-    put32(b, r.data);
-    put64(b, r.time_ps);
+    put32(b, addr);
+    put32(b, data);
+    put64(b, time_ps);
+  };
+  uint64_t written = 0;
+  for (size_t i = 0; i < c.records.size(); ++i) {
+    const Record& r = c.records[i];
+    put_record(static_cast<uint8_t>(r.op), r.result, r.addr, r.data, r.time_ps);
+    ++written;
+    // A run of reads that returned the same (FIFO-credit polls of STATUS), evenly spaced in
+    // time, is one read and a repeat record.
+    const size_t n = same_read_run(c.records, i);
+    if (n >= 2) {
+      put_record(kRepeatOp, 0, static_cast<uint32_t>(n), static_cast<uint32_t>(c.records[i + 1].time_ps - r.time_ps), 0);
+      ++written;
+      i += n;
+    }
   }
   const uint32_t hash = fnv1a(reinterpret_cast<const unsigned char*>(b.data()), b.size());
   b.append(kTrailer, sizeof kTrailer);
-  put64(b, c.records.size());
+  put64(b, written);
   put32(b, hash);
   return b;
 }
@@ -120,9 +162,10 @@ Capture parse_capture(const std::string& b, const std::string& path) {
   const uint32_t version = get32(p + 8);
   if (version == 1)
     bad(path, 8, "capture format version 1, from an rg1 before the header named the fidelity and chip it was made on; "
-                 "this rg1 reads version 2: record it again with rg1 render --capture");
-  if (version != kFormatVersion)
-    bad(path, 8, "capture format version " + std::to_string(version) + ", this rg1 reads version " + std::to_string(kFormatVersion));
+                 "this rg1 reads versions 2 and 3: record it again with rg1 render --capture");
+  if (version != 2 && version != kFormatVersion)
+    bad(path, 8, "capture format version " + std::to_string(version) + ", this rg1 reads versions 2 and " + std::to_string(kFormatVersion) +
+                     " (a newer rg1 wrote it)");
   Capture c;
   c.memory_bytes = get32(p + 12);
   if (c.memory_bytes == 0 || c.memory_bytes > limits::kMaxMemoryBytes)
@@ -130,7 +173,7 @@ Capture parse_capture(const std::string& b, const std::string& path) {
                       std::to_string(limits::kMaxMemoryMib) + " MiB)");
   // Fields documented as 0 are checked, so a later version that gives them a meaning cannot be
   // misread by this one.
-  if (get32(p + 16) != 0) bad(path, 16, "header flags are " + hex(get32(p + 16)) + "; version 2 defines none (0)");
+  if (get32(p + 16) != 0) bad(path, 16, "header flags are " + hex(get32(p + 16)) + "; version " + std::to_string(version) + " defines none (0)");
   const uint32_t meta_bytes = get32(p + 20);
   if (meta_bytes > kMaxHeaderJsonBytes)
     bad(path, 20, "header configuration of " + std::to_string(meta_bytes) + " bytes (at most " + std::to_string(kMaxHeaderJsonBytes) + ")");
@@ -172,8 +215,7 @@ Capture parse_capture(const std::string& b, const std::string& path) {
   c.config = *cfg;
   const auto trimmed = meta.find("trimmed");
   if (trimmed != meta.end()) {
-    if (!trimmed->is_object() || !trimmed->contains("prologue") || !(*trimmed)["prologue"].is_number_unsigned() ||
-        (*trimmed)["prologue"].get<uint64_t>() > count)
+    if (!trimmed->is_object() || !trimmed->contains("prologue") || !(*trimmed)["prologue"].is_number_unsigned())
       bad(path, kFixedHeaderBytes, "the header's \"trimmed\" is not an object with a \"prologue\" record count within the capture");
     c.trimmed = *trimmed;
   }
@@ -183,6 +225,18 @@ Capture parse_capture(const std::string& b, const std::string& path) {
     const size_t at = header_bytes + i * kRecordBytes;
     const unsigned char* r = p + at;
     const std::string rec = "record " + std::to_string(i);
+    if (r[0] == kRepeatOp && version >= 3) {
+      const uint32_t n = get32(r + 4), step = get32(r + 8);
+      if (c.records.empty() || c.records.back().op != Op::Read) bad(path, at, rec + " repeats a record that is not a read");
+      if (n < 2) bad(path, at + 4, rec + " repeats the read " + std::to_string(n) + " times (a run is at least 2)");
+      if (r[1] != 0 || r[2] != 0 || r[3] != 0 || get64(r + 12) != 0) bad(path, at + 1, rec + " is a repeat with non-zero reserved bytes");
+      if (c.records.size() + n > kMaxRecords)
+        bad(path, at + 4, rec + " repeats the read " + std::to_string(n) + " times: the capture would hold more than " +
+                              std::to_string(kMaxRecords) + " records");
+      const Record last = c.records.back();
+      for (uint32_t k = 1; k <= n; ++k) c.records.emplace_back(Op::Read, last.addr, last.data, last.time_ps + uint64_t{step} * k, last.result);
+      continue;
+    }
     if (r[0] < static_cast<uint8_t>(Op::Write) || r[0] > static_cast<uint8_t>(Op::Wait))
       bad(path, at, rec + " has unknown op " + std::to_string(r[0]));
     const Op op = static_cast<Op>(r[0]);
@@ -197,6 +251,8 @@ Capture parse_capture(const std::string& b, const std::string& path) {
     if (r[2] != 0 || r[3] != 0) bad(path, at + 2, rec + " has non-zero padding bytes (must be 0)");
     c.records.emplace_back(op, get32(r + 4), get32(r + 8), get64(r + 12), r[1]);
   }
+  if (c.trimmed.is_object() && c.trimmed["prologue"].get<uint64_t>() > c.records.size())
+    bad(path, kFixedHeaderBytes, "the header's \"trimmed\" names a set-up of more records than the capture holds");
   return c;
 }
 

@@ -5,10 +5,12 @@
 // image and the cycle count, and stops at the first read that returns something else.
 //
 // File format (.rg1cap, little-endian), documented in docs/capture.md:
-//   header  "RG1CAP\r\n", u32 version (2), u32 memory_bytes, u32 flags (0), u32 n,
+//   header  "RG1CAP\r\n", u32 version (3; 2 still read), u32 memory_bytes, u32 flags (0), u32 n,
 //           n bytes of JSON: {"rg1_version", "fidelity", "config": {tunable: value},
 //           "trimmed" (only in a capture trimmed mid-stream, sim/capture/trim_range.h)}
 //   record  u8 op, u8 result, u8 pad[2], u32 addr, u32 data, u64 time_ps           (20 bytes)
+//           op 5 (version 3, file only): the read before repeated `addr` (>= 2) more times,
+//           each `data` ps after the one before; result, pad and time 0
 //   trailer "END!", u64 record count, u32 FNV-1a hash of the header and all records
 #pragma once
 
@@ -59,7 +61,9 @@ struct CaptureError : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-constexpr uint32_t kFormatVersion = 2;
+// Version 3 adds the repeat record (a run of identical, evenly spaced reads in one record);
+// version 2 files still read.
+constexpr uint32_t kFormatVersion = 3;
 constexpr uint32_t kMaxHeaderJsonBytes = 64u << 10;
 
 // The rg1 version this build writes into headers.

@@ -154,7 +154,7 @@ TEST(Capture, FieldsDocumentedAsZeroAreChecked) {
   // Header: flags at 16, the configuration's length at 20, the configuration from 24; records
   // after it, 20 bytes each: op, bus result, padding at 2..3.
   const size_t records = 24 + (static_cast<unsigned char>(good[20]) | static_cast<size_t>(static_cast<unsigned char>(good[21])) << 8);
-  const Case cases[] = {{16, "offset 16: header flags are 0x00000001; version 2 defines none (0)"},
+  const Case cases[] = {{16, "offset 16: header flags are 0x00000001; version 3 defines none (0)"},
                         {records + 2, "record 0 has non-zero padding bytes (must be 0)"},
                         {records + 20 + 3, "record 1 has non-zero padding bytes (must be 0)"},
                         {records + 20 + 1, "record 1 has unknown bus result 7", 7},
@@ -238,9 +238,19 @@ TEST(Capture, DamageInTheHeaderConfigurationNamesItsOffset) {
 
 namespace {
 
-capture::Capture demo_capture(render::Fidelity f = render::Fidelity::Functional, int frames = 2) {
+std::string capture_error_of(const std::string& bytes) {
+  try {
+    capture::parse_capture(bytes, "x");
+  } catch (const capture::CaptureError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+capture::Capture demo_capture(render::Fidelity f = render::Fidelity::Functional, int frames = 2, int swap_interval = -1) {
   scene::Scene s = scene::load_scene(std::string(RG1_SOURCE_DIR) + "/scenes/demo.json");
   s.frames = frames;
+  if (swap_interval >= 0) s.state.swap_interval = swap_interval;
   render::RenderOptions o;
   o.fidelity = f;
   o.capture_path = tmp("demo.rg1cap");
@@ -349,6 +359,62 @@ TEST(Capture, ARangeTrimmedFromMidCaptureReplaysToTheSameStateAtItsEnd) {
       rules.read_done(r.addr, r.data, static_cast<driver::BusResult>(r.result));
     }
   }
+}
+
+// Version 3 writes a run of identical, evenly spaced reads (the driver's FIFO-credit polls of
+// STATUS) as one read and a repeat record, and reads it back as every one of them.
+TEST(Capture, RunsOfIdenticalPollsAreStoredOnceAndReadBackWhole) {
+  // At swap interval 0 the driver polls STATUS for FIFO credit while the chip draws.
+  const capture::Capture c = demo_capture(render::Fidelity::Approx, 10, 0);
+  size_t reads = 0;
+  for (const capture::Record& r : c.records) reads += r.op == capture::Op::Read;
+  ASSERT_GT(reads, c.records.size() / 2);  // the polls are most of the records
+  const std::string b = capture::serialize_capture(c);
+  EXPECT_LT(b.size(), c.records.size() * 20 / 10) << "runs of polls were not collapsed";
+  const capture::Capture d = capture::parse_capture(b, "runs");
+  ASSERT_EQ(d.records.size(), c.records.size());
+  for (size_t i = 0; i < c.records.size(); ++i) {
+    const capture::Record &x = c.records[i], &y = d.records[i];
+    ASSERT_TRUE(x.op == y.op && x.addr == y.addr && x.data == y.data && x.time_ps == y.time_ps && x.result == y.result)
+        << capture::describe(i, x) << " read back as " << capture::describe(i, y);
+  }
+  // Reads that differ in value, address or spacing are not merged.
+  capture::Capture e;
+  e.records = {{capture::Op::Read, regs::STATUS, 1, 100}, {capture::Op::Read, regs::STATUS, 1, 110}, {capture::Op::Read, regs::STATUS, 1, 125},
+               {capture::Op::Read, regs::STATUS, 2, 135}, {capture::Op::Read, regs::ID, 2, 145}, {capture::Op::Read, regs::STATUS, 7, 150},
+               {capture::Op::Read, regs::STATUS, 7, 160}, {capture::Op::Read, regs::STATUS, 7, 170}};
+  const capture::Capture f = capture::parse_capture(capture::serialize_capture(e), "few");
+  ASSERT_EQ(f.records.size(), e.records.size());
+  for (size_t i = 0; i < e.records.size(); ++i) EXPECT_EQ(f.records[i].time_ps, e.records[i].time_ps) << i;
+  EXPECT_EQ(capture::serialize_capture(e).size(), capture::serialize_capture(capture::Capture{}).size() + 7 * 20);
+}
+
+// A version 2 file (no repeat records) still reads; a repeat record in one is an unknown op,
+// and a damaged repeat in version 3 is a clear error, not a huge allocation.
+TEST(Capture, Version2StillReadsAndDamagedRepeatsAreClearErrors) {
+  capture::Capture c;
+  c.records = {{capture::Op::Write, regs::FB_SIZE, 123, 5}, {capture::Op::Read, regs::STATUS, 512, 10}};
+  std::string b = capture::serialize_capture(c);
+  b[8] = 2;
+  rehash(b);
+  EXPECT_EQ(capture::parse_capture(b, "v2").records.size(), 2u);
+  capture::Capture r;
+  r.records = {{capture::Op::Read, regs::STATUS, 5, 10}, {capture::Op::Read, regs::STATUS, 5, 20}, {capture::Op::Read, regs::STATUS, 5, 30}};
+  std::string v3 = capture::serialize_capture(r);
+  const size_t repeat_at = v3.size() - 16 - 20;  // the last record before the trailer
+  ASSERT_EQ(v3[repeat_at], 5);
+  std::string v2 = v3;
+  v2[8] = 2;
+  rehash(v2);
+  EXPECT_NE(capture_error_of(v2).find("unknown op 5"), std::string::npos) << capture_error_of(v2);
+  std::string huge = v3;
+  huge[repeat_at + 7] = '\x7f';  // repeat count 0x7f000002
+  rehash(huge);
+  EXPECT_NE(capture_error_of(huge).find("the capture would hold more than"), std::string::npos) << capture_error_of(huge);
+  std::string orphan = v3;
+  orphan[repeat_at - 20] = 1;  // the record before becomes a write
+  rehash(orphan);
+  EXPECT_NE(capture_error_of(orphan).find("repeats a record that is not a read"), std::string::npos) << capture_error_of(orphan);
 }
 
 TEST(Capture, ARangeMustStartBeforeItEnds) {
