@@ -20,7 +20,7 @@ constexpr size_t kFixedHeaderBytes = 24, kRecordBytes = 20, kTrailerBytes = 16;
 // Version 3's repeat record (in the file only; read back as the reads it stands for).
 constexpr uint8_t kRepeatOp = 5;
 // What a file's repeat records may expand to: a damaged count must not ask for gigabytes.
-constexpr size_t kMaxRecords = size_t{1} << 26;
+constexpr size_t kMaxRecords = size_t{1} << 25;
 constexpr size_t kMaxListed = 8;  // differences and refused accesses a replay lists
 
 void put32(std::string& b, uint32_t v) {
@@ -220,7 +220,18 @@ Capture parse_capture(const std::string& b, const std::string& path) {
     c.trimmed = *trimmed;
   }
 
-  c.records.reserve(count);
+  // What the repeat records unfold to, before anything is allocated for it.
+  size_t total = count;
+  for (size_t i = 0; version >= 3 && i < count; ++i) {
+    const unsigned char* r = p + header_bytes + i * kRecordBytes;
+    if (r[0] != kRepeatOp) continue;
+    const uint32_t n = get32(r + 4);
+    if (n >= 2) total += n - 1;  // the repeat record itself becomes n reads (a smaller n is refused below)
+    if (total > kMaxRecords)
+      bad(path, header_bytes + i * kRecordBytes + 4, "record " + std::to_string(i) + " repeats the read " + std::to_string(get32(r + 4)) +
+                                                         " times: the capture would hold more than " + std::to_string(kMaxRecords) + " records");
+  }
+  c.records.reserve(total);
   for (size_t i = 0; i < count; ++i) {
     const size_t at = header_bytes + i * kRecordBytes;
     const unsigned char* r = p + at;
