@@ -8,7 +8,9 @@
 
 #include "rg1/regs.h"
 #include "rtl_model/chip/functional_chip.h"
+#include "driver/validator.h"
 #include "sim/capture/capture.h"
+#include "sim/capture/trim_range.h"
 #include "sim/render/render.h"
 #include "sim/render/tunables.h"
 #include "sim/scene/loader.h"
@@ -152,7 +154,7 @@ TEST(Capture, FieldsDocumentedAsZeroAreChecked) {
   // Header: flags at 16, the configuration's length at 20, the configuration from 24; records
   // after it, 20 bytes each: op, bus result, padding at 2..3.
   const size_t records = 24 + (static_cast<unsigned char>(good[20]) | static_cast<size_t>(static_cast<unsigned char>(good[21])) << 8);
-  const Case cases[] = {{16, "offset 16: header flags are 0x00000001; version 2 defines none (0)"},
+  const Case cases[] = {{16, "offset 16: header flags are 0x00000001; version 3 defines none (0)"},
                         {records + 2, "record 0 has non-zero padding bytes (must be 0)"},
                         {records + 20 + 3, "record 1 has non-zero padding bytes (must be 0)"},
                         {records + 20 + 1, "record 1 has unknown bus result 7", 7},
@@ -236,9 +238,19 @@ TEST(Capture, DamageInTheHeaderConfigurationNamesItsOffset) {
 
 namespace {
 
-capture::Capture demo_capture(render::Fidelity f = render::Fidelity::Functional, int frames = 2) {
+std::string capture_error_of(const std::string& bytes) {
+  try {
+    capture::parse_capture(bytes, "x");
+  } catch (const capture::CaptureError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
+capture::Capture demo_capture(render::Fidelity f = render::Fidelity::Functional, int frames = 2, int swap_interval = -1) {
   scene::Scene s = scene::load_scene(std::string(RG1_SOURCE_DIR) + "/scenes/demo.json");
   s.frames = frames;
+  if (swap_interval >= 0) s.state.swap_interval = swap_interval;
   render::RenderOptions o;
   o.fidelity = f;
   o.capture_path = tmp("demo.rg1cap");
@@ -288,6 +300,139 @@ TEST(Capture, TheDriverMarksEveryDrawAndFrame) {
   }
   EXPECT_THROW(capture::parse_stop("draw:x"), std::invalid_argument);
   EXPECT_THROW(capture::parse_stop("triangle:1"), std::invalid_argument);
+}
+
+// A range that starts mid-capture: the trimmed file (set-up, then the range's records) replayed on
+// a fresh chip leaves it as the whole capture left it at the range's end: memory, every state
+// register, the buffer on display, the image shown.
+TEST(Capture, ARangeTrimmedFromMidCaptureReplaysToTheSameStateAtItsEnd) {
+  const capture::Capture c = demo_capture();
+  auto registers = [](const chip::FunctionalChip& k) {
+    std::vector<uint32_t> v;
+    for (uint32_t i = 0; i < regs::kRegTableSize; ++i)
+      if (regs::kRegTable[i].path == regs::Path::kFifo) v.push_back(k.processor().reg(regs::kRegTable[i].addr));
+    return v;
+  };
+  auto memory = [](const chip::FunctionalChip& k) {
+    const core::VideoMemory& m = k.processor().memory();
+    return std::vector<uint8_t>(m.raw(0), m.raw(0) + m.size());
+  };
+  const std::pair<const char*, const char*> ranges[] = {{"draw:1", "draw:4"}, {"frame:0", ""}, {"draw:0", "frame:0"}, {"record:7", "draw:2"}};
+  for (const auto& [from, to] : ranges) {
+    SCOPED_TRACE(std::string(from) + " .. " + (*to ? to : "end"));
+    const size_t begin = capture::stop_end(c, capture::parse_stop(from), "demo");
+    const size_t end = *to ? capture::stop_end(c, capture::parse_stop(to), "demo") : c.records.size();
+    const std::string p = tmp("range.rg1cap");
+    capture::write_capture(p, capture::trim_range(c, begin, end, "demo"));
+    const capture::Capture t = capture::read_capture(p);
+    fs::remove(p);
+    const size_t set_up = capture::prologue_records(t);
+    ASSERT_GT(set_up, 0u);
+    EXPECT_EQ(t.records.size(), set_up + (end - begin));
+    EXPECT_EQ(t.trimmed["from"], begin);
+    chip::FunctionalChip whole({c.memory_bytes}), trimmed({c.memory_bytes});
+    render::FunctionalBus whole_bus(whole), trimmed_bus(trimmed);
+    capture::ReplayOptions ro;
+    ro.end = end;
+    capture::replay(c, whole_bus, ro);
+    capture::ReplayOptions untimed;
+    untimed.strict = false;
+    const capture::ReplayStats st = capture::replay(t, trimmed_bus, untimed);
+    EXPECT_EQ(st.bus_errors + st.bad_values, 0u);
+    EXPECT_TRUE(memory(whole) == memory(trimmed));
+    EXPECT_EQ(registers(whole), registers(trimmed));
+    EXPECT_EQ(whole.processor().front_buffer(), trimmed.processor().front_buffer());
+    int w0 = 0, h0 = 0, w1 = 0, h1 = 0;
+    EXPECT_TRUE(whole.capture_front(w0, h0) == trimmed.capture_front(w1, h1));
+    // Only the range's draws were drawn by the trimmed replay.
+    EXPECT_EQ(count_writes(t, regs::CMD_DRAW, t.records.size()), count_writes(c, regs::CMD_DRAW, end) - count_writes(c, regs::CMD_DRAW, begin));
+  }
+  // The prologue itself passes the validator's rules (FIFO credit, BUFFER_COUNT's placed buffers).
+  const capture::Capture t = capture::trim_range(c, capture::stop_end(c, capture::parse_stop("frame:0"), "demo"), c.records.size(), "demo");
+  driver::AccessRules rules;
+  for (size_t i = 0; i < capture::prologue_records(t); ++i) {
+    const capture::Record& r = t.records[i];
+    if (r.op == capture::Op::Write) {
+      EXPECT_EQ(rules.check_write(r.addr, r.data), "") << capture::describe(i, r);
+    } else if (r.op == capture::Op::Read) {
+      EXPECT_EQ(rules.check_read(r.addr), "");
+      rules.read_done(r.addr, r.data, static_cast<driver::BusResult>(r.result));
+    }
+  }
+}
+
+// Version 3 writes a run of identical, evenly spaced reads (the driver's FIFO-credit polls of
+// STATUS) as one read and a repeat record, and reads it back as every one of them.
+TEST(Capture, RunsOfIdenticalPollsAreStoredOnceAndReadBackWhole) {
+  // At swap interval 0 the driver polls STATUS for FIFO credit while the chip draws.
+  const capture::Capture c = demo_capture(render::Fidelity::Approx, 10, 0);
+  size_t reads = 0;
+  for (const capture::Record& r : c.records) reads += r.op == capture::Op::Read;
+  ASSERT_GT(reads, c.records.size() / 2);  // the polls are most of the records
+  const std::string b = capture::serialize_capture(c);
+  EXPECT_LT(b.size(), c.records.size() * 20 / 10) << "runs of polls were not collapsed";
+  const capture::Capture d = capture::parse_capture(b, "runs");
+  ASSERT_EQ(d.records.size(), c.records.size());
+  for (size_t i = 0; i < c.records.size(); ++i) {
+    const capture::Record &x = c.records[i], &y = d.records[i];
+    ASSERT_TRUE(x.op == y.op && x.addr == y.addr && x.data == y.data && x.time_ps == y.time_ps && x.result == y.result)
+        << capture::describe(i, x) << " read back as " << capture::describe(i, y);
+  }
+  // Reads that differ in value, address or spacing are not merged.
+  capture::Capture e;
+  e.records = {{capture::Op::Read, regs::STATUS, 1, 100}, {capture::Op::Read, regs::STATUS, 1, 110}, {capture::Op::Read, regs::STATUS, 1, 125},
+               {capture::Op::Read, regs::STATUS, 2, 135}, {capture::Op::Read, regs::ID, 2, 145}, {capture::Op::Read, regs::STATUS, 7, 150},
+               {capture::Op::Read, regs::STATUS, 7, 160}, {capture::Op::Read, regs::STATUS, 7, 170}};
+  const capture::Capture f = capture::parse_capture(capture::serialize_capture(e), "few");
+  ASSERT_EQ(f.records.size(), e.records.size());
+  for (size_t i = 0; i < e.records.size(); ++i) EXPECT_EQ(f.records[i].time_ps, e.records[i].time_ps) << i;
+  EXPECT_EQ(capture::serialize_capture(e).size(), capture::serialize_capture(capture::Capture{}).size() + 7 * 20);
+}
+
+// A version 2 file (no repeat records) still reads; a repeat record in one is an unknown op,
+// and a damaged repeat in version 3 is a clear error, not a huge allocation.
+TEST(Capture, Version2StillReadsAndDamagedRepeatsAreClearErrors) {
+  capture::Capture c;
+  c.records = {{capture::Op::Write, regs::FB_SIZE, 123, 5}, {capture::Op::Read, regs::STATUS, 512, 10}};
+  std::string b = capture::serialize_capture(c);
+  b[8] = 2;
+  rehash(b);
+  EXPECT_EQ(capture::parse_capture(b, "v2").records.size(), 2u);
+  capture::Capture r;
+  r.records = {{capture::Op::Read, regs::STATUS, 5, 10}, {capture::Op::Read, regs::STATUS, 5, 20}, {capture::Op::Read, regs::STATUS, 5, 30}};
+  std::string v3 = capture::serialize_capture(r);
+  const size_t repeat_at = v3.size() - 16 - 20;  // the last record before the trailer
+  ASSERT_EQ(v3[repeat_at], 5);
+  std::string v2 = v3;
+  v2[8] = 2;
+  rehash(v2);
+  EXPECT_NE(capture_error_of(v2).find("unknown op 5"), std::string::npos) << capture_error_of(v2);
+  std::string huge = v3;
+  huge[repeat_at + 7] = '\x7f';  // repeat count 0x7f000002
+  rehash(huge);
+  EXPECT_NE(capture_error_of(huge).find("the capture would hold more than"), std::string::npos) << capture_error_of(huge);
+  std::string orphan = v3;
+  orphan[repeat_at - 20] = 1;  // the record before becomes a write
+  rehash(orphan);
+  EXPECT_NE(capture_error_of(orphan).find("repeats a record that is not a read"), std::string::npos) << capture_error_of(orphan);
+}
+
+TEST(Capture, ARangeMustStartBeforeItEnds) {
+  const capture::Capture c = demo_capture();
+  const size_t d1 = capture::stop_end(c, capture::parse_stop("draw:1"), "demo");
+  const size_t d3 = capture::stop_end(c, capture::parse_stop("draw:3"), "demo");
+  try {
+    capture::trim_range(c, d3, d1, "demo");
+    FAIL();
+  } catch (const capture::CaptureError& e) {
+    EXPECT_NE(std::string(e.what()).find("its start must come first"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(capture::trim_range(c, 0, c.records.size() + 1, "demo"), capture::CaptureError);
+  // A range from the start is the plain trim: no set-up.
+  EXPECT_EQ(capture::prologue_records(capture::trim_range(c, 0, d1, "demo")), 0u);
+  // Trimming a trimmed capture's middle again is refused with advice.
+  const capture::Capture t = capture::trim_range(c, d1, d3, "demo");
+  EXPECT_THROW(capture::trim_range(t, capture::prologue_records(t) + 1, t.records.size(), "t"), capture::CaptureError);
 }
 
 TEST(Capture, AStopAndItsTrimLeaveTheChipAsTheFullReplayHadItThere) {
