@@ -3,6 +3,9 @@
 #include <iostream>
 #include <memory>
 
+#include <malloc.h>
+
+#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -72,7 +75,20 @@ std::string memory_advice(const scene::Scene& s, const driver::OutOfMemory& e, i
 
 }  // namespace
 
+// Each frame allocates and frees tens of MB (the frame read back, the golden model's sample
+// layers and accumulator, the comparison's planes). Above glibc's mmap threshold, or once the
+// heap top is trimmed, freed memory goes back to the kernel and every page faults in again on
+// the next frame: on the development VM those faults were most of the golden model's and the
+// comparison's time. Freed memory stays in the heap instead (the peak is one frame's worth, so
+// memory stays flat over frames); allocations above 32 MiB, glibc's limit for the threshold,
+// still map their own pages.
+static void keep_freed_memory() {
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
+}
+
 int render_command(const RenderArgs& a, std::ostream& out) {
+  keep_freed_memory();
   const scene::Scene s = scene::load_scene(a.scene);
   render::RenderOptions opt = chip_options(a.chip);
   opt.fidelity = render::parse_fidelity(a.fidelity);
@@ -111,17 +127,21 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   // Flip records, per-frame snapshots and regions are listed only by --report and --stats.
   opt.keep_history = a.report || a.stats || a.html;  // they list every frame and region
   nlohmann::json per_frame = nlohmann::json::array();
-  double golden_wall = 0;
+  double golden_wall = 0, compare_wall = 0;  // the golden model's and the judge's, over all frames
   render::Accuracy worst;
   bool have_worst = false;
   const bool full_report = a.report || a.html;  // per-frame entries, only when a report asks for them
   Image last_golden;  // for --diff and --html, of the last frame
-  opt.on_frame = [&](int f, const Image& img) {
+  const bool frame_sink = (a.out && a.all_frames) || !a.no_golden;
+  // Without a per-frame job no frame is read until the run is over (only the last is written).
+  if (frame_sink) opt.on_frame = [&](int f, const Image& img) {
     if (a.out && a.all_frames) write_png(frame_path(*a.out, f), img);
     if (a.no_golden) return;
     golden::Result g = golden::render(s, golden::Options{}, f);
     golden_wall += g.wall_seconds;
+    const auto c0 = std::chrono::steady_clock::now();
     const render::Accuracy acc = render::judge(img, g, s.state.color_format == scene::ColorFormat::RGB565);
+    compare_wall += std::chrono::duration<double>(std::chrono::steady_clock::now() - c0).count();
     if (full_report) {  // one entry a frame
       nlohmann::json jf = to_json(acc.cmp);
       jf["within_bound"] = acc.within_bound;
@@ -181,6 +201,7 @@ int render_command(const RenderArgs& a, std::ostream& out) {
     err["per_frame"] = per_frame;
     rep["error"] = err;
     rep["golden_wall_seconds"] = golden_wall;
+    rep["compare_wall_seconds"] = compare_wall;
     char line[512];
     std::snprintf(line, sizeof line,
                   "  vs golden  PSNR %.2f dB, max abs error %d LSB, mean %.4f LSB, SSIM %.5f, %d pixels differ "
@@ -189,7 +210,7 @@ int render_command(const RenderArgs& a, std::ostream& out) {
                   worst.cmp.differing_pixels, worst.cmp.edges.differing_pixels, worst.cmp.interiors.differing_pixels,
                   worst.verdict.c_str());
     out << line;
-    std::snprintf(line, sizeof line, "  golden     %.3f s wall\n", golden_wall);
+    std::snprintf(line, sizeof line, "  golden     %.3f s wall; comparison %.3f s wall\n", golden_wall, compare_wall);
     out << line;
   }
   char line[512];
@@ -217,7 +238,14 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   } else {
     out << "  cycles     n/a (the functional fidelity has no time; use --fidelity approx)\n";
   }
-  std::snprintf(line, sizeof line, "  wall       %.4f s (driver + chip, %s)\n", r.wall_seconds, render::fidelity_name(opt.fidelity));
+  if (r.timing) {
+    // Start-up is the kernel context, the modules and the chip's video memory; the run is the
+    // simulation, whose time the real-time factor divides by.
+    std::snprintf(line, sizeof line, "  wall       %.4f s (driver + chip, %s): start-up %.4f s, run %.4f s\n", r.wall_seconds,
+                  render::fidelity_name(opt.fidelity), r.wall_seconds - r.timing->wall_seconds, r.timing->wall_seconds);
+  } else {
+    std::snprintf(line, sizeof line, "  wall       %.4f s (driver + chip, %s)\n", r.wall_seconds, render::fidelity_name(opt.fidelity));
+  }
   out << line;
 
   if (a.report) write_json(*a.report, rep);

@@ -7,6 +7,7 @@ add_library(rg1_compare STATIC
   compare_cli.cpp)
 target_include_directories(rg1_compare PUBLIC ${PROJECT_SOURCE_DIR})
 # report_json.h exposes nlohmann::json, so its users need the headers too; png.h stays private.
+find_package(Threads REQUIRED)  # metrics run in bands of rows (parallel.h)
 target_link_libraries(rg1_compare
-  PUBLIC nlohmann_json::nlohmann_json
+  PUBLIC nlohmann_json::nlohmann_json Threads::Threads
   PRIVATE rg1_options PNG::PNG)

@@ -1,9 +1,12 @@
 #include "sim/compare/metrics.h"
 
+#include "sim/compare/parallel.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>
+#include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -42,24 +45,34 @@ int pixel_error(const uint8_t* p, const uint8_t* q) {
                    channel_error(p[2], q[2])});
 }
 
-// 1 for edge pixels of the reference. "Differs from a neighbour" is symmetric, so each pair of
-// neighbours is tested once (right, down-left, down, down-right) and both ends are marked.
-std::vector<uint8_t> edge_mask(const Image& ref, int edge_threshold) {
+// Rows per band of the image loops (parallel.h): a 640 x 480 image makes 30 bands, enough for
+// two threads to balance.
+constexpr int kBandRows = 16;
+
+// 1 for edge pixels of the reference: a pixel is an edge if one of its 8 neighbours inside the
+// image differs from it by more than the threshold ("differs" is symmetric, so both ends of
+// every such pair are marked). Each pixel looks at its own neighbours, so bands of rows write
+// only their own rows.
+std::vector<uint8_t> edge_mask(const Image& ref, int edge_threshold, int threads) {
   const int w = ref.width, h = ref.height;
   std::vector<uint8_t> mask(static_cast<size_t>(w) * static_cast<size_t>(h), 0);
-  const int offsets[4][2] = {{1, 0}, {-1, 1}, {0, 1}, {1, 1}};
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      for (const auto& o : offsets) {
-        const int nx = x + o[0], ny = y + o[1];
-        if (nx < 0 || nx >= w || ny >= h) continue;
-        if (pixel_error(ref.at(x, y), ref.at(nx, ny)) > edge_threshold) {
-          mask[static_cast<size_t>(y) * w + x] = 1;
-          mask[static_cast<size_t>(ny) * w + nx] = 1;
-        }
+  for_each_band(Bands{h, kBandRows}, threads, [&](int, int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const int ny0 = std::max(0, y - 1), ny1 = std::min(h - 1, y + 1);
+      for (int x = 0; x < w; ++x) {
+        const int nx0 = std::max(0, x - 1), nx1 = std::min(w - 1, x + 1);
+        const uint8_t* p = ref.at(x, y);
+        uint8_t edge = 0;
+        for (int ny = ny0; ny <= ny1 && !edge; ++ny)
+          for (int nx = nx0; nx <= nx1; ++nx)
+            if (pixel_error(p, ref.at(nx, ny)) > edge_threshold) {
+              edge = 1;
+              break;
+            }
+        mask[static_cast<size_t>(y) * w + x] = edge;
       }
     }
-  }
+  });
   return mask;
 }
 
@@ -88,79 +101,150 @@ std::vector<double> gaussian_kernel(int n) {
   return k;
 }
 
-// Separable weighted mean at every window position wholly inside the w x h plane.
-std::vector<double> filter_valid(const std::vector<double>& src, int w, int h,
-                                 const std::vector<double>& kx, const std::vector<double>& ky) {
-  const int kw = static_cast<int>(kx.size()), kh = static_cast<int>(ky.size());
-  const int ow = w - kw + 1, oh = h - kh + 1;
-  std::vector<double> rows(static_cast<size_t>(h) * ow);
-  for (int y = 0; y < h; ++y) {
-    const double* in = &src[static_cast<size_t>(y) * w];
-    for (int x = 0; x < ow; ++x) {
-      double s = 0;
-      for (int i = 0; i < kw; ++i) s += kx[static_cast<size_t>(i)] * in[x + i];
-      rows[static_cast<size_t>(y) * ow + x] = s;
-    }
-  }
-  std::vector<double> out(static_cast<size_t>(oh) * ow);
-  for (int y = 0; y < oh; ++y) {
-    for (int x = 0; x < ow; ++x) {
-      double s = 0;
-      for (int j = 0; j < kh; ++j) s += ky[static_cast<size_t>(j)] * rows[static_cast<size_t>(y + j) * ow + x];
-      out[static_cast<size_t>(y) * ow + x] = s;
-    }
-  }
-  return out;
-}
-
 std::vector<double> channel(const Image& img, int c) {
   std::vector<double> v(static_cast<size_t>(img.width) * static_cast<size_t>(img.height));
   for (size_t i = 0; i < v.size(); ++i) v[i] = img.rgba[i * 4 + static_cast<size_t>(c)];
   return v;
 }
 
-// Mean SSIM of two w x h planes of 0..255 values.
-double ssim_plane(const std::vector<double>& ya, const std::vector<double>& yb, int w, int h) {
-  std::vector<double> aa(ya.size()), bb(ya.size()), ab(ya.size());
-  for (size_t i = 0; i < ya.size(); ++i) {
-    aa[i] = ya[i] * ya[i];
-    bb[i] = yb[i] * yb[i];
-    ab[i] = ya[i] * yb[i];
-  }
+// The five moments SSIM filters: the two planes, their squares and their product.
+constexpr int kMoments = 5;
+
+// Mean SSIM of two w x h planes of 0..255 values, over every window position wholly inside.
+//
+// Each filtered value is the same sum in the same order as the textbook separable filter (a
+// row pass s = sum_i kx[i] * v[x + i], then a column pass over the row results, both from 0 up),
+// so it is the same double bit for bit; the loops run over x innermost so the compiler can do
+// several positions at once without reordering any one sum. The windows' values are summed in
+// index order at the end, as one serial loop would.
+//
+// A window whose footprint holds the same values in both planes scores exactly 1: its moments
+// are the same doubles, 2 * ma * mb equals ma * ma + mb * mb (both are twice one rounded product)
+// and 2 * cov equals var_a + var_b, so numerator and denominator are one number. Such windows
+// are not filtered at all.
+double ssim_plane(const std::vector<double>& ya, const std::vector<double>& yb, int w, int h, int threads) {
   const std::vector<double> kx = gaussian_kernel(std::min(11, w));
   const std::vector<double> ky = gaussian_kernel(std::min(11, h));
-  const std::vector<double> mu_a = filter_valid(ya, w, h, kx, ky);
-  const std::vector<double> mu_b = filter_valid(yb, w, h, kx, ky);
-  const std::vector<double> e_aa = filter_valid(aa, w, h, kx, ky);
-  const std::vector<double> e_bb = filter_valid(bb, w, h, kx, ky);
-  const std::vector<double> e_ab = filter_valid(ab, w, h, kx, ky);
+  const int kw = static_cast<int>(kx.size()), kh = static_cast<int>(ky.size());
+  const int ow = w - kw + 1, oh = h - kh + 1;
+  const size_t wide = static_cast<size_t>(w), owide = static_cast<size_t>(ow);
 
+  // Per window row: the first and one past the last window position whose footprint holds a
+  // differing value (first == last: none). Found from per image row the same range of
+  // differing pixels, widened by the kernel.
+  std::vector<int> diff_lo(static_cast<size_t>(h), w), diff_hi(static_cast<size_t>(h), 0);
+  for_each_band(Bands{h, kBandRows}, threads, [&](int, int y0, int y1) {
+    for (int y = y0; y < y1; ++y) {
+      const double* a = &ya[static_cast<size_t>(y) * wide];
+      const double* b = &yb[static_cast<size_t>(y) * wide];
+      int lo = w, hi = 0;
+      for (int x = 0; x < w; ++x)
+        if (a[x] != b[x]) {
+          lo = std::min(lo, x);
+          hi = x + 1;
+        }
+      diff_lo[static_cast<size_t>(y)] = lo;
+      diff_hi[static_cast<size_t>(y)] = hi;
+    }
+  });
+  std::vector<int> win_lo(static_cast<size_t>(oh)), win_hi(static_cast<size_t>(oh));
+  for (int y = 0; y < oh; ++y) {
+    int lo = w, hi = 0;
+    for (int j = 0; j < kh; ++j) {
+      lo = std::min(lo, diff_lo[static_cast<size_t>(y + j)]);
+      hi = std::max(hi, diff_hi[static_cast<size_t>(y + j)]);
+    }
+    // Window x covers pixels x .. x + kw - 1.
+    win_lo[static_cast<size_t>(y)] = hi > lo ? std::max(0, lo - kw + 1) : 0;
+    win_hi[static_cast<size_t>(y)] = hi > lo ? std::min(ow, hi) : 0;
+  }
+
+  // The row pass, for every image row that some window row below needs, over the columns
+  // those windows need: rows[m][y * ow + x] for moment m.
+  std::vector<int> row_lo(static_cast<size_t>(h), ow), row_hi(static_cast<size_t>(h), 0);
+  for (int y = 0; y < oh; ++y) {
+    if (win_hi[static_cast<size_t>(y)] <= win_lo[static_cast<size_t>(y)]) continue;
+    for (int j = 0; j < kh; ++j) {
+      const size_t r = static_cast<size_t>(y + j);
+      row_lo[r] = std::min(row_lo[r], win_lo[static_cast<size_t>(y)]);
+      row_hi[r] = std::max(row_hi[r], win_hi[static_cast<size_t>(y)]);
+    }
+  }
+  // Not zeroed: only the entries the ranges above name are written and read.
+  std::unique_ptr<double[]> rows[kMoments];
+  for (auto& r : rows) r.reset(new double[static_cast<size_t>(h) * owide]);
+  for_each_band(Bands{h, kBandRows}, threads, [&](int, int y0, int y1) {
+    std::vector<double> v[kMoments];
+    for (auto& m : v) m.resize(wide);
+    for (int y = y0; y < y1; ++y) {
+      const int x0 = row_lo[static_cast<size_t>(y)], x1 = row_hi[static_cast<size_t>(y)];
+      if (x1 <= x0) continue;
+      const double* a = &ya[static_cast<size_t>(y) * wide];
+      const double* b = &yb[static_cast<size_t>(y) * wide];
+      for (int x = x0; x < x1 + kw - 1; ++x) {
+        v[0][static_cast<size_t>(x)] = a[x];
+        v[1][static_cast<size_t>(x)] = b[x];
+        v[2][static_cast<size_t>(x)] = a[x] * a[x];
+        v[3][static_cast<size_t>(x)] = b[x] * b[x];
+        v[4][static_cast<size_t>(x)] = a[x] * b[x];
+      }
+      for (int m = 0; m < kMoments; ++m) {
+        double* out = &rows[m][static_cast<size_t>(y) * owide];
+        const double* in = v[m].data();
+        for (int x = x0; x < x1; ++x) out[x] = 0;
+        for (int i = 0; i < kw; ++i) {
+          const double k = kx[static_cast<size_t>(i)];
+          for (int x = x0; x < x1; ++x) out[x] += k * in[x + i];
+        }
+      }
+    }
+  });
+
+  // The column pass and each window's SSIM; a window with nothing differing is 1.
   constexpr double kC1 = (0.01 * 255) * (0.01 * 255);
   constexpr double kC2 = (0.03 * 255) * (0.03 * 255);
+  std::vector<double> score(static_cast<size_t>(oh) * owide, 1.0);
+  for_each_band(Bands{oh, kBandRows}, threads, [&](int, int y0, int y1) {
+    std::vector<double> mu[kMoments];
+    for (auto& m : mu) m.resize(owide);
+    for (int y = y0; y < y1; ++y) {
+      const int x0 = win_lo[static_cast<size_t>(y)], x1 = win_hi[static_cast<size_t>(y)];
+      if (x1 <= x0) continue;
+      for (int m = 0; m < kMoments; ++m) {
+        double* out = mu[m].data();
+        for (int x = x0; x < x1; ++x) out[x] = 0;
+        for (int j = 0; j < kh; ++j) {
+          const double k = ky[static_cast<size_t>(j)];
+          const double* in = &rows[m][static_cast<size_t>(y + j) * owide];
+          for (int x = x0; x < x1; ++x) out[x] += k * in[x];
+        }
+      }
+      double* sc = &score[static_cast<size_t>(y) * owide];
+      for (int x = x0; x < x1; ++x) {
+        const double ma = mu[0][static_cast<size_t>(x)], mb = mu[1][static_cast<size_t>(x)];
+        const double var_a = mu[2][static_cast<size_t>(x)] - ma * ma;
+        const double var_b = mu[3][static_cast<size_t>(x)] - mb * mb;
+        const double cov = mu[4][static_cast<size_t>(x)] - ma * mb;
+        sc[x] = ((2 * ma * mb + kC1) * (2 * cov + kC2)) / ((ma * ma + mb * mb + kC1) * (var_a + var_b + kC2));
+      }
+    }
+  });
   double sum = 0;
-  for (size_t i = 0; i < mu_a.size(); ++i) {
-    const double ma = mu_a[i], mb = mu_b[i];
-    // Identical inputs give bit-identical moments here, so the ratio is exactly 1.
-    const double var_a = e_aa[i] - ma * ma;
-    const double var_b = e_bb[i] - mb * mb;
-    const double cov = e_ab[i] - ma * mb;
-    sum += ((2 * ma * mb + kC1) * (2 * cov + kC2)) /
-           ((ma * ma + mb * mb + kC1) * (var_a + var_b + kC2));
-  }
-  return sum / static_cast<double>(mu_a.size());
+  for (const double v : score) sum += v;
+  return sum / static_cast<double>(score.size());
 }
 
-double ssim_luma_unchecked(const Image& a, const Image& b) {
+double ssim_luma_unchecked(const Image& a, const Image& b, int threads) {
   if (a.width == 0 || a.height == 0) return 1.0;
-  return ssim_plane(luma(a), luma(b), a.width, a.height);
+  return ssim_plane(luma(a), luma(b), a.width, a.height, threads);
 }
 
 // Luma alone is blind to chroma: two flat images of equal luma (red against a darker green)
 // score 1 whatever their colours. Each colour channel is therefore compared on its own.
-double ssim_rgb_unchecked(const Image& a, const Image& b) {
+double ssim_rgb_unchecked(const Image& a, const Image& b, int threads) {
   if (a.width == 0 || a.height == 0) return 1.0;
   double sum = 0;
-  for (int c = 0; c < 3; ++c) sum += ssim_plane(channel(a, c), channel(b, c), a.width, a.height);
+  for (int c = 0; c < 3; ++c) sum += ssim_plane(channel(a, c), channel(b, c), a.width, a.height, threads);
   return sum / 3.0;
 }
 
@@ -204,65 +288,94 @@ Comparison compare(const Image& a, const Image& b, int threshold, int edge_thres
   c.edge_threshold = edge_threshold;
   const size_t n = static_cast<size_t>(a.width) * static_cast<size_t>(a.height);
   if (n == 0) return c;  // nothing differs: defaults say identical
+  const int threads = worker_threads();
 
-  const std::vector<uint8_t> edge = edge_mask(a, edge_threshold);
-  uint64_t channel_sum[3] = {0, 0, 0};
-  int channel_max[3] = {0, 0, 0};
-  uint64_t squared_sum = 0;
-  uint64_t differing = 0, over = 0;
-  RegionAccumulator edges, interiors;
-  for (size_t i = 0; i < n; ++i) {
-    const uint8_t* p = &a.rgba[i * 4];
-    const uint8_t* q = &b.rgba[i * 4];
-    int worst = 0, sum = 0;
+  const std::vector<uint8_t> edge = edge_mask(a, edge_threshold, threads);
+  // Integer sums and maxima per band, combined after: the same whatever the bands.
+  struct Partial {
+    uint64_t channel_sum[3] = {0, 0, 0};
+    int channel_max[3] = {0, 0, 0};
+    uint64_t squared_sum = 0;
+    uint64_t differing = 0, over = 0;
+    RegionAccumulator edges, interiors;
+  };
+  const Bands bands{a.height, kBandRows};
+  std::vector<Partial> parts(static_cast<size_t>(bands.count()));
+  for_each_band(bands, threads, [&](int band, int y0, int y1) {
+    Partial& pt = parts[static_cast<size_t>(band)];
+    const size_t i0 = static_cast<size_t>(y0) * static_cast<size_t>(a.width);
+    const size_t i1 = static_cast<size_t>(y1) * static_cast<size_t>(a.width);
+    for (size_t i = i0; i < i1; ++i) {
+      const uint8_t* p = &a.rgba[i * 4];
+      const uint8_t* q = &b.rgba[i * 4];
+      int worst = 0, sum = 0;
+      for (int ch = 0; ch < 3; ++ch) {
+        const int e = channel_error(p[ch], q[ch]);
+        pt.channel_sum[ch] += static_cast<uint64_t>(e);
+        pt.channel_max[ch] = std::max(pt.channel_max[ch], e);
+        pt.squared_sum += static_cast<uint64_t>(e * e);
+        worst = std::max(worst, e);
+        sum += e;
+      }
+      RegionAccumulator& region = edge[i] ? pt.edges : pt.interiors;
+      ++region.pixels;
+      region.error_sum += static_cast<uint64_t>(sum);
+      region.max_error = std::max(region.max_error, worst);
+      if (worst > 0) {
+        ++region.differing;
+        ++pt.differing;
+      }
+      if (worst > threshold) ++pt.over;
+    }
+  });
+  Partial all;
+  auto merge = [](RegionAccumulator& into, const RegionAccumulator& r) {
+    into.pixels += r.pixels;
+    into.error_sum += r.error_sum;
+    into.max_error = std::max(into.max_error, r.max_error);
+    into.differing += r.differing;
+  };
+  for (const Partial& pt : parts) {
     for (int ch = 0; ch < 3; ++ch) {
-      const int e = channel_error(p[ch], q[ch]);
-      channel_sum[ch] += static_cast<uint64_t>(e);
-      channel_max[ch] = std::max(channel_max[ch], e);
-      squared_sum += static_cast<uint64_t>(e * e);
-      worst = std::max(worst, e);
-      sum += e;
+      all.channel_sum[ch] += pt.channel_sum[ch];
+      all.channel_max[ch] = std::max(all.channel_max[ch], pt.channel_max[ch]);
     }
-    RegionAccumulator& region = edge[i] ? edges : interiors;
-    ++region.pixels;
-    region.error_sum += static_cast<uint64_t>(sum);
-    region.max_error = std::max(region.max_error, worst);
-    if (worst > 0) {
-      ++region.differing;
-      ++differing;
-    }
-    if (worst > threshold) ++over;
+    all.squared_sum += pt.squared_sum;
+    all.differing += pt.differing;
+    all.over += pt.over;
+    merge(all.edges, pt.edges);
+    merge(all.interiors, pt.interiors);
   }
 
   const double samples = 3.0 * static_cast<double>(n);
   ChannelStats* stats[3] = {&c.r, &c.g, &c.b};
   for (int ch = 0; ch < 3; ++ch) {
-    stats[ch]->max_abs = channel_max[ch];
-    stats[ch]->mean_abs = static_cast<double>(channel_sum[ch]) / static_cast<double>(n);
+    stats[ch]->max_abs = all.channel_max[ch];
+    stats[ch]->mean_abs = static_cast<double>(all.channel_sum[ch]) / static_cast<double>(n);
   }
-  c.max_abs_error = std::max({channel_max[0], channel_max[1], channel_max[2]});
+  c.max_abs_error = std::max({all.channel_max[0], all.channel_max[1], all.channel_max[2]});
   c.mean_abs_error =
-      static_cast<double>(channel_sum[0] + channel_sum[1] + channel_sum[2]) / samples;
-  if (squared_sum != 0) {
-    const double mse = static_cast<double>(squared_sum) / samples;
+      static_cast<double>(all.channel_sum[0] + all.channel_sum[1] + all.channel_sum[2]) / samples;
+  if (all.squared_sum != 0) {
+    const double mse = static_cast<double>(all.squared_sum) / samples;
     c.psnr_db = 10.0 * std::log10(255.0 * 255.0 / mse);
   }
-  c.ssim = ssim_rgb_unchecked(a, b);
-  c.differing_pixels = static_cast<int>(differing);
-  c.pixels_over_threshold = static_cast<int>(over);
-  c.edges = edges.stats();
-  c.interiors = interiors.stats();
+  c.ssim = ssim_rgb_unchecked(a, b, threads);
+  c.differing_pixels = static_cast<int>(all.differing);
+  c.pixels_over_threshold = static_cast<int>(all.over);
+  c.edges = all.edges.stats();
+  c.interiors = all.interiors.stats();
   return c;
 }
 
 double ssim_luma(const Image& a, const Image& b) {
   check_pair(a, b, "ssim_luma");
-  return ssim_luma_unchecked(a, b);
+  return ssim_luma_unchecked(a, b, worker_threads());
 }
 
 double ssim_rgb(const Image& a, const Image& b) {
   check_pair(a, b, "ssim_rgb");
-  return ssim_rgb_unchecked(a, b);
+  return ssim_rgb_unchecked(a, b, worker_threads());
 }
 
 void heat_map_colour(int d, int full_scale, uint8_t rgba_out[4]) {

@@ -13,4 +13,5 @@ add_library(rg1_golden STATIC
   color.cpp
   resolve.cpp)
 target_include_directories(rg1_golden PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(rg1_golden PUBLIC rg1_scene PkgConfig::GLM PRIVATE rg1_options)
+find_package(Threads REQUIRED)  # the sample loops run in bands of rows (sim/compare/parallel.h)
+target_link_libraries(rg1_golden PUBLIC rg1_scene PkgConfig::GLM Threads::Threads PRIVATE rg1_options)

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <limits>
 
+#include "sim/compare/parallel.h"
 #include "sim/golden/clip.h"
 #include "sim/golden/fog.h"
 #include "sim/golden/lighting.h"
@@ -149,20 +150,27 @@ std::vector<SetupTriangle> geometry(const scene::Scene& s, const FrameMatrices& 
   return tris;
 }
 
-// ORs a finished layer's uncertain samples into the pixels that read them (a quincunx corner
-// sample is read by its pixel and the left and upper neighbours).
-void collect_edges(const SampleLayer& layer, const LayerBuffers& buf, int w, int h, std::vector<uint8_t>& edge) {
+// ORs a finished layer's uncertain samples into the pixels of rows [y0, y1) that read them (a
+// quincunx corner sample is read by its pixel and the left and upper neighbours): each pixel
+// gathers from the samples it reads, so bands of rows never write each other's pixels.
+void collect_edges(const SampleLayer& layer, const LayerBuffers& buf, int w, std::vector<uint8_t>& edge, int y0,
+                   int y1) {
   if (buf.edge.empty()) return;
-  for (int j = 0; j < buf.ny; ++j) {
-    for (int i = 0; i < buf.nx; ++i) {
-      if (!buf.edge[static_cast<size_t>(j) * static_cast<size_t>(buf.nx) + static_cast<size_t>(i)]) continue;
-      const int reach = layer.corner_splat ? 1 : 0;
-      for (int y = std::max(0, j - reach); y <= j && y < h; ++y)
-        for (int x = std::max(0, i - reach); x <= i && x < w; ++x)
-          edge[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)] = 1;
+  const int reach = layer.corner_splat ? 1 : 0;
+  for (int y = y0; y < y1; ++y) {
+    for (int x = 0; x < w; ++x) {
+      uint8_t any = 0;
+      for (int j = y; j <= y + reach && j < buf.ny; ++j)
+        for (int i = x; i <= x + reach && i < buf.nx; ++i)
+          any |= buf.edge[static_cast<size_t>(j) * static_cast<size_t>(buf.nx) + static_cast<size_t>(i)];
+      if (any) edge[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)] = 1;
     }
   }
 }
+
+// Rows per band: small enough that two threads balance over a frame whose drawing sits in a
+// few rows, large enough that each band's pass over the triangle list is noise.
+constexpr int kBandRows = 8;
 
 }  // namespace
 
@@ -199,15 +207,39 @@ Result render(const scene::Scene& s, const Options& opt, const FrameMatrices& m)
   if (e.spec && e.depth == DepthStore::Z16) fs.z_tolerance = 1;
   if (e.spec && e.depth == DepthStore::Z24) fs.z_tolerance = 4;
 
+  fs.track_surface = e.pattern.layers.size() == 1;
+
   Accumulator acc;
   accumulator_init(acc, w, h);
   LayerBuffers buf;
   if (e.spec) r.edge.assign(static_cast<size_t>(w) * static_cast<size_t>(h), 0);
+  // RG1_THREADS=1 is the serial definition; the result is the same bit for bit at any count.
+  const int threads = worker_threads();
   for (const SampleLayer& layer : e.pattern.layers) {
-    clear_layer(layer, fs, s.state.clear_color, s.state.clear_depth, buf);
-    for (const SetupTriangle& t : tris) rasterize(t, layer, fs, buf, r.counts);
-    accumulate(layer, buf, acc);
-    collect_edges(layer, buf, w, h, r.edge);
+    // Each band of rows clears and draws its own samples, every triangle in order; then each
+    // band of pixels resolves and gathers edges from the finished layer. The counts are
+    // integers, summed per band.
+    size_layer(layer, fs, buf);
+    const Bands sample_rows{layer.ny, kBandRows};
+    std::vector<Counts> band_counts(static_cast<size_t>(sample_rows.count()));
+    std::vector<RowSpan> spans(tris.size());
+    for (size_t k = 0; k < tris.size(); ++k) spans[k] = row_span(tris[k], layer, fs);
+    for_each_band(sample_rows, threads, [&](int b, int j0, int j1) {
+      clear_rows(fs, s.state.clear_color, s.state.clear_depth, buf, j0, j1);
+      Counts& c = band_counts[static_cast<size_t>(b)];
+      for (size_t k = 0; k < tris.size(); ++k) {
+        if (spans[k].last < j0 || spans[k].first >= j1) continue;
+        rasterize(tris[k], layer, fs, buf, c, j0, j1);
+      }
+    });
+    for (const Counts& c : band_counts) {
+      r.counts.samples_covered += c.samples_covered;
+      r.counts.pixels_drawn += c.pixels_drawn;
+    }
+    for_each_band(Bands{h, kBandRows}, threads, [&](int, int y0, int y1) {
+      accumulate(layer, buf, acc, y0, y1);
+      collect_edges(layer, buf, w, r.edge, y0, y1);
+    });
     if (e.pattern.layers.size() == 1) {
       r.depth = buf.surface_z;
       r.ambiguous = buf.ambiguous;

@@ -11,6 +11,32 @@ namespace rg1::golden {
 
 namespace {
 
+int64_t cell_floor(double x, int64_t hi) {
+  // Clamped first, so a coordinate far outside the viewport never meets the int conversion.
+  return static_cast<int64_t>(std::floor(std::clamp(x, -1.0, static_cast<double>(hi) + 1.0)));
+}
+
+}  // namespace
+
+RowSpan row_span(const SetupTriangle& t, const SampleLayer& layer, const FragmentState& fs) {
+  int64_t first = 0, last = 0;
+  if (fs.spec) {
+    // One snap step around the box: a sample there is outside but within the snap error.
+    first = ceil_div(t.min_ys - 1 - layer.oy16, 16);
+    last = floor_div(t.max_ys + 1 - layer.oy16, 16);
+  } else {
+    first = cell_floor(t.min_y, layer.ny);
+    last = cell_floor(t.max_y, layer.ny);
+  }
+  // Clamped in 64 bits, so a box far outside the layer converts to an empty span.
+  RowSpan r;
+  r.first = static_cast<int>(std::clamp<int64_t>(first, 0, layer.ny));
+  r.last = static_cast<int>(std::clamp<int64_t>(last, -1, layer.ny - 1));
+  return r;
+}
+
+namespace {
+
 // The top-left rule for an edge a -> b of a triangle with positive area (y down): a sample on
 // the edge belongs to the triangle on an edge going up, or on a horizontal edge going right.
 bool top_left(double dx, double dy) { return dy < 0.0 || (dy == 0.0 && dx > 0.0); }
@@ -181,7 +207,8 @@ template <typename ColorFn>
 void fragment(size_t idx, double z, const FragmentState& fs, LayerBuffers& buf, Counts& counts,
               bool uncertain, ColorFn color) {
   ++counts.samples_covered;
-  const bool tie = fs.z_tolerance > 0 && !std::isnan(buf.surface_z[idx]) && std::fabs(z - buf.depth[idx]) <= fs.z_tolerance;
+  const bool tie = fs.z_tolerance > 0 && fs.track_surface && !std::isnan(buf.surface_z[idx]) &&
+                   std::fabs(z - buf.depth[idx]) <= fs.z_tolerance;
   if (fs.depth_test) {
     if (!depth_passes(fs.depth_func, z, buf.depth[idx])) {
       if (tie) buf.ambiguous[idx] = 1;  // the stored surface won by rounding
@@ -190,9 +217,11 @@ void fragment(size_t idx, double z, const FragmentState& fs, LayerBuffers& buf, 
   }
   settle_edge(idx, z, fs, buf, uncertain);
   if (fs.depth_test && fs.depth_write) buf.depth[idx] = z;
-  buf.ambiguous[idx] = tie ? 1 : 0;  // a clear winner settles the pixel, whatever came before
   color(&buf.color[idx * 3]);
-  buf.surface_z[idx] = z / depth_full_scale(fs.depth);
+  if (fs.track_surface) {
+    buf.ambiguous[idx] = tie ? 1 : 0;  // a clear winner settles the pixel, whatever came before
+    buf.surface_z[idx] = z / depth_full_scale(fs.depth);
+  }
   ++counts.pixels_drawn;
 }
 
@@ -205,13 +234,13 @@ int64_t snap_slack(int64_t ux, int64_t uy, int64_t rax, int64_t ray, int64_t rbx
 }
 
 void raster_spec(const SetupTriangle& t, const SampleLayer& layer, const FragmentState& fs,
-                 LayerBuffers& buf, Counts& counts) {
+                 LayerBuffers& buf, Counts& counts, int j0, int j1) {
   const int64_t ox = layer.ox16, oy = layer.oy16;
   // One snap step around the box: a sample there is outside but within the snap error.
   const int64_t i_lo = std::max<int64_t>(0, ceil_div(t.min_xs - 1 - ox, 16));
   const int64_t i_hi = std::min<int64_t>(layer.nx - 1, floor_div(t.max_xs + 1 - ox, 16));
-  const int64_t j_lo = std::max<int64_t>(0, ceil_div(t.min_ys - 1 - oy, 16));
-  const int64_t j_hi = std::min<int64_t>(layer.ny - 1, floor_div(t.max_ys + 1 - oy, 16));
+  const RowSpan rows = row_span(t, layer, fs);
+  const int64_t j_lo = std::max<int64_t>(j0, rows.first), j_hi = std::min<int64_t>(j1 - 1, rows.last);
   if (i_lo > i_hi || j_lo > j_hi) return;
 
   int64_t ea[3], eb[3], bias[3], xa[3], ya[3];
@@ -261,17 +290,12 @@ void raster_spec(const SetupTriangle& t, const SampleLayer& layer, const Fragmen
   }
 }
 
-int64_t cell_floor(double x, int64_t hi) {
-  // Clamped first, so a coordinate far outside the viewport never meets the int conversion.
-  return static_cast<int64_t>(std::floor(std::clamp(x, -1.0, static_cast<double>(hi) + 1.0)));
-}
-
 void raster_ideal(const SetupTriangle& t, const SampleLayer& layer, const FragmentState& fs,
-                  LayerBuffers& buf, Counts& counts) {
+                  LayerBuffers& buf, Counts& counts, int j0, int j1) {
   const int64_t i_lo = std::max<int64_t>(0, cell_floor(t.min_x, layer.nx));
   const int64_t i_hi = std::min<int64_t>(layer.nx - 1, cell_floor(t.max_x, layer.nx));
-  const int64_t j_lo = std::max<int64_t>(0, cell_floor(t.min_y, layer.ny));
-  const int64_t j_hi = std::min<int64_t>(layer.ny - 1, cell_floor(t.max_y, layer.ny));
+  const RowSpan rows = row_span(t, layer, fs);
+  const int64_t j_lo = std::max<int64_t>(j0, rows.first), j_hi = std::min<int64_t>(j1 - 1, rows.last);
   if (i_lo > i_hi || j_lo > j_hi) return;
 
   double ea[3], eb[3];
@@ -312,37 +336,63 @@ void raster_ideal(const SetupTriangle& t, const SampleLayer& layer, const Fragme
 
 }  // namespace
 
-void clear_layer(const SampleLayer& layer, const FragmentState& fs, const glm::dvec3& clear_color,
-                 double clear_depth, LayerBuffers& buf) {
+void size_layer(const SampleLayer& layer, const FragmentState& fs, LayerBuffers& buf) {
   buf.nx = layer.nx;
   buf.ny = layer.ny;
   const size_t n = static_cast<size_t>(layer.nx) * static_cast<size_t>(layer.ny);
-  buf.color.assign(n * 3, 0.0);
-  buf.depth.assign(n, depth_clear_value(fs.depth, clear_depth));
-  buf.surface_z.assign(n, std::numeric_limits<double>::quiet_NaN());
-  buf.ambiguous.assign(n, 0);
-  buf.edge.assign(fs.spec ? n : 0, 0);
-  buf.edge_z.assign(fs.spec ? n : 0, 0.0);
-  if (!fs.spec) {
-    for (size_t s = 0; s < n; ++s)
-      for (int ch = 0; ch < 3; ++ch) buf.color[s * 3 + ch] = clamp01(clear_color[ch]);
-    return;
+  buf.color.resize(n * 3);
+  buf.depth.resize(n);
+  buf.surface_z.resize(fs.track_surface ? n : 0);
+  buf.ambiguous.resize(fs.track_surface ? n : 0);
+  buf.edge.resize(fs.spec ? n : 0);
+  buf.edge_z.resize(fs.spec ? n : 0);
+}
+
+void clear_rows(const FragmentState& fs, const glm::dvec3& clear_color, double clear_depth, LayerBuffers& buf,
+                int j0, int j1) {
+  const size_t nx = static_cast<size_t>(buf.nx);
+  const size_t s0 = static_cast<size_t>(j0) * nx, s1 = static_cast<size_t>(j1) * nx;
+  std::fill(buf.depth.begin() + s0, buf.depth.begin() + s1, depth_clear_value(fs.depth, clear_depth));
+  if (fs.track_surface) {
+    std::fill(buf.surface_z.begin() + s0, buf.surface_z.begin() + s1, std::numeric_limits<double>::quiet_NaN());
+    std::fill(buf.ambiguous.begin() + s0, buf.ambiguous.begin() + s1, 0);
   }
-  // The clear is a constant fill of one buffer word (the CLEAR_COLOR register in 8 bits,
-  // converted once), so it is not dithered.
-  int rgb[3];
-  for (int ch = 0; ch < 3; ++ch) rgb[ch] = static_cast<int>(round_half_up(clamp01(clear_color[ch]) * 255.0));
-  if (fs.color565) through_565(rgb, false, 0, 0);
-  for (size_t s = 0; s < n; ++s)
+  if (fs.spec) {
+    std::fill(buf.edge.begin() + s0, buf.edge.begin() + s1, 0);
+    std::fill(buf.edge_z.begin() + s0, buf.edge_z.begin() + s1, 0.0);
+  }
+  double rgb[3];
+  if (!fs.spec) {
+    for (int ch = 0; ch < 3; ++ch) rgb[ch] = clamp01(clear_color[ch]);
+  } else {
+    // The clear is a constant fill of one buffer word (the CLEAR_COLOR register in 8 bits,
+    // converted once), so it is not dithered.
+    int q[3];
+    for (int ch = 0; ch < 3; ++ch) q[ch] = static_cast<int>(round_half_up(clamp01(clear_color[ch]) * 255.0));
+    if (fs.color565) through_565(q, false, 0, 0);
+    for (int ch = 0; ch < 3; ++ch) rgb[ch] = q[ch];
+  }
+  for (size_t s = s0; s < s1; ++s)
     for (int ch = 0; ch < 3; ++ch) buf.color[s * 3 + ch] = rgb[ch];
+}
+
+void clear_layer(const SampleLayer& layer, const FragmentState& fs, const glm::dvec3& clear_color,
+                 double clear_depth, LayerBuffers& buf) {
+  size_layer(layer, fs, buf);
+  clear_rows(fs, clear_color, clear_depth, buf, 0, layer.ny);
+}
+
+void rasterize(const SetupTriangle& t, const SampleLayer& layer, const FragmentState& fs,
+               LayerBuffers& buf, Counts& counts, int j0, int j1) {
+  if (fs.spec)
+    raster_spec(t, layer, fs, buf, counts, j0, j1);
+  else
+    raster_ideal(t, layer, fs, buf, counts, j0, j1);
 }
 
 void rasterize(const SetupTriangle& t, const SampleLayer& layer, const FragmentState& fs,
                LayerBuffers& buf, Counts& counts) {
-  if (fs.spec)
-    raster_spec(t, layer, fs, buf, counts);
-  else
-    raster_ideal(t, layer, fs, buf, counts);
+  rasterize(t, layer, fs, buf, counts, 0, layer.ny);
 }
 
 }  // namespace rg1::golden

@@ -51,13 +51,35 @@ struct FragmentState {
   // Stored-depth units within which two surfaces count as tied for the visibility check (0:
   // none); spec mode with integer depth only (docs/arithmetic.md, Error bounds).
   double z_tolerance = 0;
+  // Keep LayerBuffers::surface_z and ::ambiguous (Result::depth and ::ambiguous read them, for
+  // one-sample patterns only); off, the dense reference's 64 layers skip their upkeep.
+  bool track_surface = true;
 };
 
-// Fills the layer with the clear colour (Spec: rounded to 8 bits and converted to the buffer
-// format once, without dither) and the clear depth.
+// The rows of the layer a triangle's samples can touch (first > last: none).
+struct RowSpan {
+  int first = 0, last = -1;
+};
+RowSpan row_span(const SetupTriangle& t, const SampleLayer& layer, const FragmentState& fs);
+
+// Gives the buffers the layer's size; their contents are the clear_rows' to set.
+void size_layer(const SampleLayer& layer, const FragmentState& fs, LayerBuffers& buf);
+
+// Fills rows [j0, j1) of a sized layer with the clear colour (Spec: rounded to 8 bits and
+// converted to the buffer format once, without dither) and the clear depth.
+void clear_rows(const FragmentState& fs, const glm::dvec3& clear_color, double clear_depth, LayerBuffers& buf,
+                int j0, int j1);
+
+// size_layer and clear_rows of every row.
 void clear_layer(const SampleLayer& layer, const FragmentState& fs, const glm::dvec3& clear_color,
                  double clear_depth, LayerBuffers& buf);
 
+// The triangle's samples in rows [j0, j1) of the layer only: each sample's outcome depends on
+// the triangle and what its own cell holds, so rows may be drawn in bands, in any order, and
+// on any thread, as long as each band sees the triangles in order.
+void rasterize(const SetupTriangle& t, const SampleLayer& layer, const FragmentState& fs,
+               LayerBuffers& buf, Counts& counts, int j0, int j1);
+// Every row.
 void rasterize(const SetupTriangle& t, const SampleLayer& layer, const FragmentState& fs,
                LayerBuffers& buf, Counts& counts);
 

@@ -14,6 +14,10 @@ void accumulator_init(Accumulator& acc, int width, int height) {
 }
 
 void accumulate(const SampleLayer& layer, const LayerBuffers& buf, Accumulator& acc) {
+  accumulate(layer, buf, acc, 0, acc.height);
+}
+
+void accumulate(const SampleLayer& layer, const LayerBuffers& buf, Accumulator& acc, int y0, int y1) {
   const double w = layer.weight;
   auto add = [&](int px, int py, const double* c) {
     if (px < 0 || py < 0 || px >= acc.width || py >= acc.height) return;
@@ -24,7 +28,7 @@ void accumulate(const SampleLayer& layer, const LayerBuffers& buf, Accumulator& 
     // Pixel (x, y) owns the corner sample at its top-left and reads the three of its right and
     // lower neighbours; the last column and row have no neighbour there and reuse their own
     // column or row (clamp to the edge), so a quincunx buffer is exactly 2 samples per pixel.
-    for (int y = 0; y < acc.height; ++y)
+    for (int y = y0; y < y1; ++y)
       for (int x = 0; x < acc.width; ++x)
         for (int dy = 0; dy < 2; ++dy)
           for (int dx = 0; dx < 2; ++dx) {
@@ -33,7 +37,7 @@ void accumulate(const SampleLayer& layer, const LayerBuffers& buf, Accumulator& 
           }
     return;
   }
-  for (int j = 0; j < buf.ny; ++j) {
+  for (int j = y0; j < std::min(y1, buf.ny); ++j) {
     for (int i = 0; i < buf.nx; ++i) {
       const double* c = &buf.color[(static_cast<size_t>(j) * static_cast<size_t>(buf.nx) + static_cast<size_t>(i)) * 3];
       add(i, j, c);

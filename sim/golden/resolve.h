@@ -19,6 +19,9 @@ void accumulator_init(Accumulator& acc, int width, int height);
 // Adds a finished layer, each sample with the layer's weight; a quincunx pixel adds the four
 // corner samples around it (clamped to the last column and row).
 void accumulate(const SampleLayer& layer, const LayerBuffers& buf, Accumulator& acc);
+// The same for the pixels of rows [y0, y1) only (each pixel adds the samples it reads, so
+// bands of rows may run on different threads).
+void accumulate(const SampleLayer& layer, const LayerBuffers& buf, Accumulator& acc, int y0, int y1);
 
 struct OutputFormat {
   bool spec = true;        // sums of 8-bit integers, resolved by integer rounding

@@ -16,7 +16,16 @@ int64_t quantise_fog(double f) { return round_half_up(clamp01(f) * 256.0 * 256.0
 
 int64_t round_plane(i128 num, int64_t den) {
   const i128 d = static_cast<i128>(den);
-  return static_cast<int64_t>(floor_div128(2 * num + 256 * d, 512 * d));
+  const i128 n = 2 * num + 256 * d, q = 512 * d;
+  // Operands below 2^62 (every plane of a 640 x 480 frame) divide in 64 bits: the same integer
+  // quotient and remainder, hence the same floor, at a fraction of a 128-bit division's cost.
+  constexpr i128 kFits = static_cast<i128>(1) << 62;
+  if (n > -kFits && n < kFits && q > -kFits && q < kFits && q != 0) {
+    const int64_t a = static_cast<int64_t>(n), b = static_cast<int64_t>(q);
+    const int64_t t = a / b;
+    return (a % b != 0 && a < 0) ? t - 1 : t;
+  }
+  return static_cast<int64_t>(floor_div128(n, q));
 }
 
 namespace {

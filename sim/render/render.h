@@ -68,7 +68,7 @@ struct TimingResult {
   double clock_hz = 0;
   uint64_t total_cycles = 0;     // reset until the chip went quiet after the last command
   double chip_seconds = 0;
-  double real_time_factor = 0;   // chip_seconds / wall_seconds
+  double real_time_factor = 0;   // chip_seconds / wall_seconds (the run's: start-up not counted)
   sc::TimingSnapshot end;        // every timing counter at that moment, 64-bit
   sc::FlipSummary flip_summary;                    // every flip's, kept or not
   std::vector<sc::FlipRecord> flips;               // every flip with keep_history, else the last few
@@ -77,7 +77,10 @@ struct TimingResult {
   std::vector<sc::TimingSnapshot> samples;         // RenderOptions::keep_samples of them, the last at `end`
   uint64_t host_bus_ps = 0;      // time the host spent on bus transfers
   uint64_t trace_events = 0;
-  double wall_seconds = 0;       // the timed run's, as RenderResult::wall_seconds
+  // The simulation's wall time: from the kernel's first step to the chip going quiet, without
+  // start-up (kernel context, modules, video memory) and without the tool's frame reads and
+  // sink; RenderResult::wall_seconds adds start-up.
+  double wall_seconds = 0;
   uint64_t fog_busy_cycles = 0;  // the fog unit's, which works beside the Z unit (no stage of its own)
 };
 
@@ -88,7 +91,9 @@ struct RenderResult {
   driver::DriverStats driver;
   uint32_t bus_errors = 0;
   uint32_t memory_used = 0;
-  double wall_seconds = 0;                     // the render alone, no loading or comparing
+  // The render alone, no loading, frame reads or comparing; approx and rtl: start-up (kernel,
+  // modules, video memory) included, TimingResult::wall_seconds is the run without it.
+  double wall_seconds = 0;
   std::optional<TimingResult> timing;          // approx and rtl
   // rtl only: the RTL units that ran, and the same scene in approx, so the cost models' error
   // against the RTL shows (timing_report.h, compare_rtl).

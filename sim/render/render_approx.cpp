@@ -64,20 +64,31 @@ void run_kernel() {
 // What scanout showed: the new front buffer at each flip (a debug port, no bus time). Frames
 // for a sink wait in `pending` while the kernel pauses (sc_pause at the end of this delta
 // cycle), so the sink runs on the caller's stack and the simulation resumes where it was; a
-// pause changes no simulated time.
+// pause changes no simulated time. Without a sink and without keep_frames only the last frame
+// is wanted; with two or three buffers nothing draws into the one on display, so the last flip's
+// frame is what the display shows when the run is over, and it is read once then (grab_last)
+// instead of at every flip. Reading a frame is the tool's work, not the chip's: its
+// time counts with the sink's, outside the run's wall time.
 class FrameGrabber final : public sc::TimingObserver {
  public:
   FrameGrabber(const sc::ApproxChip& chip, const RenderOptions& opt, RenderResult& r) : chip_(chip), opt_(opt), r_(r) {}
   void on_flip(const sc::FlipRecord&) override {
-    Image img;
-    const chip::CommandProcessor& cp = chip_.processor();
-    img.rgba = chip::read_display_buffer(cp, cp.front_buffer(), img.width, img.height);
+    if (!opt_.on_frame && !opt_.keep_frames && chip_.processor().reg(regs::BUFFER_COUNT) > 1) {
+      ++r_.frame_count;
+      last_unread_ = true;
+      return;
+    }
+    last_unread_ = false;
+    const auto s0 = std::chrono::steady_clock::now();
+    Image img = read_front();
     if (opt_.on_frame) {
       pending.push_back(std::move(img));
       sc_core::sc_pause();
     } else {
       keep(std::move(img));
+      ++r_.frame_count;
     }
+    tool_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
   }
 
   // Hands the waiting frames to the sink, in order; true if there were any.
@@ -88,28 +99,44 @@ class FrameGrabber final : public sc::TimingObserver {
       pending.pop_front();
       const auto s0 = std::chrono::steady_clock::now();
       opt_.on_frame(static_cast<int>(r_.frame_count), img);
-      sink_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
       keep(std::move(img));
+      ++r_.frame_count;
+      tool_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
     }
     return any;
   }
 
-  double sink_seconds = 0;  // the sink's time (a golden comparison, a PNG) is not the render's
+  // After the run, when frames were only counted: the last one, as the display shows it.
+  void grab_last() {
+    if (!last_unread_) return;
+    const auto s0 = std::chrono::steady_clock::now();
+    keep(read_front());
+    tool_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+  }
+
+  // The sink's time (a golden comparison, a PNG) and the frame reads: not the render's.
+  double tool_seconds = 0;
 
  private:
+  Image read_front() const {
+    Image img;
+    const chip::CommandProcessor& cp = chip_.processor();
+    img.rgba = chip::read_display_buffer(cp, cp.front_buffer(), img.width, img.height);
+    return img;
+  }
   void keep(Image img) {
     if (opt_.keep_frames || r_.frames.empty()) {
       r_.frames.push_back(std::move(img));
     } else {
       r_.frames.back() = std::move(img);
     }
-    ++r_.frame_count;
   }
 
   const sc::ApproxChip& chip_;
   const RenderOptions& opt_;
   RenderResult& r_;
   std::deque<Image> pending;
+  bool last_unread_ = false;  // the last flip was counted, its frame not read
 };
 
 }  // namespace
@@ -170,6 +197,12 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
     read_counters(chip_bus, r);
   });
   host.socket.bind(chip.socket());
+  // Start-up ends here: the kernel elaborates the modules and makes every thread's coroutine
+  // now, without running any process, so the run's wall time (and the real-time factor) starts
+  // with the simulation itself. Start-up (a fresh kernel context, the modules, the chip's video
+  // memory zeroed and first touched) counts in RenderResult::wall_seconds only.
+  sc_core::sc_get_curr_simcontext()->initialize(true);
+  const auto t_run = std::chrono::steady_clock::now();
   // The kernel returns for a frame the sink should see (a pause) or at the end of the run (the
   // host's sc_stop, or nothing left to do). A sink that throws ends the run.
   std::exception_ptr sink_error;
@@ -183,9 +216,12 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
     }
     if (sc_core::sc_get_status() != sc_core::SC_PAUSED) break;
   }
-  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() - grabber.sink_seconds;
+  const auto t_end = std::chrono::steady_clock::now();
+  const double run_seconds = std::chrono::duration<double>(t_end - t_run).count() - grabber.tool_seconds;
+  r.wall_seconds = std::chrono::duration<double>(t_end - t0).count() - grabber.tool_seconds;
   if (host.error()) std::rethrow_exception(host.error());
   if (sink_error) std::rethrow_exception(sink_error);
+  grabber.grab_last();
 
   // The capture ends with the last frame, as in the functional fidelity: what follows is the
   // tool's bookkeeping, not the scene.
@@ -204,10 +240,10 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   }
   r.bus_errors = chip.host().bus_errors();
   t.clock_hz = opt.timing.core_clock_hz;
-  t.wall_seconds = r.wall_seconds;
+  t.wall_seconds = run_seconds;
   t.total_cycles = t.end.cycles;
   t.chip_seconds = static_cast<double>(t.end.time_ps) * 1e-12;
-  t.real_time_factor = r.wall_seconds > 0 ? t.chip_seconds / r.wall_seconds : 0;
+  t.real_time_factor = run_seconds > 0 ? t.chip_seconds / run_seconds : 0;
   t.flip_summary = chip.flip_summary();
   t.flips.assign(chip.flips().begin(), chip.flips().end());
   if (opt.keep_history) {

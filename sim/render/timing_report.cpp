@@ -100,7 +100,7 @@ std::string stats_text(const TimingResult& t) {
 void print_timing(std::ostream& out, const TimingResult& t) {
   const sc::TimingSnapshot& e = t.end;
   char line[512];
-  std::snprintf(line, sizeof line, "  cycles     %llu (%.4f ms at %.0f MHz); real-time factor %.3f (chip time / wall time)\n",
+  std::snprintf(line, sizeof line, "  cycles     %llu (%.4f ms at %.0f MHz); real-time factor %.3f (chip time / wall time of the run)\n",
                 static_cast<unsigned long long>(t.total_cycles), t.chip_seconds * 1e3, t.clock_hz * 1e-6,
                 t.real_time_factor);
   out << line;
