@@ -44,6 +44,10 @@ struct CostParams {
   // draining; fitted to rg1_fog by rg1 calibrate).
   uint32_t fog_per_sample = 1;
   uint32_t fog_per_span = 16;
+  // The AA resolve reads a sample a clock (rg1_resolve: every sample of a box filter; quincunx
+  // 3 a pixel and 5 at a row start, the right corner pair kept for the next pixel), then drains
+  // its pipeline once per frame.
+  uint32_t resolve_per_frame = 5;
 };
 
 // 64-bit SDRAM at the core clock.

@@ -193,9 +193,15 @@ bool WorkRecorder::resolve_batch(const chip::WorkItem& w, WorkBatch& b) {
   const uint64_t samples = uint64_t{w.resolved_pixels} * static_cast<uint64_t>(ds.pattern.count);
   b = WorkBatch{};
   b.last = true;
-  // Colour write reads every sample of a pixel, one per cycle per pipe, and writes the pixel;
-  // sample planes and the output stream through memory a row at a time.
-  uint64_t cycles = pipe_cycles(1, samples, cfg_.pixel_pipes);
+  // Colour write reads one sample a cycle per pipe and writes the pixel; sample planes and the
+  // output stream through memory a row at a time. A box filter reads every sample; quincunx
+  // reads the centre and two corners a pixel, sharing the other corner pair with the pixel
+  // before it, so a row start reads two more (rg1_resolve.sv, docs/rtl.md).
+  const bool quincunx =
+      static_cast<core::AaMode>(fb_format::AA.get(cp_.reg(FB_FORMAT))) == core::AaMode::Quincunx;
+  const uint64_t reads = quincunx ? 3 * uint64_t{w.resolved_pixels} + 2 * static_cast<uint64_t>(ds.setup.height)
+                                  : samples;
+  uint64_t cycles = pipe_cycles(1, reads, cfg_.pixel_pipes) + cfg_.cost.resolve_per_frame;
   if (resolve_timed_) {
     // The processor has just resolved through the unit: its clocks since the last resolve.
     const uint64_t now = resolve_timed_->clocks();

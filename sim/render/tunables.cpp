@@ -99,6 +99,8 @@ std::vector<Tunable> make_registry() {
       cost("cost_fog_per_sample", RG1_U32(timing.cost.fog_per_sample), "fog unit: per fogged sample per pipe", 1),
       cost("cost_fog_per_span", RG1_U32(timing.cost.fog_per_span),
            "fog unit: per fogged span (pipeline fill and drain; the Z stage takes the longer of fog and Z)"),
+      cost("cost_resolve_per_frame", RG1_U32(timing.cost.resolve_per_frame),
+           "AA resolve: per frame resolved (its pipeline's drain after the last read; reads are a clock each)"),
       // The host bus.
       real("host_bus_mhz", "host bus", "MHz", 1, 533, RG1_REAL(timing.bus.clock_hz), "host bus clock (PCI: 33)", 1e6),
       u32("host_write_clocks", "host bus", "clocks", 1, 64, RG1_U32(timing.bus.write_clocks),

@@ -26,10 +26,14 @@ rg1_html_page(functional 0 1 0 render ${PROJECT_SOURCE_DIR}/tests/cli/tiny.json 
 # quality: the error-against-frame-time chart of its configurations.
 rg1_html_page(quality 1 0 0 quality ${PROJECT_SOURCE_DIR}/tests/cli/tiny.json --samples-per-axis 2)
 # sweep-merge: the error-against-frame-time chart of a small sweep made first.
+# The sweep starts from an empty folder: a folder left by a build with other tunables would be
+# refused as another sweep's (as it should be), which is no reason to fail this test.
+add_test(NAME Html.Clean_Sweep COMMAND ${CMAKE_COMMAND} -E rm -rf ${RG1_HTML_OUT}/sweep)
+set_tests_properties(Html.Clean_Sweep PROPERTIES FIXTURES_SETUP rg1_html_sweep_clean LABELS html)
 add_test(NAME Html.Setup_Sweep
   COMMAND $<TARGET_FILE:rg1> sweep ${PROJECT_SOURCE_DIR}/tests/cli/tiny.json --set pipes=1,2 --set aa=none,quincunx
           --out-dir ${RG1_HTML_OUT}/sweep)
-set_tests_properties(Html.Setup_Sweep PROPERTIES FIXTURES_SETUP rg1_html_sweep LABELS html ENVIRONMENT ${RG1_HTML_ENV})
+set_tests_properties(Html.Setup_Sweep PROPERTIES FIXTURES_SETUP rg1_html_sweep FIXTURES_REQUIRED rg1_html_sweep_clean LABELS html ENVIRONMENT ${RG1_HTML_ENV})
 rg1_html_page(sweep 1 0 0 sweep-merge ${RG1_HTML_OUT}/sweep --csv ${RG1_HTML_OUT}/sweep.csv)
 set_tests_properties(Html.Page_sweep PROPERTIES FIXTURES_REQUIRED rg1_html_sweep)
 

@@ -179,9 +179,9 @@ TEST(Rtl, FidelityWithTheRtlFogUnitRendersFogIdentically) {
 }
 
 // The AA resolve as RTL (--rtl resolve), in every filter and format: the image and the work are
-// functional's, and the resolve row compares its clocks with its cost model's one sample a
-// clock: a box reads exactly its samples (+5 clocks a frame to drain), quincunx 3 a pixel and
-// 2 more a row (it keeps the corner pair it shares with the next pixel) against the model's 2.
+// functional's, and the resolve row's clocks equal its cost model's, which has the RTL's
+// structure: a box reads exactly its samples, quincunx 3 a pixel and 2 more a row (it keeps the
+// corner pair it shares with the next pixel), one a clock, plus 5 clocks a frame to drain.
 TEST(Rtl, FidelityWithTheRtlResolveRendersEveryFilterIdentically) {
   struct Case {
     scene::AAMode aa;
@@ -211,8 +211,8 @@ TEST(Rtl, FidelityWithTheRtlResolveRendersEveryFilterIdentically) {
     ASSERT_GT(frames, 0u) << what;
     const uint64_t count = c.aa == scene::AAMode::Grid4x4 ? 16 : c.aa == scene::AAMode::Random ? 3 : c.aa == scene::AAMode::Quincunx ? 2 : 4;
     const uint64_t reads = c.aa == scene::AAMode::Quincunx ? 3 * pixels + 2 * 120 * frames : count * pixels;
-    EXPECT_EQ(r.approx_reference->resolve_busy_cycles, count * pixels) << what;
     EXPECT_EQ(r.timing->resolve_busy_cycles, reads + 5 * frames) << what;
+    EXPECT_EQ(r.approx_reference->resolve_busy_cycles, r.timing->resolve_busy_cycles) << what;
     // The resolve runs in colour write's stage: its clocks replace the model's there, and colour
     // write's spans are the cost model's in both runs.
     EXPECT_EQ(r.timing->end.unit[sc::kColor].busy - r.timing->resolve_busy_cycles,
