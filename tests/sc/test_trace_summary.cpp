@@ -161,3 +161,31 @@ TEST(TraceSize, SelectionAndGzipShrinkTheTraceAndKeepItReadable) {
 }
 
 }  // namespace rg1::test
+
+// A region in which no unit has work of its own (a swap waiting for the pipe to drain) names no
+// limiter: "-", not whichever unit sorts first at 0 %. One with work names its units.
+TEST(TraceSummary, ARegionWithoutWorkNamesNoLimiter) {
+  rg1::traces::Summary s;
+  rg1::traces::SummaryRow idle;
+  idle.label = "swap 1";
+  idle.limiter = "color";
+  idle.next = "cp";
+  rg1::traces::SummaryRow busy = idle;
+  busy.label = "draw 1";
+  busy.limiter = "tnl";
+  busy.limiter_pct = 96.0;
+  busy.next = "memory";
+  busy.next_pct = 40.0;
+  s.regions = {busy, idle};
+  const std::string text = rg1::traces::summary_text(s);
+  const auto line = [&](const std::string& label) {
+    const size_t at = text.find("  " + label + " ");
+    EXPECT_NE(at, std::string::npos) << label;
+    return text.substr(at, text.find('\n', at) - at);
+  };
+  EXPECT_NE(line("draw 1").find("tnl"), std::string::npos);
+  EXPECT_NE(line("draw 1").find("memory"), std::string::npos);
+  EXPECT_EQ(line("swap 1").find("color"), std::string::npos) << line("swap 1");
+  EXPECT_EQ(line("swap 1").find("cp"), std::string::npos) << line("swap 1");
+  EXPECT_NE(line("swap 1").find(" - "), std::string::npos) << line("swap 1");
+}
