@@ -63,7 +63,10 @@ void setup_attributes(const SetupState& s, const ClipVertex* const cv[3], const 
     for (int i = 0; i < 3; ++i) {
       const ClipVertex& v = *cv[i];
       const float q = wmin / v.a[kW];
-      const float dn = dmax > 0.0f ? max_nan_lo(v.a[kDist], 0.0f) / dmax : 0.0f;
+      // d == dmax is 1 by definition, not d / dmax: a distance that overflowed binary32 (+inf)
+      // would make that NaN. For finite d the two agree (x / x == 1).
+      const float d = max_nan_lo(v.a[kDist], 0.0f);
+      const float dn = dmax > 0.0f ? (d >= dmax ? 1.0f : d / dmax) : 0.0f;
       in.val[kPlaneQ][i] = std::max<int64_t>(1, static_cast<int64_t>(__builtin_floorf(q * 16777216.0f + 0.5f)));
       in.val[kPlaneDQ][i] = static_cast<int64_t>(__builtin_floorf(dn * q * 16777216.0f + 0.5f));
     }

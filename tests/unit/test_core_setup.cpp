@@ -1,6 +1,7 @@
 // Setup and Interp: snapping, culling, the top-left rule and the plane equations, on directed
 // and random triangles, checked against brute-force evaluations written independently here.
 #include <cstdint>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -273,4 +274,27 @@ TEST(Setup, SpanWalkerStepsLikeSpanExtent) {
     }
   }
   EXPECT_GT(rows, 1000);
+}
+
+// Found by fuzz_driver: an eye distance that overflowed binary32 (+inf) made d / d_max NaN and
+// the DQ plane's conversion to int64 undefined. d = d_max is the farthest point (1), a finite d
+// beside an infinite d_max is 0 (docs/arithmetic.md, Fog, per pixel).
+TEST(Setup, PerPixelFogPlanesAreDefinedForAnInfiniteDistance) {
+  SetupState s = state();
+  s.fog_per_pixel = true;
+  const float inf = std::numeric_limits<float>::infinity();
+  const float dists[][3] = {{inf, 2.0f, 4.0f}, {inf, inf, 1.0f}, {inf, inf, inf}, {0.0f, 0.0f, 0.0f}};
+  for (const auto& d : dists) {
+    ClipVertex v[3] = {at(4, 4), at(40, 6), at(20, 30)};
+    for (int i = 0; i < 3; ++i) v[i].a[kDist] = d[i];
+    SetupInput in;
+    setup_input(s, v[0], v[1], v[2], nullptr, in);
+    for (int i = 0; i < 3; ++i) {
+      EXPECT_EQ(in.val[kPlaneQ][i], int64_t{1} << 24) << i;  // equal w: Q = 1
+      const int64_t expect = d[i] == inf ? int64_t{1} << 24 : 0;
+      EXPECT_EQ(in.val[kPlaneDQ][i], expect) << "vertex " << i << " d " << d[i];
+    }
+    Triangle t;
+    EXPECT_EQ(setup_triangle(s, v[0], v[1], v[2], nullptr, t), SetupOutcome::Ok);
+  }
 }
