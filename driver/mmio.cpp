@@ -43,6 +43,15 @@ uint32_t Mmio::read32(uint32_t addr) {
   return v;
 }
 
+uint32_t Mmio::poll(uint32_t addr, const std::function<bool(uint32_t)>& done, uint64_t deadline_ps,
+                   uint64_t& reads) {
+  for (;;) {
+    const uint32_t v = read32(addr);
+    ++reads;
+    if (done(v) || now_ps() >= deadline_ps) return v;
+  }
+}
+
 std::string describe_address(uint32_t addr) {
   if (addr >= regs::MEMORY_BASE && addr - regs::MEMORY_BASE < regs::MEMORY_SIZE)
     return "MEM[" + hex(addr - regs::MEMORY_BASE) + "]";

@@ -5,6 +5,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -55,6 +56,14 @@ class Mmio {
   // The same accesses, throwing BusFault unless they end kOk.
   void write32(uint32_t addr, uint32_t data);
   uint32_t read32(uint32_t addr);
+
+  // Reads `addr` (as read32) until `done(value)` holds or the host's time has reached
+  // `deadline_ps`, and returns the last value read; `reads` grows by the reads made. The
+  // default issues every read. A backend may answer a run of reads that cannot see a change
+  // (nothing in the chip can happen before the host's time passes them) without simulating
+  // each one: the values, the count and the host's time and bus time come out the same.
+  virtual uint32_t poll(uint32_t addr, const std::function<bool(uint32_t)>& done, uint64_t deadline_ps,
+                        uint64_t& reads);
 };
 
 // "MODELVIEW[3] (0x0000110C)", "MEM[0x00001000]" or "unmapped 0x7FFFFFF0".

@@ -123,13 +123,13 @@ void Registers::take_credit() {
     return;
   }
   const uint64_t start = bus_.now_ps();
-  for (;;) {
-    credits_ = status::FIFO_FREE.get(raw_read(STATUS));
-    ++stats_.fifo_polls;
-    if (credits_ > 0) break;
-    const uint64_t waited = bus_.now_ps() - start;
-    if (waited >= watchdog_ps_) timeout("waiting for command FIFO space", waited, false);
-  }
+  const uint64_t deadline = watchdog_ps_ > UINT64_MAX - start ? UINT64_MAX : start + watchdog_ps_;
+  uint64_t polls = 0;
+  const uint32_t s = bus_.poll(STATUS, [](uint32_t v) { return status::FIFO_FREE.get(v) > 0; }, deadline, polls);
+  stats_.reads += polls;
+  stats_.fifo_polls += polls;
+  credits_ = status::FIFO_FREE.get(s);
+  if (credits_ == 0) timeout("waiting for command FIFO space", bus_.now_ps() - start, false);
   --credits_;
 }
 

@@ -21,6 +21,18 @@ driver::BusResult ApproxMmio::write(uint32_t addr, uint32_t data) { return from_
 
 driver::BusResult ApproxMmio::read(uint32_t addr, uint32_t& data) { return from_tlm(bus_.read(addr, data)); }
 
+uint32_t ApproxMmio::poll(uint32_t addr, const std::function<bool(uint32_t)>& done, uint64_t deadline_ps,
+                          uint64_t& reads) {
+  const bool unchanged_between_events = sc::ApproxChip::read_is_state(addr);
+  uint64_t quiet_until_ps = 0;
+  for (;;) {
+    const uint32_t v = read32(addr);
+    ++reads;
+    if (done(v) || now_ps() >= deadline_ps) return v;
+    if (unchanged_between_events) reads += bus_.skip_unchanged_reads(deadline_ps, quiet_until_ps);
+  }
+}
+
 bool ApproxMmio::wait_interrupt(uint64_t timeout_ps) {
   return bus_.wait_until(chip_.irq_event(), [this] { return chip_.irq(); }, timeout_ps);
 }

@@ -25,6 +25,11 @@ class ApproxMmio final : public driver::Mmio {
   driver::BusResult read(uint32_t addr, uint32_t& data) override;
   uint64_t now_ps() override { return bus_.now_ps(); }
   bool wait_interrupt(uint64_t timeout_ps) override;
+  // Reads of a register the chip cannot change between its events (a STATUS poll for FIFO
+  // space) are simulated only where the chip does something: the count, the values and the
+  // host's time are those of every read made (HostBus::skip_unchanged_reads).
+  uint32_t poll(uint32_t addr, const std::function<bool(uint32_t)>& done, uint64_t deadline_ps,
+                uint64_t& reads) override;
 
  private:
   sc::HostBus& bus_;

@@ -77,6 +77,12 @@ void ApproxChip::batch_done(const WorkBatch& b) {
   }
 }
 
+bool ApproxChip::read_is_state(uint32_t addr) {
+  const bool memory = addr >= MEMORY_BASE && addr - MEMORY_BASE < MEMORY_SIZE;
+  const bool counter = addr >= COUNTER_BASE && addr < COUNTER_BASE + 4 * COUNTER_COUNT;
+  return !memory && !counter;
+}
+
 uint32_t ApproxChip::status() {
   bool raster = false;
   for (int s = kSetup - kFirstStage; s < kStageCount; ++s) raster = raster || stages_[static_cast<size_t>(s)]->has_work();

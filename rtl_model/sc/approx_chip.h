@@ -74,6 +74,12 @@ class ApproxChip : public sc_core::sc_module, private chip::ImmediateSource, pri
   const chip::HostInterface& host() const { return st_.host; }
   const TimingConfig& config() const { return st_.cfg; }
   uint64_t cycle_ps() const { return st_.cycle_ps; }
+  // Whether a host read of `addr` returns a function of the chip's state and changes nothing,
+  // so reads between two events of the kernel all return one value: true for the registers,
+  // not for video memory (its reads wait for the pipeline and take memory time) nor for the
+  // counters (the timing ones count time itself).
+  static bool read_is_state(uint32_t addr);
+
   // The interrupt line: irq() is its level, irq_event() fires when a cause is raised.
   bool irq() const { return st_.host.irq(); }
   const sc_core::sc_event& irq_event() const { return st_.irq_changed; }

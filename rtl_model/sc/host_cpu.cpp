@@ -1,5 +1,6 @@
 #include "rtl_model/sc/host_cpu.h"
 
+#include <algorithm>
 #include <cmath>
 #include <utility>
 
@@ -16,6 +17,7 @@ sc_time bus_clocks(const BusParams& p, uint32_t clocks) {
 HostBus::HostBus(tlm_utils::simple_initiator_socket<HostCpu>& socket, const BusParams& p)
     : socket_(socket), write_cost_(bus_clocks(p, p.write_clocks)), read_cost_(bus_clocks(p, p.read_clocks)) {
   tlm_utils::tlm_quantumkeeper::set_global_quantum(sc_time(p.quantum_ns, sc_core::SC_NS));
+  quantum_ps_ = tlm_utils::tlm_quantumkeeper::get_global_quantum().value();
   qk_.reset();
   trans_.set_data_length(4);
   trans_.set_streaming_width(4);
@@ -32,6 +34,7 @@ tlm::tlm_response_status HostBus::access(tlm::tlm_command cmd, uint32_t addr, ui
   trans_.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
   sc_time delay = qk_.get_local_time();
   socket_->b_transport(trans_, delay);
+  if (cmd == tlm::TLM_READ_COMMAND) read_at_ps_ = sc_core::sc_time_stamp().value();
   const sc_time cost = cmd == tlm::TLM_WRITE_COMMAND ? write_cost_ : read_cost_;
   delay += cost;
   bus_ps_ += cost.value();
@@ -51,6 +54,41 @@ tlm::tlm_response_status HostBus::read(uint32_t addr, uint32_t& data) {
   const tlm::tlm_response_status s = access(tlm::TLM_READ_COMMAND, addr, data);
   if (s != tlm::TLM_OK_RESPONSE) data = 0xFFFFFFFFu;  // a master abort reads as all ones on PCI
   return s;
+}
+
+uint64_t HostBus::skip_unchanged_reads(uint64_t deadline_ps, uint64_t& quiet_until_ps) {
+  const uint64_t kernel = sc_core::sc_time_stamp().value();
+  if (kernel == read_at_ps_) {
+    const uint64_t gap = sc_core::sc_time_to_pending_activity(sc_core::sc_get_curr_simcontext()).value();
+    quiet_until_ps = gap > UINT64_MAX - kernel ? UINT64_MAX : kernel + gap;
+  } else if (kernel >= quiet_until_ps) {
+    return 0;  // the kernel has synced through the chip's next activity since the last read
+  }
+  const uint64_t limit = std::min(quiet_until_ps, deadline_ps);
+  const uint64_t cost = read_cost_.value();
+  // The state access() and the target's wait would leave: the kernel's time as the reads would
+  // have moved it, the keeper's local time and its next sync point (tlm_quantumkeeper's rules,
+  // with tlm_global_quantum's next multiple of the quantum).
+  uint64_t at = kernel, local = qk_.get_local_time().value(), sync_at = qk_.next_sync_ps();
+  uint64_t n = 0;
+  while (at + local + cost < limit) {
+    at += local;  // HostTarget::b_transport waits out the annotated delay before it reads
+    local = cost;
+    ++n;
+    if (at + local >= sync_at) {  // need_sync(), then sync()
+      at += local;
+      local = 0;
+      sync_at = at + (quantum_ps_ ? quantum_ps_ - at % quantum_ps_ : 0);
+    }
+  }
+  if (n == 0) return 0;
+  reads_ += n;
+  skipped_reads_ += n;
+  bus_ps_ += n * cost;
+  qk_.restore(local, sync_at);
+  // Nothing is pending before `at`, so the kernel gets there with nothing to do on the way.
+  if (at > kernel) sc_core::wait(sc_time::from_value(at - kernel));
+  return n;
 }
 
 void HostBus::wait_until(const sc_core::sc_event& e, const std::function<bool()>& ready) {

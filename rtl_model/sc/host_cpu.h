@@ -20,6 +20,18 @@ namespace rg1::sc {
 
 class HostCpu;
 
+// tlm_quantumkeeper, with its next sync point open to HostBus, which accounts for reads the
+// kernel did not have to see (HostBus::skip_unchanged_reads) and must leave the keeper as those
+// reads would have.
+class HostQuantumKeeper : public tlm_utils::tlm_quantumkeeper {
+ public:
+  uint64_t next_sync_ps() const { return m_next_sync_point.value(); }
+  void restore(uint64_t local_ps, uint64_t next_sync_ps) {
+    m_local_time = sc_core::sc_time::from_value(local_ps);
+    m_next_sync_point = sc_core::sc_time::from_value(next_sync_ps);
+  }
+};
+
 // The host's bus port: single 32-bit accesses with their TLM response (TLM_OK_RESPONSE,
 // TLM_ADDRESS_ERROR_RESPONSE for a bus error, TLM_GENERIC_ERROR_RESPONSE for a write the
 // register dropped as a bad value; see host_target.h).
@@ -45,18 +57,34 @@ class HostBus {
   // The same with a bound: gives up after `timeout_ps` of simulated time; returns ready().
   bool wait_until(const sc_core::sc_event& e, const std::function<bool()>& ready, uint64_t timeout_ps);
 
+  // Accounts for the reads this host would issue next, one after another, that cannot see a
+  // change: while the read after each still starts before the kernel's next pending activity
+  // and before `deadline_ps`, no process of the chip can run in between, so the register reads
+  // as it did. Each such read costs its bus time and moves the host's clock and quantum keeper
+  // exactly as a simulated one would; none enters the kernel. The read just before the next
+  // activity stays a real one, so the next access meets the kernel as it did without the skip.
+  // For a poll: call it after each read of one register whose read is a function of the chip's
+  // state and changes nothing (ApproxChip::read_is_state), with no other access in between.
+  // `quiet_until_ps` (0 at the poll's start) carries the time of the chip's next activity from
+  // call to call, so a sync with nothing on the way does not end the skipping. Returns the reads
+  // accounted for.
+  uint64_t skip_unchanged_reads(uint64_t deadline_ps, uint64_t& quiet_until_ps);
+
   uint64_t writes() const { return writes_; }
-  uint64_t reads() const { return reads_; }
+  uint64_t reads() const { return reads_; }  // including those skip_unchanged_reads accounted for
+  uint64_t skipped_reads() const { return skipped_reads_; }
   uint64_t bus_ps() const { return bus_ps_; }
 
  private:
   tlm::tlm_response_status access(tlm::tlm_command cmd, uint32_t addr, uint32_t& data);
 
   tlm_utils::simple_initiator_socket<HostCpu>& socket_;
-  tlm_utils::tlm_quantumkeeper qk_;
+  HostQuantumKeeper qk_;
   tlm::tlm_generic_payload trans_;
   sc_core::sc_time write_cost_, read_cost_;
-  uint64_t writes_ = 0, reads_ = 0, bus_ps_ = 0;
+  uint64_t quantum_ps_;
+  uint64_t read_at_ps_ = UINT64_MAX;  // the kernel's time when the last read was answered
+  uint64_t writes_ = 0, reads_ = 0, skipped_reads_ = 0, bus_ps_ = 0;
 };
 
 class HostCpu : public sc_core::sc_module {

@@ -130,3 +130,145 @@ TEST(Timing, CounterResetZeroesTheTimingCounters) {
   EXPECT_LT(after, 1000u);
   EXPECT_EQ(busy_after, 0u);
 }
+
+namespace {
+// Forwards every access and keeps each one with the host's time. It does not override poll(),
+// so a poll through it is Mmio's plain loop: every read enters the kernel.
+class Logged final : public driver::Mmio {
+ public:
+  struct Access {
+    bool write;
+    uint32_t addr, data;
+    uint64_t ps;
+    bool operator==(const Access& o) const { return write == o.write && addr == o.addr && data == o.data && ps == o.ps; }
+  };
+  explicit Logged(driver::Mmio& inner) : inner_(inner) {}
+  driver::BusResult write(uint32_t addr, uint32_t data) override {
+    log.push_back({true, addr, data, inner_.now_ps()});
+    return inner_.write(addr, data);
+  }
+  driver::BusResult read(uint32_t addr, uint32_t& data) override {
+    const uint64_t t = inner_.now_ps();
+    const driver::BusResult r = inner_.read(addr, data);
+    log.push_back({false, addr, data, t});
+    return r;
+  }
+  uint64_t now_ps() override { return inner_.now_ps(); }
+  bool wait_interrupt(uint64_t timeout_ps) override { return inner_.wait_interrupt(timeout_ps); }
+  std::vector<Access> log;
+
+ private:
+  driver::Mmio& inner_;
+};
+
+// The same, handing polls on to the bus below (the approx board's, which skips reads).
+class LoggedPolls final : public driver::Mmio {
+ public:
+  explicit LoggedPolls(driver::Mmio& inner) : inner_(inner), logged_(inner) {}
+  driver::BusResult write(uint32_t addr, uint32_t data) override { return logged_.write(addr, data); }
+  driver::BusResult read(uint32_t addr, uint32_t& data) override { return logged_.read(addr, data); }
+  uint64_t now_ps() override { return inner_.now_ps(); }
+  bool wait_interrupt(uint64_t timeout_ps) override { return inner_.wait_interrupt(timeout_ps); }
+  uint32_t poll(uint32_t addr, const std::function<bool(uint32_t)>& done, uint64_t deadline_ps,
+                uint64_t& reads) override {
+    const uint64_t t = inner_.now_ps();
+    const uint32_t v = inner_.poll(addr, done, deadline_ps, reads);
+    polls.push_back({t, v});
+    return v;
+  }
+  std::vector<Logged::Access>& log() { return logged_.log; }
+  std::vector<std::pair<uint64_t, uint32_t>> polls;
+
+ private:
+  driver::Mmio& inner_;
+  Logged logged_;
+};
+
+struct PollRun {
+  std::vector<Logged::Access> accesses;  // every write, and every read outside the polls
+  driver::DriverStats stats;
+  uint64_t bus_ps = 0, end_ps = 0, kernel_ps = 0, reads = 0, skipped = 0;
+  std::vector<uint32_t> counters;
+};
+
+// A driver whose command FIFO fills: clears of the whole screen, each milliseconds of memory
+// time, then a triangle strip and a fence, so the host spends most of the run polling STATUS.
+PollRun poll_heavy_run(bool skipping) {
+  test::BareChip b;
+  PollRun r;
+  b.run([&](sc::HostBus& bus) {
+    platform::ApproxMmio mmio(bus, b.chip());
+    Logged plain(mmio);
+    LoggedPolls passing(mmio);
+    driver::Mmio& m = skipping ? static_cast<driver::Mmio&>(passing) : plain;
+    driver::Device dev(m, 4u << 20);
+    dev.configure({});
+    for (int i = 0; i < 516; ++i) dev.clear(true, true, 0xFF000000u | static_cast<uint32_t>(i), 0xFFFF);
+    dev.wait_fence(dev.fence());
+    r.stats = dev.stats();
+    r.bus_ps = bus.bus_ps();
+    r.reads = bus.reads();
+    r.skipped = bus.skipped_reads();
+    r.end_ps = bus.now_ps();
+    r.kernel_ps = sc_core::sc_time_stamp().value();
+    for (uint32_t c = 0; c < COUNTER_COUNT; ++c) r.counters.push_back(bus.read32(COUNTER_BASE + 4 * c));
+    r.accesses = skipping ? passing.log() : plain.log;
+  });
+  return r;
+}
+}  // namespace
+
+TEST(HostPoll, SkippedStatusReadsAreTheReadsTheyStandFor) {
+  const PollRun every = poll_heavy_run(false), skipped = poll_heavy_run(true);
+  ASSERT_GT(every.stats.fifo_polls, 100000u);  // the host did spend the run polling
+  EXPECT_EQ(every.skipped, 0u);
+  // Almost every poll was accounted for without the kernel ...
+  EXPECT_GT(skipped.skipped, every.stats.fifo_polls * 9 / 10);
+  // ... and nothing the driver or the chip can see differs: the polls' count, the bus time,
+  // the time of every other access, and every counter, time-based ones included.
+  EXPECT_EQ(skipped.stats.fifo_polls, every.stats.fifo_polls);
+  EXPECT_EQ(skipped.stats.reads, every.stats.reads);
+  EXPECT_EQ(skipped.reads, every.reads);
+  EXPECT_EQ(skipped.bus_ps, every.bus_ps);
+  EXPECT_EQ(skipped.end_ps, every.end_ps);
+  EXPECT_EQ(skipped.kernel_ps, every.kernel_ps);
+  EXPECT_EQ(skipped.counters, every.counters);
+  std::vector<Logged::Access> outside_polls;  // the plain run logged its polls' reads too
+  for (const Logged::Access& a : every.accesses)
+    if (a.write || a.addr != STATUS) outside_polls.push_back(a);
+  std::vector<Logged::Access> skipped_outside;
+  for (const Logged::Access& a : skipped.accesses)
+    if (a.write || a.addr != STATUS) skipped_outside.push_back(a);
+  EXPECT_EQ(skipped_outside, outside_polls);
+}
+
+TEST(HostPoll, APollThatCannotEndStopsAtItsDeadlineWithTheReadsItWouldHaveMade) {
+  // Nothing in the chip is pending (scanout off, no work): every read after the first is
+  // accounted for at once, up to the deadline, as the plain loop would make them.
+  sc::TimingConfig cfg;
+  cfg.scanout.enabled = false;
+  for (const bool skipping : {false, true}) {
+    test::BareChip b(cfg);
+    uint64_t reads = 0, end_ps = 0, start_ps = 0, skipped = 0;
+    uint32_t last = 0;
+    constexpr uint64_t kDeadline = 20'000'000'000ull;  // 20 ms
+    b.run([&](sc::HostBus& bus) {
+      platform::ApproxMmio mmio(bus, b.chip());
+      Logged plain(mmio);
+      driver::Mmio& m = skipping ? static_cast<driver::Mmio&>(mmio) : plain;
+      start_ps = m.now_ps();
+      last = m.poll(STATUS, [](uint32_t v) { return status::BUSY.get(v) != 0; }, start_ps + kDeadline, reads);
+      end_ps = m.now_ps();
+      skipped = bus.skipped_reads();
+    });
+    const sc::BusParams p;
+    const uint64_t read_ps = bus_ps(p, p.read_clocks);
+    SCOPED_TRACE(skipping ? "skipping" : "every read");
+    EXPECT_EQ(status::BUSY.get(last), 0u);
+    // The loop ends after the first read that ends at or past the deadline.
+    EXPECT_EQ(reads, (kDeadline + read_ps - 1) / read_ps);
+    EXPECT_EQ(end_ps - start_ps, reads * read_ps);
+    // The first read, and the last one before the deadline, reach the chip.
+    EXPECT_EQ(skipped, skipping ? reads - 2 : 0u);
+  }
+}
