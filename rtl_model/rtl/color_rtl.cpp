@@ -12,14 +12,6 @@
 
 namespace rg1::rtl {
 
-namespace {
-
-// Cycles without any handshake after which run() gives up: only a hung pipeline (or a memory
-// that never takes a write) gets there.
-constexpr uint64_t kWatchdogCycles = 100000;
-
-}  // namespace
-
 struct ColorUnitRtl::Impl : VerilatedUnit<Vrg1_color> {
   explicit Impl(const ColorRtlEnv& e)
       : VerilatedUnit<Vrg1_color>("color", [](auto& t) {
@@ -48,15 +40,14 @@ struct ColorUnitRtl::Impl : VerilatedUnit<Vrg1_color> {
     const uint32_t written0 = top->cnt_written_o;
     size_t next_in = 0;
     bool in_offered = false;
-    uint64_t last_progress = cycle;
+    HandshakeWatchdog watchdog(cycle);
 
     while (next_in < n || !top->idle_o) {
       // Drive this cycle's inputs. A valid, once raised, stays up until its handshake.
       if (!in_offered && next_in < n && !rng.chance(env.in_stall)) in_offered = true;
       top->in_valid_i = in_offered;
       if (in_offered) drive(s[next_in]);
-      const bool wr_ready = !rng.chance(env.wr_stall);
-      top->mem_wr_ready_i = wr_ready;
+      writes.drive(*top, rng, env.wr_stall);
 
       top->clk_i = 0;
       top->eval();
@@ -69,21 +60,13 @@ struct ColorUnitRtl::Impl : VerilatedUnit<Vrg1_color> {
         in_offered = false;
         progress = true;
       }
-      if (top->mem_wr_valid_o && wr_ready) {
-        write_word(mem, top->mem_wr_addr_o, top->mem_wr_data_o, top->mem_wr_strb_o);
-        ++st.mem_writes;
-        progress = true;
-      }
+      progress |= writes.handshake(*top, mem, st.mem_writes);
 
       top->clk_i = 1;
       top->eval();
       wave.high(cycle);
       ++cycle;
-      if (progress) {
-        last_progress = cycle;
-      } else if (cycle - last_progress > kWatchdogCycles) {
-        throw std::runtime_error("ColorUnitRtl: no handshake for too long (memory never ready?)");
-      }
+      watchdog.cycle_done(progress, cycle, "ColorUnitRtl", "memory never ready?");
     }
     st.cycles = cycle - start;
     st.written = top->cnt_written_o - written0;
@@ -92,6 +75,7 @@ struct ColorUnitRtl::Impl : VerilatedUnit<Vrg1_color> {
 
   ColorRtlEnv env;
   StallRng rng;
+  WritePort writes;
   std::vector<ColorSample> scratch;  // process_span's samples, kept to avoid an allocation per span
   uint64_t cycle = 0;
 };

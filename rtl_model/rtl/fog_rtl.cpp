@@ -13,10 +13,6 @@ namespace rg1::rtl {
 
 namespace {
 
-// Cycles without any handshake after which run() gives up: only a hung pipeline (or a colour
-// write that never takes a result) gets there.
-constexpr uint64_t kWatchdogCycles = 100000;
-
 // FOG_CTRL.MODE values (rg1_regs.json) and the unit's decode inputs for each core::FogFunc.
 struct PortFunc {
   uint8_t mode;
@@ -62,7 +58,7 @@ struct FogUnitRtl::Impl : VerilatedUnit<Vrg1_fog> {
     const uint64_t start = cycle;
     size_t next_in = 0, next_out = 0;
     bool in_offered = false;
-    uint64_t last_progress = cycle;
+    HandshakeWatchdog watchdog(cycle);
 
     while (next_in < n || !top->idle_o) {
       // A valid, once raised, stays up until its handshake.
@@ -93,11 +89,7 @@ struct FogUnitRtl::Impl : VerilatedUnit<Vrg1_fog> {
       top->eval();
       wave.high(cycle);
       ++cycle;
-      if (progress) {
-        last_progress = cycle;
-      } else if (cycle - last_progress > kWatchdogCycles) {
-        throw std::runtime_error("FogUnitRtl: no handshake for too long (output never ready?)");
-      }
+      watchdog.cycle_done(progress, cycle, "FogUnitRtl", "output never ready?");
     }
     if (next_out != n) throw std::runtime_error("FogUnitRtl: fewer results than samples");
     st.cycles = cycle - start;

@@ -12,11 +12,6 @@ namespace rg1::rtl {
 
 namespace {
 
-// Cycles without any handshake after which run() gives up. The longest quiet stretch the unit
-// has is a triangle's 18 set-up clocks plus its empty rows (at most 4095), so only a hung
-// pipeline or an environment that never becomes ready reaches it.
-constexpr uint64_t kWatchdogCycles = 100000;
-
 constexpr uint32_t kTagMask = 0xFFFF;  // the RTL's TagW = 16
 
 void check_job(const core::RasterJob& j, size_t index) {
@@ -79,7 +74,7 @@ struct RasterRtl::Impl : VerilatedUnit<Vrg1_raster> {
     const uint64_t start = cycle;
     size_t next_in = 0;
     bool offered = false;
-    uint64_t last_progress = cycle;
+    HandshakeWatchdog watchdog(cycle);
     // The span being received, and the job the last sample belonged to.
     bool open = false;
     core::RasterSpan cur;
@@ -150,11 +145,7 @@ struct RasterRtl::Impl : VerilatedUnit<Vrg1_raster> {
       top->eval();
       wave.high(cycle);
       ++cycle;
-      if (progress) {
-        last_progress = cycle;
-      } else if (cycle - last_progress > kWatchdogCycles) {
-        throw std::runtime_error("RasterRtl: no handshake for too long (environment never ready?)");
-      }
+      watchdog.cycle_done(progress, cycle, "RasterRtl", "environment never ready?");
     }
     if (open) throw std::runtime_error("RasterRtl: idle inside a span");
     st.cycles = cycle - start;

@@ -1,6 +1,5 @@
 #include "rtl_model/rtl/resolve_rtl.h"
 
-#include <deque>
 #include <stdexcept>
 
 #include "rtl_model/rtl/sim_env.h"
@@ -10,19 +9,6 @@
 #include "rtl_model/rtl/verilated_unit.h"
 
 namespace rg1::rtl {
-
-namespace {
-
-// Cycles without any handshake after which run() gives up: far above any latency the tests
-// use; only a hung pipeline (or a memory that never answers) gets there.
-constexpr uint64_t kWatchdogCycles = 100000;
-
-struct PendingRead {
-  uint32_t data;
-  uint64_t ready_at;  // first cycle the response may be presented
-};
-
-}  // namespace
 
 struct ResolveUnitRtl::Impl : VerilatedUnit<Vrg1_resolve> {
   explicit Impl(const ResolveRtlEnv& e)
@@ -39,7 +25,6 @@ struct ResolveUnitRtl::Impl : VerilatedUnit<Vrg1_resolve> {
     ResolveRtlStats st;
     const uint64_t start = cycle;
     const uint32_t pixels0 = top->cnt_pixels_o;
-    const uint32_t latency = env.read_latency ? env.read_latency : 1;
     top->job_src_i = j.sample_base;
     top->job_plane_i = j.plane_bytes;
     top->job_src_pitch_i = j.sample_pitch;
@@ -51,20 +36,14 @@ struct ResolveUnitRtl::Impl : VerilatedUnit<Vrg1_resolve> {
     top->job_count_i = static_cast<uint8_t>(j.count & 31u);
     top->job_format_i = j.rgb565 ? 1 : 0;
     top->job_dither_i = j.dither;
-    bool job_offered = true, rsp_offered = false;
-    uint64_t last_progress = cycle;
-    reads.clear();
+    bool job_offered = true;
+    HandshakeWatchdog watchdog(cycle);
+    reads.start(env.read_latency);
 
     while (job_offered || !top->idle_o) {
       top->job_valid_i = job_offered;
-      if (!rsp_offered && !reads.empty() && reads.front().ready_at <= cycle && !rng.chance(env.rd_rsp_stall))
-        rsp_offered = true;
-      top->mem_rd_rsp_valid_i = rsp_offered;
-      if (rsp_offered) top->mem_rd_rsp_data_i = reads.front().data;
-      const bool rd_req_ready = !rng.chance(env.rd_req_stall);
-      const bool wr_ready = !rng.chance(env.wr_stall);
-      top->mem_rd_req_ready_i = rd_req_ready;
-      top->mem_wr_ready_i = wr_ready;
+      reads.drive(*top, cycle, rng, env.rd_rsp_stall, env.rd_req_stall);
+      writes.drive(*top, rng, env.wr_stall);
 
       top->clk_i = 0;
       top->eval();
@@ -76,36 +55,19 @@ struct ResolveUnitRtl::Impl : VerilatedUnit<Vrg1_resolve> {
         job_offered = false;
         progress = true;
       }
-      if (rsp_offered && top->mem_rd_rsp_ready_o) {
-        reads.pop_front();
-        rsp_offered = false;
-        progress = true;
-      }
-      // The read samples memory before this cycle's write lands (the output never overlaps
-      // the sample planes, so the order cannot matter).
-      if (top->mem_rd_req_valid_o && rd_req_ready) {
-        reads.push_back({read_word(mem, top->mem_rd_req_addr_o), cycle + latency});
-        ++st.mem_reads;
-        progress = true;
-      }
-      if (top->mem_wr_valid_o && wr_ready) {
-        write_word(mem, top->mem_wr_addr_o, top->mem_wr_data_o, top->mem_wr_strb_o);
-        ++st.mem_writes;
-        progress = true;
-      }
+      // (The output never overlaps the sample planes, so a read's order against this cycle's
+      // write cannot matter.)
+      progress |= reads.handshake(*top, mem, cycle, st.mem_reads);
+      progress |= writes.handshake(*top, mem, st.mem_writes);
 
       top->clk_i = 1;
       top->eval();
       wave.high(cycle);
       ++cycle;
-      if (progress) {
-        last_progress = cycle;
-      } else if (cycle - last_progress > kWatchdogCycles) {
-        throw std::runtime_error("ResolveUnitRtl: no handshake for too long (memory never ready?)");
-      }
+      watchdog.cycle_done(progress, cycle, "ResolveUnitRtl", "memory never ready?");
     }
     top->job_valid_i = 0;
-    if (!reads.empty()) throw std::runtime_error("ResolveUnitRtl: idle with reads unanswered");
+    if (!reads.idle()) throw std::runtime_error("ResolveUnitRtl: idle with reads unanswered");
     st.cycles = cycle - start;
     st.pixels = top->cnt_pixels_o - pixels0;
     return st;
@@ -113,7 +75,8 @@ struct ResolveUnitRtl::Impl : VerilatedUnit<Vrg1_resolve> {
 
   ResolveRtlEnv env;
   StallRng rng;
-  std::deque<PendingRead> reads;
+  ReadPort reads;
+  WritePort writes;
   uint64_t cycle = 0;
 };
 

@@ -12,10 +12,6 @@ namespace rg1::rtl {
 
 namespace {
 
-// Cycles without any handshake after which run() gives up. A triangle takes at most 24 clocks,
-// so only an environment that never becomes ready (or a hung pipeline) reaches it.
-constexpr uint64_t kWatchdogCycles = 100000;
-
 __extension__ typedef unsigned __int128 u128;  // GCC and Clang, as core::i128
 
 constexpr uint32_t kTagMask = 0xFFFF;  // the RTL's TagW = 16
@@ -129,7 +125,7 @@ struct SetupRtl::Impl : VerilatedUnit<Vrg1_setup> {
     const uint64_t start = cycle;
     size_t next_in = 0, next_out = 0;
     bool offered = false;
-    uint64_t last_progress = cycle;
+    HandshakeWatchdog watchdog(cycle);
 
     while (next_out < n) {
       if (!offered && next_in < n && !rng.chance(env.in_stall)) {
@@ -163,11 +159,7 @@ struct SetupRtl::Impl : VerilatedUnit<Vrg1_setup> {
       top->eval();
       wave.high(cycle);
       ++cycle;
-      if (progress) {
-        last_progress = cycle;
-      } else if (cycle - last_progress > kWatchdogCycles) {
-        throw std::runtime_error("SetupRtl: no handshake for too long (environment never ready?)");
-      }
+      watchdog.cycle_done(progress, cycle, "SetupRtl", "environment never ready?");
     }
     top->in_valid_i = 0;
     top->out_ready_i = 0;

@@ -1,6 +1,5 @@
 #include "rtl_model/rtl/zunit_rtl.h"
 
-#include <deque>
 #include <stdexcept>
 #include <vector>
 
@@ -14,16 +13,7 @@ namespace rg1::rtl {
 
 namespace {
 
-// Cycles without any handshake after which run() gives up: far above any latency the
-// environment can configure, so only a hung pipeline reaches it.
-constexpr uint64_t kWatchdogCycles = 100000;
-
 constexpr uint32_t kTagMask = 0xFFFF;  // the RTL's TagW = 16
-
-struct PendingRead {
-  uint32_t data;      // captured at the request handshake, before that cycle's write
-  uint64_t ready_at;  // first cycle the response may be presented
-};
 
 }  // namespace
 
@@ -41,9 +31,9 @@ struct ZUnitRtl::Impl : VerilatedUnit<Vrg1_zunit> {
     const uint64_t start = cycle;
     const uint32_t failed0 = top->cnt_z_failed_o, writes0 = top->cnt_z_writes_o;
     size_t next_in = 0, next_out = 0;
-    bool in_offered = false, rsp_offered = false;
-    uint64_t last_progress = cycle;
-    const uint32_t latency = env.read_latency ? env.read_latency : 1;
+    bool in_offered = false;
+    HandshakeWatchdog watchdog(cycle);
+    reads.start(env.read_latency);
 
     while (next_out < n || !top->idle_o) {
       // Drive this cycle's inputs. A valid, once raised, stays up until its handshake.
@@ -59,16 +49,9 @@ struct ZUnitRtl::Impl : VerilatedUnit<Vrg1_zunit> {
         top->in_z24_i = x.z24;
         top->in_tag_i = static_cast<uint16_t>(next_in & kTagMask);
       }
-      if (!rsp_offered && !reads.empty() && reads.front().ready_at <= cycle &&
-          !rng.chance(env.rd_rsp_stall))
-        rsp_offered = true;
-      top->mem_rd_rsp_valid_i = rsp_offered;
-      if (rsp_offered) top->mem_rd_rsp_data_i = reads.front().data;
-      const bool rd_req_ready = !rng.chance(env.rd_req_stall);
-      const bool wr_ready = !rng.chance(env.wr_stall);
+      reads.drive(*top, cycle, rng, env.rd_rsp_stall, env.rd_req_stall);
+      writes.drive(*top, rng, env.wr_stall);
       const bool out_ready = !rng.chance(env.out_stall);
-      top->mem_rd_req_ready_i = rd_req_ready;
-      top->mem_wr_ready_i = wr_ready;
       top->out_ready_i = out_ready;
 
       top->clk_i = 0;
@@ -88,33 +71,15 @@ struct ZUnitRtl::Impl : VerilatedUnit<Vrg1_zunit> {
         pass[next_out++] = top->out_pass_o ? 1 : 0;
         progress = true;
       }
-      if (rsp_offered && top->mem_rd_rsp_ready_o) {
-        reads.pop_front();
-        rsp_offered = false;
-        progress = true;
-      }
-      // The read samples memory before this cycle's write lands: the stalest data the contract
-      // allows, so forwarding in the RTL is what keeps results right.
-      if (top->mem_rd_req_valid_o && rd_req_ready) {
-        reads.push_back({read_word(mem, top->mem_rd_req_addr_o), cycle + latency});
-        ++st.mem_reads;
-        progress = true;
-      }
-      if (top->mem_wr_valid_o && wr_ready) {
-        write_word(mem, top->mem_wr_addr_o, top->mem_wr_data_o, top->mem_wr_strb_o);
-        ++st.mem_writes;
-        progress = true;
-      }
+      // Reads see memory before this cycle's write, so the RTL's forwarding keeps results right.
+      progress |= reads.handshake(*top, mem, cycle, st.mem_reads);
+      progress |= writes.handshake(*top, mem, st.mem_writes);
 
       top->clk_i = 1;
       top->eval();
       wave.high(cycle);
       ++cycle;
-      if (progress) {
-        last_progress = cycle;
-      } else if (cycle - last_progress > kWatchdogCycles) {
-        throw std::runtime_error("ZUnitRtl: no handshake for too long (environment never ready?)");
-      }
+      watchdog.cycle_done(progress, cycle, "ZUnitRtl", "environment never ready?");
     }
     st.cycles = cycle - start;
     st.z_failed = top->cnt_z_failed_o - failed0;
@@ -124,7 +89,8 @@ struct ZUnitRtl::Impl : VerilatedUnit<Vrg1_zunit> {
 
   ZRtlEnv env;
   StallRng rng;
-  std::deque<PendingRead> reads;
+  ReadPort reads;
+  WritePort writes;
   std::vector<ZSample> scratch;  // process_span's samples, kept to avoid an allocation per span
   uint64_t cycle = 0;
 };

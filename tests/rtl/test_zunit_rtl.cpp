@@ -467,3 +467,30 @@ TEST(Rtl, TraceToAnUnwritablePathSaysWhich) {
   uint8_t pass = 0;
   EXPECT_GT(rtl.run(&s, 1, mem, &pass).cycles, 0u);
 }
+
+TEST(Rtl, AMemoryThatIsNeverReadyEndsTheRunWithAnError) {
+  // Memory refusing every read request: no handshake after the first sample is taken, and the
+  // environment's watchdog ends the run rather than spinning for ever.
+  ZRtlEnv stuck;
+  stuck.rd_req_stall = 256;
+  ZUnitRtl rtl(stuck);
+  VideoMemory mem(64);
+  const ZSample s[] = {{0, int64_t{100} << 24, DepthFunc::Less, true, true, false},
+                       {2, int64_t{200} << 24, DepthFunc::Less, true, true, false}};
+  uint8_t pass[2] = {9, 9};
+  try {
+    rtl.run(s, 2, mem, pass);
+    ADD_FAILURE() << "a memory that never takes a request must end the run";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("no handshake"), std::string::npos) << e.what();
+  }
+  // Under a memory that answers, the same samples pass, each with one read and one write.
+  ZUnitRtl fresh;
+  VideoMemory ok(64);
+  for (uint32_t i = 0; i < 64; i += 2) *ok.raw(i) = 0xFF, *ok.raw(i + 1) = 0xFF;
+  const ZRtlStats st = fresh.run(s, 2, ok, pass);
+  EXPECT_EQ(pass[0], 1);
+  EXPECT_EQ(pass[1], 1);
+  EXPECT_EQ(st.mem_reads, 2u);
+  EXPECT_EQ(st.mem_writes, 2u);
+}
