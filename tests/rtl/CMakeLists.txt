@@ -36,3 +36,13 @@ target_link_libraries(rg1_rtl_resolve_bench PRIVATE rg1_options rg1_rtl_resolve)
 # SDRAM controller model speed, RTL and C++ reference: run by hand, quoted in docs/rtl.md.
 add_executable(rg1_memctl_bench bench_memctl_rtl.cpp)
 target_link_libraries(rg1_memctl_bench PRIVATE rg1_options rg1_rtl_memctl rg1_mem)
+
+# Every unit benchmark once on a small count, so CI sees each one build and run (their figures
+# come from the full counts, run by hand: docs/rtl.md).
+foreach(bench_and_count
+    "rg1_rtl_bench;20000" "rg1_rtl_color_bench;20000" "rg1_rtl_fog_bench;20000" "rg1_rtl_raster_bench;5"
+    "rg1_rtl_setup_bench;2000" "rg1_rtl_resolve_bench;1" "rg1_memctl_bench;20000")
+  list(GET bench_and_count 0 bench)
+  list(GET bench_and_count 1 count)
+  add_test(NAME Bench.${bench}_Smoke COMMAND ${bench} ${count})
+endforeach()
