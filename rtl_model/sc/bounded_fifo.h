@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <utility>
 #include <vector>
 
 #include <systemc>
@@ -55,35 +56,49 @@ class BoundedFifo {
   bool empty() const { return count_ == 0; }
   bool full() const { return count_ == capacity(); }
 
-  // Blocking ends, for the threads on either side.
-  void put(const T& v) {
-    while (full()) sc_core::wait(read_);
-    push(v);
+  // Blocking ends, for the threads on either side. Entries move in and out: a work batch's
+  // vectors (ranges, bursts) pass down the pipeline without a copy.
+  void put(T v) {
+    while (full()) wait_read();
+    push(std::move(v));
   }
   T get() {
-    while (empty()) sc_core::wait(written_);
+    while (empty()) wait_written();
     return pop();
+  }
+  // Waits for the next push (pop) from the calling thread. The FIFO counts its waiters: an
+  // immediate notification nobody waits for changes nothing (these events are never notified
+  // late), so push and pop notify only when someone waits, which most of the command FIFO's
+  // entries (a host write each) find.
+  void wait_written() {
+    ++written_waiters_;
+    sc_core::wait(written_);
+    --written_waiters_;
+  }
+  void wait_read() {
+    ++read_waiters_;
+    sc_core::wait(read_);
+    --read_waiters_;
   }
 
   // Non-blocking ends, for callers that checked first.
-  void push(const T& v) {
-    buf_[(head_ + count_) % capacity()] = v;
+  void push(T v) {
+    const uint32_t at = head_ + count_;
+    buf_[at >= capacity() ? at - capacity() : at] = std::move(v);
     ++count_;
     occ_.change(count_);
-    written_.notify();
+    if (written_waiters_) written_.notify();
   }
   T pop() {
-    T v = buf_[head_];
-    head_ = (head_ + 1) % capacity();
+    T v = std::move(buf_[head_]);
+    head_ = head_ + 1 == capacity() ? 0 : head_ + 1;
     --count_;
     occ_.change(count_);
-    read_.notify();
+    if (read_waiters_) read_.notify();
     return v;
   }
   const T& front() const { return buf_[head_]; }
 
-  const sc_core::sc_event& written_event() const { return written_; }
-  const sc_core::sc_event& read_event() const { return read_; }
   FifoOccupancy& occupancy() { return occ_; }
   const FifoOccupancy& occupancy() const { return occ_; }
 
@@ -92,6 +107,7 @@ class BoundedFifo {
   uint32_t head_ = 0, count_ = 0;
   FifoOccupancy occ_;
   sc_core::sc_event written_, read_;
+  uint32_t written_waiters_ = 0, read_waiters_ = 0;
 };
 
 }  // namespace rg1::sc

@@ -1,5 +1,7 @@
 #include "rtl_model/sc/command_unit.h"
 
+#include <utility>
+
 namespace rg1::sc {
 
 using namespace rg1::regs;
@@ -36,7 +38,7 @@ void CommandUnit::run() {
         st_.cp_idle = true;
         st_.cp_idled.notify();
         if (st_.quiet()) st_.quieted.notify();
-        while (st_.cmd.empty()) wait(st_.cmd.written_event());
+        while (st_.cmd.empty()) st_.cmd.wait_written();
       }
     }
     st_.cp_idle = false;
@@ -65,7 +67,7 @@ void CommandUnit::execute(const chip::Command& c) {
       recorder_.start_draw(++draws_);
       st_.cp.execute(r, c);
       add_work(region, before);
-      for (const WorkBatch& b : recorder_.batches()) issue(b, region);
+      for (WorkBatch& b : recorder_.batches()) issue(std::move(b), region);
       credit(region, m);
       return;
     }
@@ -112,7 +114,7 @@ void CommandUnit::issue(WorkBatch b, uint32_t region) {
   ++st_.in_flight;
   BatchFifo& f = *st_.into[0];
   if (f.full()) stats_.enter(kBlocked);
-  f.put(b);
+  f.put(std::move(b));
   stats_.enter(kBusy);
 }
 
@@ -165,7 +167,7 @@ void CommandUnit::swap(const chip::Command& c) {
   if (recorder_.resolve_batch(w, resolve)) {
     const uint32_t rr = st_.regions.open(RegionKind::Resolve, st_.swaps_executed, now_ps());
     st_.regions.at(rr).work[static_cast<uint32_t>(Counter::RESOLVED_PIXELS)] = w.resolved_pixels;
-    issue(resolve, rr);
+    issue(std::move(resolve), rr);
     drain();
   }
   ++st_.swaps_executed;

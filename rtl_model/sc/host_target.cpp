@@ -20,7 +20,7 @@ void HostTarget::push(const chip::Command& c, sc_time& delay) {
     wait(delay);
     delay = sc_core::SC_ZERO_TIME;
     const uint64_t t0 = now_ps();
-    while (st_.cmd.full()) wait(st_.cmd.read_event());
+    while (st_.cmd.full()) st_.cmd.wait_read();
     st_.host_stall_ps += now_ps() - t0;
   }
   st_.cmd.push(c);

@@ -17,7 +17,7 @@ PipelineStage::PipelineStage(sc_core::sc_module_name name, Unit unit, uint64_t c
 void PipelineStage::run() {
   for (;;) {
     stats_.enter(kStarved);
-    const WorkBatch b = in_.get();
+    WorkBatch b = in_.get();
     stats_.enter(kBusy);
     const uint64_t start = now_ps();
     const uint64_t compute_end = start + b.cycles[unit_] * cycle_ps_;
@@ -32,10 +32,11 @@ void PipelineStage::run() {
       if (out_->full()) {
         stats_.enter(kBlocked);
         const uint64_t held = now_ps();
-        out_->put(b);
-        regions_.at(b.region).unit[unit_].blocked += (now_ps() - held) / cycle_ps_;
+        const uint32_t region = b.region;
+        out_->put(std::move(b));
+        regions_.at(region).unit[unit_].blocked += (now_ps() - held) / cycle_ps_;
       } else {
-        out_->put(b);
+        out_->put(std::move(b));
       }
     } else if (sink_) {
       sink_->batch_done(b);

@@ -1,5 +1,7 @@
 #include "rtl_model/sc/work_recorder.h"
 
+#include <utility>
+
 #include "rtl_model/sc/cost_model.h"
 
 namespace rg1::sc {
@@ -157,9 +159,16 @@ void WorkRecorder::close_batch(bool last) {
   vertex_at_ += vb;
   batch_index_bytes_ = 0;
   cur_.last = last;
-  out_.push_back(cur_);
+  // The next batch of the draw is likely as long as this one: its vectors start at this size
+  // instead of growing from empty span by span.
+  const size_t n_ranges = cur_.ranges.size(), n_bursts = cur_.bursts.size();
+  out_.push_back(std::move(cur_));
   cur_ = WorkBatch{};
   cur_.draw = draw_;
+  if (!last) {
+    cur_.ranges.reserve(n_ranges);
+    cur_.bursts.reserve(n_bursts);
+  }
 }
 
 WorkBatch WorkRecorder::clear_batch(uint32_t what) {
