@@ -22,9 +22,16 @@ uint64_t tnl_cycles(const CostParams& p, const chip::TriangleWork& t, uint32_t p
 uint64_t clip_cycles(const CostParams& p, const chip::TriangleWork& t);
 uint64_t setup_cycles(const CostParams& p, const chip::TriangleWork& t, int planes);
 
+// a / d for the memory's widths and burst lengths and the pixel pipes, which are powers of two
+// on every board the tunables allow: a shift then (these run several times a span), a division
+// otherwise.
+inline uint64_t div_width(uint64_t a, uint32_t d) {
+  return d != 0 && (d & (d - 1)) == 0 ? a >> __builtin_ctz(d) : a / d;
+}
+
 // Samples spread over the pixel pipes: the busiest pipe sets the time.
 inline uint64_t pipe_cycles(uint64_t per_sample, uint64_t samples, uint32_t pipes) {
-  return (per_sample * samples + pipes - 1) / pipes;
+  return div_width(per_sample * samples + pipes - 1, pipes);
 }
 inline uint64_t raster_span_cycles(const CostParams& p, uint32_t samples, uint32_t pipes) {
   return p.raster_per_span + pipe_cycles(1, samples, pipes);
@@ -33,14 +40,14 @@ inline uint64_t raster_span_cycles(const CostParams& p, uint32_t samples, uint32
 // Cycles (of the memory clock) the SDRAM is occupied by some traffic: its bus words (counted per
 // burst, or else its bytes at the bus width), rounded up to whole bursts, plus row openings.
 inline uint64_t memory_cycles(const MemoryParams& m, const MemTraffic& t) {
-  const uint64_t beats = t.words ? t.words : (t.bytes + m.bus_bytes - 1) / m.bus_bytes;
-  const uint64_t burst = m.burst_length ? m.burst_length : 1;
-  return (beats + burst - 1) / burst * burst + t.row_misses * m.row_miss_cycles;
+  const uint64_t beats = t.words ? t.words : div_width(t.bytes + m.bus_bytes - 1, m.bus_bytes);
+  const uint32_t burst = m.burst_length ? m.burst_length : 1;
+  return div_width(beats + burst - 1, burst) * burst + t.row_misses * m.row_miss_cycles;
 }
 // Bus words a burst over bytes [addr, addr + len) occupies.
 inline uint64_t bus_words(const MemoryParams& m, uint32_t addr, uint32_t len) {
   if (len == 0) return 0;
-  return (uint64_t{addr} + len - 1) / m.bus_bytes - addr / m.bus_bytes + 1;
+  return div_width(uint64_t{addr} + len - 1, m.bus_bytes) - div_width(addr, m.bus_bytes) + 1;
 }
 
 }  // namespace rg1::sc
