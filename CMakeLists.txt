@@ -25,6 +25,7 @@ endif()
 option(RG1_SANITIZE "Build with ASan + UBSan (+ float-cast-overflow)" OFF)
 option(RG1_WERROR "Treat warnings in the project's own code as errors" ON)
 option(RG1_BENCH "Build the benchmarks (needs libbenchmark-dev, libosmesa6-dev)" ON)
+option(RG1_CALLGRIND_RUN "Mark each simulated run for valgrind --tool=callgrind --collect-atstart=no, which then counts the runs' instructions alone (needs valgrind's headers; docs/benchmarks.md)" OFF)
 option(RG1_FUZZ "Build the libFuzzer harnesses of tests/fuzz (clang only; scripts/fuzz.sh)" OFF)
 
 find_package(PkgConfig REQUIRED)

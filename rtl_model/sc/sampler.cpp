@@ -20,8 +20,12 @@ void Sampler::run() {
     wait(sc_core::SC_ZERO_TIME);
     const uint64_t now = now_ps();
     if (now >= next) next += period;  // a vsync sample in between keeps the grid where it was
-    const TimingSnapshot s = snap_();
-    for (TimingObserver* o : st_.observers) o->on_sample(s);
+    bool wanted = false;
+    for (const TimingObserver* o : st_.observers) wanted = wanted || o->wants_samples();
+    if (wanted) {
+      const TimingSnapshot s = snap_();
+      for (TimingObserver* o : st_.observers) o->on_sample(s);
+    }
     // The FIFOs' interval maxima start over with each sample.
     st_.cmd.occupancy().restart_window();
     for (auto& f : st_.into) f->occupancy().restart_window();

@@ -71,6 +71,10 @@ class TimingObserver {
  public:
   virtual ~TimingObserver() = default;
   virtual void on_sample(const TimingSnapshot&) {}
+  // False for an observer that ignores on_sample (a frame grabber): with no observer that wants
+  // them, the sampler keeps its schedule (the FIFOs' interval maxima restart at each sample) but
+  // takes no snapshot.
+  virtual bool wants_samples() const { return true; }
   // A draw, clear, resolve or swap ended (region_stats.h).
   virtual void on_region(const RegionRecord&) {}
   virtual void on_flip(const FlipRecord&) {}

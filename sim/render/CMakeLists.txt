@@ -11,6 +11,9 @@ target_link_libraries(rg1_render PUBLIC rg1_player rg1_driver rg1_scene rg1_comp
   PRIVATE fmt::fmt rg1_core rg1_sc rg1_approx rg1_traces rg1_capture rg1_rtl_zunit rg1_rtl_color rg1_rtl_raster rg1_rtl_setup rg1_rtl_fog rg1_rtl_resolve rg1_rtl_memctl rg1_mem rg1_options)
 # Named chip presets (rg1 render --chip NAME) are read from the project's chips/ folder.
 target_compile_definitions(rg1_render PRIVATE RG1_CHIPS_DIR="${PROJECT_SOURCE_DIR}/chips")
+if(RG1_CALLGRIND_RUN)
+  target_compile_definitions(rg1_render PRIVATE RG1_CALLGRIND_RUN)
+endif()
 
 # The Pareto plot (rg1 sweep-merge --pareto), drawn by PLplot (Debian: libplplot-dev, installed
 # by scripts/setup.sh); only the command-line tool links it.

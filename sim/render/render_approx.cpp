@@ -8,6 +8,7 @@
 #include <deque>
 #include <exception>
 #include <memory>
+#include <optional>
 
 #include "platform/approx_board.h"
 #include "rtl_model/sc/approx_chip.h"
@@ -20,6 +21,17 @@
 #include "traces/csv_trace.h"
 #include "traces/timeline.h"
 #include "traces/trace_files.h"
+
+// RG1_CALLGRIND_RUN (a CMake option): callgrind counts instructions between the two toggles
+// only, so `valgrind --tool=callgrind --collect-atstart=no` measures the run without start-up,
+// tear-down or the tool. A function-name toggle cannot do this: the kernel's coroutines switch
+// stacks under callgrind's call tracking.
+#ifdef RG1_CALLGRIND_RUN
+#include <valgrind/callgrind.h>
+#define RG1_RUN_MARK() CALLGRIND_TOGGLE_COLLECT
+#else
+#define RG1_RUN_MARK() ((void)0)
+#endif
 
 // AddressSanitizer's fiber interface, declared weak as libsystemc declares it: present only
 // when the program links the ASan runtime, null (and never called) otherwise.
@@ -72,6 +84,7 @@ void run_kernel() {
 class FrameGrabber final : public sc::TimingObserver {
  public:
   FrameGrabber(const sc::ApproxChip& chip, const RenderOptions& opt, RenderResult& r) : chip_(chip), opt_(opt), r_(r) {}
+  bool wants_samples() const override { return false; }
   void on_flip(const sc::FlipRecord&) override {
     if (!opt_.on_frame && !opt_.keep_frames && chip_.processor().reg(regs::BUFFER_COUNT) > 1) {
       ++r_.frame_count;
@@ -179,10 +192,14 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
 
   sc::HostCpu host("host", opt.timing.bus, [&](sc::HostBus& hb) {
     platform::ApproxMmio chip_bus(hb, chip);
-    capture::Recorder recorder(chip_bus, cap, [&hb] { return hb.now_ps(); });
-    driver::Mmio& recorded = opt.capture_path.empty() ? static_cast<driver::Mmio&>(chip_bus) : recorder;
-    driver::ValidatingMmio validator(recorded);
-    driver::Mmio& bus = opt.validate ? static_cast<driver::Mmio&>(validator) : recorded;
+    // The recorder and the validator exist only when asked for: the validator's register map
+    // (half a megabyte, zeroed) would otherwise be first touched inside every run.
+    std::optional<capture::Recorder> recorder;
+    if (!opt.capture_path.empty()) recorder.emplace(chip_bus, cap, [&hb] { return hb.now_ps(); });
+    driver::Mmio& recorded = recorder ? static_cast<driver::Mmio&>(*recorder) : chip_bus;
+    std::optional<driver::ValidatingMmio> validator;
+    if (opt.validate) validator.emplace(recorded);
+    driver::Mmio& bus = validator ? static_cast<driver::Mmio&>(*validator) : recorded;
     program(bus, [&hb] { return hb.now_ps(); }, r);
     // The run ends when the chip has nothing left to do. The tool watches for that without a
     // bus access, so any host program issuing the same accesses (a replay) ends at the same
@@ -204,6 +221,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   // memory zeroed and first touched) counts in RenderResult::wall_seconds only.
   sc_core::sc_get_curr_simcontext()->initialize(true);
   const auto t_run = std::chrono::steady_clock::now();
+  RG1_RUN_MARK();
   // The kernel returns for a frame the sink should see (a pause) or at the end of the run (the
   // host's sc_stop, or nothing left to do). A sink that throws ends the run.
   std::exception_ptr sink_error;
@@ -217,6 +235,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
     }
     if (sc_core::sc_get_status() != sc_core::SC_PAUSED) break;
   }
+  RG1_RUN_MARK();
   const auto t_end = std::chrono::steady_clock::now();
   const double run_seconds = std::chrono::duration<double>(t_end - t_run).count() - grabber.tool_seconds;
   r.wall_seconds = std::chrono::duration<double>(t_end - t0).count() - grabber.tool_seconds;
