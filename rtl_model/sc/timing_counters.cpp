@@ -158,10 +158,14 @@ std::vector<CounterInfo> build() {
 const std::vector<const CounterInfo*>& by_register() {
   static const std::vector<const CounterInfo*> t = [] {
     std::vector<const CounterInfo*> v(regs::COUNTER_COUNT, nullptr);
+    // Each register's name upper-cased once (not once per registry entry: the first counter read
+    // of a process, often inside a run, builds this table).
+    std::vector<std::string> names(regs::COUNTER_COUNT);
+    for (uint32_t i = 0; i < regs::COUNTER_COUNT; ++i) names[i] = upper(regs::counter_name(static_cast<regs::Counter>(i)));
     for (const CounterInfo& c : counter_registry()) {
       if (c.reg.empty()) continue;
       for (uint32_t i = 0; i < regs::COUNTER_COUNT; ++i)
-        if (upper(regs::counter_name(static_cast<regs::Counter>(i))) == c.reg) v[i] = &c;
+        if (names[i] == c.reg) v[i] = &c;
     }
     return v;
   }();
