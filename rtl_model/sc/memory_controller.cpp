@@ -54,7 +54,8 @@ void MemoryController::batch_shares(const std::vector<Client>& clients, const Wo
     if (m_.request_order) shares_.back().t.row_misses = 0;
     mine |= 1u << c;
   }
-  if (!m_.request_order) return;
+  // A unit without memory traffic (setup, the interpolator) has nothing to replay.
+  if (!m_.request_order || mine == 0) return;
   for (const MemRange& r : b.ranges) {
     if (!(mine >> r.client & 1u)) continue;
     const uint32_t misses = pages_.touch(r.addr, r.bytes);
