@@ -6,6 +6,7 @@
 #include <type_traits>
 
 #include "rtl_model/core/color.h"
+#include "rtl_model/core/color_tables.h"
 #include "rtl_model/core/color_unit.h"
 #include "rtl_model/core/fmath.h"
 #include "rtl_model/core/fog.h"
@@ -106,6 +107,14 @@ void fused_loop(const Span& s, const Triangle& t, const PixelState& ps, const Fo
         f9s[i] = static_cast<uint16_t>(fog_f9_of_ratio<fog_func(kFog)>(ports, fog_ratio_in_range(fv, qv)));
     }
   }
+  // RGB565: the packing's table row of each x mod 4 on this span's row (the dither repeats
+  // every four samples).
+  [[maybe_unused]] const ColorTables* ct = nullptr;
+  [[maybe_unused]] int dither_row[4] = {};
+  if constexpr (kRgb565) {
+    ct = &color_tables();
+    for (int k = 0; k < 4; ++k) dither_row[k] = ColorTables::row(dither, k, s.y);
+  }
   uint32_t count = 0;
   // Planes a key leaves out are dead stores here, which the compiler drops.
   for (uint32_t i = 0; i < n; ++i, z += dz, r += dr, g += dg, b += db, f += df, q += dq) {
@@ -145,7 +154,9 @@ void fused_loop(const Span& s, const Triangle& t, const PixelState& ps, const Fo
       cb = fog_blend(cb, fog_b, a);
     }
     if constexpr (kRgb565) {
-      const uint16_t p = pack565(cr, cg, cb, dither, s.x0 + static_cast<int>(i), s.y);
+      // Channels are in 0..255 here (the clamp, or stays_in for the span, and fog_blend keep
+      // them there), the table's domain.
+      const uint16_t p = ct->pack565(cr, cg, cb, dither_row[(s.x0 + static_cast<int>(i)) & 3]);
       std::memcpy(crow + i * 2, &p, 2);
     } else {
       const uint32_t p = pack8888(cr, cg, cb);
