@@ -19,6 +19,12 @@ template <FogPath kFog>
 class ColorStepper {
  public:
   ColorStepper(const Span& s, const Triangle& t, const PixelState& ps) : t_(t) {
+    // A flat triangle's colour planes are not built (setup_triangle()): its colour is constant.
+    if (t.plane_first <= kPlaneR) {
+      dr_ = t.plane[kPlaneR].dx;
+      dg_ = t.plane[kPlaneG].dx;
+      db_ = t.plane[kPlaneB].dx;
+    }
     r_ = s.start[kPlaneR];
     g_ = s.start[kPlaneG];
     b_ = s.start[kPlaneB];
@@ -39,9 +45,9 @@ class ColorStepper {
     return 0;
   }
   void step() {
-    r_ += t_.plane[kPlaneR].dx;
-    g_ += t_.plane[kPlaneG].dx;
-    b_ += t_.plane[kPlaneB].dx;
+    r_ += dr_;
+    g_ += dg_;
+    b_ += db_;
     if constexpr (kFog == FogPath::kVertex) f_ += t_.plane[kPlaneFog].dx;
     if constexpr (kFog == FogPath::kPixel) {
       q_ += t_.plane[kPlaneQ].dx;
@@ -53,6 +59,7 @@ class ColorStepper {
   const Triangle& t_;
   FogCoeffs coeffs_;
   int64_t r_ = 0, g_ = 0, b_ = 0, f_ = 0, q_ = 0, dq_ = 0;
+  int64_t dr_ = 0, dg_ = 0, db_ = 0;
 };
 
 // The colour half of a span with the C++ core, fused with the stepping and specialised on the

@@ -34,7 +34,9 @@ void divmod_floor(int64_t n, int64_t d, int64_t& q, int64_t& r) {
 }  // namespace
 
 SpanWalker::SpanWalker(const Triangle& t, int ox, int oy) : t_(t), y_(t.bbox.y0) {
-  for (int p = 0; p < t.plane_count; ++p) row_[p] = plane_at(t, p, t.bbox.x0, t.bbox.y0, ox, oy);
+  // A flat triangle's colour has no plane: its value is every span's start and is never stepped.
+  for (int p = 0; p < t.plane_first; ++p) row_[p] = t.flat_rgb[p];
+  for (int p = t.plane_first; p < t.plane_count; ++p) row_[p] = plane_at(t, p, t.bbox.x0, t.bbox.y0, ox, oy);
   const int64_t sy = static_cast<int64_t>(t.bbox.y0) * 16 + oy;
   for (int k = 0; k < 3; ++k) {
     // As in span_extent: inside where A*(16*px + ox) + B*sy + C - bias >= 0.
@@ -71,7 +73,7 @@ inline void step_edge(int64_t& q, int64_t& r, int64_t dq, int64_t dr, int64_t d)
 }  // namespace
 
 bool SpanWalker::next(Span& s) {
-  const int np = t_.plane_count;
+  const int p0 = t_.plane_first, np = t_.plane_count;
   while (y_ < t_.bbox.y1) {
     const int y = y_++;
     int64_t lo = t_.bbox.x0, hi = t_.bbox.x1 - 1;
@@ -92,14 +94,15 @@ bool SpanWalker::next(Span& s) {
     }
     // The row's plane values: origin + dj·dy summed one row at a time (the same integers).
     if (outside || lo > hi) {
-      for (int p = 0; p < np; ++p) row_[p] += t_.plane[p].dy;
+      for (int p = p0; p < np; ++p) row_[p] += t_.plane[p].dy;
       continue;
     }
     s.y = y;
     s.x0 = static_cast<int>(lo);
     s.x1 = static_cast<int>(hi + 1);
     const int64_t di = lo - t_.bbox.x0;
-    for (int p = 0; p < np; ++p) {
+    for (int p = 0; p < p0; ++p) s.start[p] = row_[p];
+    for (int p = p0; p < np; ++p) {
       s.start[p] = row_[p] + di * t_.plane[p].dx;
       row_[p] += t_.plane[p].dy;
     }

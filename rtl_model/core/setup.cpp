@@ -105,8 +105,9 @@ SetupOutcome setup_geometry(const SetupState& s, const SetupInput& in, Triangle&
   return SetupOutcome::Ok;
 }
 
-// The rest of setup_fixed(): edge functions, fill-rule bias and the plane equations.
-void setup_planes(const SetupState& s, const SetupInput& in, const int order[3], Triangle& t) {
+// The rest of setup_fixed(): edge functions, fill-rule bias and the plane equations, from
+// plane `first` on (kPlaneZ leaves the colour planes out, see setup_triangle()).
+void setup_planes(const SetupState& s, const SetupInput& in, const int order[3], int first, Triangle& t) {
   for (int k = 0; k < 3; ++k) {
     const int a = k, b = (k + 1) % 3;
     t.A[k] = static_cast<int64_t>(t.y[a]) - t.y[b];
@@ -118,6 +119,7 @@ void setup_planes(const SetupState& s, const SetupInput& in, const int order[3],
   }
 
   t.plane_count = s.fog_per_pixel ? kPlaneCount : (s.fog_per_vertex ? kPlaneFog + 1 : kPlaneZ + 1);
+  t.plane_first = first;
   t.fog_dmax = in.fog_dmax;
   // Vertex i's barycentric weight is the edge function of the opposite edge.
   const int opp[3] = {1, 2, 0};
@@ -126,7 +128,7 @@ void setup_planes(const SetupState& s, const SetupInput& in, const int order[3],
   // that value everywhere: the A and B of the edges sum to 0, so nx = ny = 0 and nc = v * sum(C),
   // exactly what the general sums give, without their products and divisions.
   const int64_t sum_c = t.C[0] + t.C[1] + t.C[2];
-  for (int p = 0; p < t.plane_count; ++p) {
+  for (int p = first; p < t.plane_count; ++p) {
     Plane& pl = t.plane[p];
     if (in.val[p][0] == in.val[p][1] && in.val[p][1] == in.val[p][2]) {
       pl.nx = pl.ny = 0;
@@ -165,7 +167,7 @@ SetupOutcome setup_fixed(const SetupState& s, const SetupInput& in, Triangle& t)
   int order[3];
   const SetupOutcome o = setup_geometry(s, in, t, order);
   if (o != SetupOutcome::Ok) return o;
-  setup_planes(s, in, order, t);
+  setup_planes(s, in, order, kPlaneR, t);
   return SetupOutcome::Ok;
 }
 
@@ -186,7 +188,15 @@ SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const Cli
   const SetupOutcome o = setup_geometry(s, in, t, order);
   if (o != SetupOutcome::Ok) return o;
   setup_attributes(s, cv, zw, flat_color, in);
-  setup_planes(s, in, order, t);
+  // A flat triangle's colour is one value: the constant plane through it evaluates to
+  // value * sum(C) / area2 << kPlaneExtraBits, and sum(C) = area2 (the three edge functions
+  // sum to twice the area everywhere), so the value itself is the plane's output at every
+  // sample and no plane is built (Setup.FlatShadingBuildsNoColourPlanes).
+  const bool flat = s.flat && flat_color;
+  if (flat) {
+    for (int k = 0; k < 3; ++k) t.flat_rgb[k] = in.val[kPlaneR + k][0] * (int64_t{1} << kPlaneExtraBits);
+  }
+  setup_planes(s, in, order, flat ? kPlaneZ : kPlaneR, t);
   return SetupOutcome::Ok;
 }
 

@@ -49,6 +49,11 @@ struct Triangle {
   Rect bbox;                 // pixels, clipped to viewport and scissor
   Plane plane[kPlaneCount];
   int plane_count = 0;       // kPlaneZ + 1 without fog, kPlaneFog + 1 per vertex, kPlaneCount per pixel
+  // Planes [plane_first, plane_count) are built. kPlaneZ for a flat-shaded triangle from
+  // setup_triangle(): one colour needs no plane, and flat_rgb holds what its plane would give
+  // at every sample (the 8.8 value << kPlaneExtraBits). setup_fixed() builds them all (0).
+  int plane_first = 0;
+  int64_t flat_rgb[3] = {};
   float fog_dmax = 0;        // per-pixel fog: the largest vertex eye distance
   bool front = true;         // signed area < 0 in window coordinates, before orientation
 };
@@ -80,7 +85,9 @@ void setup_input(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1
 // what the outcome needed are left as they were.
 SetupOutcome setup_fixed(const SetupState& s, const SetupInput& in, Triangle& out);
 
-// Setup of one triangle: setup_input() then setup_fixed().
+// Setup of one triangle: setup_input() then setup_fixed(), except that with flat shading on
+// (s.flat and a flat_color) it builds no colour plane: plane_first = kPlaneZ, the colour goes
+// to flat_rgb and plane[kPlaneR..kPlaneB] are left as they were.
 SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1,
                             const ClipVertex& v2, const float* flat_color, Triangle& out);
 

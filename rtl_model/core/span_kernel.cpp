@@ -53,7 +53,7 @@ constexpr FogFunc fog_func(SpanFog f) {
                                : (f == SpanFog::kStep ? FogFunc::Step : (f == SpanFog::kExp ? FogFunc::Exp : FogFunc::Exp2));
 }
 
-template <SpanZ kZ, SpanFog kFog, bool kRgb565, bool kClamp>
+template <SpanZ kZ, SpanFog kFog, bool kRgb565, bool kFlat, bool kClamp>
 void fused_loop(const Span& s, const Triangle& t, const PixelState& ps, const FogCoeffs& fc, uint8_t* zrow,
                 uint8_t* crow, uint32_t n, uint32_t& passed) {
   constexpr int64_t kZMax = kZ == SpanZ::kZ24 ? 0xFFFFFF : 0xFFFF;
@@ -64,7 +64,14 @@ void fused_loop(const Span& s, const Triangle& t, const PixelState& ps, const Fo
   // Every plane pre-biased by the rounding half, so a sample's value is one shift.
   int64_t z = s.start[kPlaneZ] + kHalf, r = s.start[kPlaneR] + kHalf, g = s.start[kPlaneG] + kHalf,
           b = s.start[kPlaneB] + kHalf;
-  const int64_t dz = t.plane[kPlaneZ].dx, dr = t.plane[kPlaneR].dx, dg = t.plane[kPlaneG].dx, db = t.plane[kPlaneB].dx;
+  const int64_t dz = t.plane[kPlaneZ].dx;
+  // Flat shading: setup built no colour plane (plane_first = kPlaneZ), the colour is one value
+  // in [0, 255 << 24] (no clamp), rounded once here; r, g, b are then dead and not stepped.
+  const int64_t dr = kFlat ? 0 : t.plane[kPlaneR].dx, dg = kFlat ? 0 : t.plane[kPlaneG].dx,
+                db = kFlat ? 0 : t.plane[kPlaneB].dx;
+  [[maybe_unused]] const uint32_t flat_r = kFlat ? static_cast<uint32_t>(rounded(t.flat_rgb[0])) : 0,
+                                  flat_g = kFlat ? static_cast<uint32_t>(rounded(t.flat_rgb[1])) : 0,
+                                  flat_b = kFlat ? static_cast<uint32_t>(rounded(t.flat_rgb[2])) : 0;
   // The fog plane (per vertex, pre-biased), or DQ and Q as the fog unit reads them (per pixel).
   int64_t f = 0, df = 0, q = 0, dq = 0;
   if constexpr (kFog == SpanFog::kVertex) {
@@ -123,7 +130,11 @@ void fused_loop(const Span& s, const Triangle& t, const PixelState& ps, const Fo
     }
     ++count;
     uint32_t cr, cg, cb;
-    if constexpr (kClamp) {
+    if constexpr (kFlat) {
+      cr = flat_r;
+      cg = flat_g;
+      cb = flat_b;
+    } else if constexpr (kClamp) {
       cr = static_cast<uint32_t>(clamp_to(r >> kFracBits, 255));
       cg = static_cast<uint32_t>(clamp_to(g >> kFracBits, 255));
       cb = static_cast<uint32_t>(clamp_to(b >> kFracBits, 255));
@@ -158,24 +169,25 @@ void fused_loop(const Span& s, const Triangle& t, const PixelState& ps, const Fo
 using LoopFn = void (*)(const Span&, const Triangle&, const PixelState&, const FogCoeffs&, uint8_t*, uint8_t*,
                         uint32_t, uint32_t&);
 
-// The table of loops, indexed by key_index(): z (3) x fog (6) x rgb565 (2) x clamp (2).
+// The table of loops, indexed by key_index(): z (3) x fog (6) x rgb565 (2) x flat (2) x clamp (2).
 constexpr size_t kFogPaths = 6;
-constexpr size_t kLoops = 3 * kFogPaths * 4;
-constexpr size_t key_index(SpanZ z, SpanFog fog, bool rgb565, bool clamp) {
-  return ((static_cast<size_t>(z) * kFogPaths + static_cast<size_t>(fog)) * 2 + (rgb565 ? 1 : 0)) * 2 + (clamp ? 1 : 0);
+constexpr size_t kLoops = 3 * kFogPaths * 8;
+constexpr size_t key_index(SpanZ z, SpanFog fog, bool rgb565, bool flat, bool clamp) {
+  return (((static_cast<size_t>(z) * kFogPaths + static_cast<size_t>(fog)) * 2 + (rgb565 ? 1 : 0)) * 2 + (flat ? 1 : 0)) * 2 +
+         (clamp ? 1 : 0);
 }
 template <size_t kIndex>
 constexpr LoopFn loop_at() {
-  constexpr auto z = static_cast<SpanZ>(kIndex / (4 * kFogPaths));
-  constexpr auto fog = static_cast<SpanFog>(kIndex / 4 % kFogPaths);
-  return fused_loop<z, fog, (kIndex / 2 % 2) != 0, (kIndex % 2) != 0>;
+  constexpr auto z = static_cast<SpanZ>(kIndex / (8 * kFogPaths));
+  constexpr auto fog = static_cast<SpanFog>(kIndex / 8 % kFogPaths);
+  return fused_loop<z, fog, (kIndex / 4 % 2) != 0, (kIndex / 2 % 2) != 0, (kIndex % 2) != 0>;
 }
 template <size_t... kI>
 constexpr std::array<LoopFn, sizeof...(kI)> make_loops(std::index_sequence<kI...>) {
   return {loop_at<kI>()...};
 }
 constexpr std::array<LoopFn, kLoops> kLoopTable = make_loops(std::make_index_sequence<kLoops>{});
-static_assert(key_index(SpanZ::kZ24, SpanFog::kExp2, true, true) == kLoops - 1, "table covers every key");
+static_assert(key_index(SpanZ::kZ24, SpanFog::kExp2, true, true, true) == kLoops - 1, "table covers every key");
 
 SpanFog fog_path(const PixelState& ps, const FogCoeffs& fc) {
   if (!ps.fog) return SpanFog::kNone;
@@ -198,9 +210,10 @@ namespace {
 // True when no sample of the span needs the clamp (span_key()'s `clamp` is the negation).
 bool span_in_range(const Span& s, const Triangle& t, bool need_z, bool z24, bool vertex_fog) {
   const int64_t nm1 = s.x1 - s.x0 - 1;
-  bool in = stays_in(s.start[kPlaneR], t.plane[kPlaneR].dx, nm1, 255) &
-            stays_in(s.start[kPlaneG], t.plane[kPlaneG].dx, nm1, 255) &
-            stays_in(s.start[kPlaneB], t.plane[kPlaneB].dx, nm1, 255);
+  // A flat colour (no plane, plane_first > kPlaneR) is in range by construction.
+  bool in = t.plane_first > kPlaneR || (stays_in(s.start[kPlaneR], t.plane[kPlaneR].dx, nm1, 255) &
+                                        stays_in(s.start[kPlaneG], t.plane[kPlaneG].dx, nm1, 255) &
+                                        stays_in(s.start[kPlaneB], t.plane[kPlaneB].dx, nm1, 255));
   if (need_z) in = in & stays_in(s.start[kPlaneZ], t.plane[kPlaneZ].dx, nm1, z24 ? 0xFFFFFFu : 0xFFFFu);
   if (vertex_fog) in = in & stays_in(s.start[kPlaneFog], t.plane[kPlaneFog].dx, nm1, kFogFull);
   return in;
@@ -226,6 +239,7 @@ SpanKey span_key(const Span& s, const Triangle& t, const PixelState& ps, const F
   k.z = !need_z ? SpanZ::kNone : (ps.z24 ? SpanZ::kZ24 : SpanZ::kZ16);
   k.fog = fog_path(ps, fog);
   k.rgb565 = ps.rgb565;
+  k.flat = t.plane_first > kPlaneR;
   k.clamp = !span_in_range(s, t, need_z, ps.z24, k.fog == SpanFog::kVertex);
   return k;
 }
@@ -247,7 +261,7 @@ SpanShader::SpanShader(const Triangle& t, const PixelState& ps, const VideoMemor
   const SpanFog fog = fog_path(ps, fc_);
   vertex_fog_ = fog == SpanFog::kVertex;
   const SpanZ z = !need_z_ ? SpanZ::kNone : (ps.z24 ? SpanZ::kZ24 : SpanZ::kZ16);
-  loop_ = key_index(z, fog, ps.rgb565, false);
+  loop_ = key_index(z, fog, ps.rgb565, t.plane_first > kPlaneR, false);
 }
 
 void SpanShader::check_rows(const VideoMemory& mem) {

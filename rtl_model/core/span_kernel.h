@@ -29,6 +29,7 @@ struct SpanKey {
   SpanZ z = SpanZ::kNone;
   SpanFog fog = SpanFog::kNone;
   bool rgb565 = false;
+  bool flat = false;  // one colour for the triangle, no colour plane (Triangle::plane_first)
   bool clamp = true;
 };
 

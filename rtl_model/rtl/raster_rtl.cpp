@@ -30,6 +30,7 @@ void check_job(const core::RasterJob& j, size_t index) {
     fail("bounding box outside [0, 4095]");
   if (j.ox < 0 || j.ox > 15 || j.oy < 0 || j.oy > 15) fail("sample offset outside 0..15");
   if (j.t->plane_count < 0 || j.t->plane_count > core::kPlaneCount) fail("bad plane count");
+  if (j.t->plane_first != 0 && j.t->plane_first != core::kPlaneZ) fail("bad first plane");
   // plane_at divides by it; setup never hands over a triangle without area.
   if (j.t->plane_count > 0 && j.t->area2 <= 0) fail("area2 <= 0");
 }
@@ -62,11 +63,13 @@ struct RasterRtl::Impl : VerilatedUnit<Vrg1_raster> {
     }
     top->in_bias_i = bias;
     for (int p = 0; p < core::kPlaneCount; ++p) {
-      const bool used = p < t.plane_count;
-      top->in_origin_i[p] =
-          used ? static_cast<uint64_t>(core::plane_at(t, p, t.bbox.x0, t.bbox.y0, j.ox, j.oy)) : 0;
-      top->in_dx_i[p] = used ? static_cast<uint64_t>(t.plane[p].dx) : 0;
-      top->in_dy_i[p] = used ? static_cast<uint64_t>(t.plane[p].dy) : 0;
+      // A flat triangle's colour (setup_triangle() builds no plane for it) is a constant plane.
+      const bool used = p < t.plane_count, built = used && p >= t.plane_first;
+      top->in_origin_i[p] = built  ? static_cast<uint64_t>(core::plane_at(t, p, t.bbox.x0, t.bbox.y0, j.ox, j.oy))
+                            : used ? static_cast<uint64_t>(t.flat_rgb[p])
+                                   : 0;
+      top->in_dx_i[p] = built ? static_cast<uint64_t>(t.plane[p].dx) : 0;
+      top->in_dy_i[p] = built ? static_cast<uint64_t>(t.plane[p].dy) : 0;
     }
     top->in_tag_i = static_cast<uint16_t>(index & kTagMask);
   }

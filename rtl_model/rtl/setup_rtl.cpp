@@ -104,6 +104,7 @@ struct SetupRtl::Impl : VerilatedUnit<Vrg1_setup> {
     }
     // Which planes the state uses is the interpolator's business; the RTL computes all seven.
     t.plane_count = s.fog_per_pixel ? core::kPlaneCount : (s.fog_per_vertex ? core::kPlaneFog + 1 : core::kPlaneZ + 1);
+    t.plane_first = 0;  // as setup_fixed(): every plane built
     t.fog_dmax = in.fog_dmax;
     for (int p = 0; p < t.plane_count; ++p) {
       core::Plane& pl = t.plane[p];

@@ -74,7 +74,8 @@ void z16_rgba_any(const core::Span& s, const core::Triangle& t, uint8_t* zrow, u
 
 bool shade_span(const core::Span& s, const core::Triangle& t, const core::PixelState& ps, core::VideoMemory& mem,
                 core::Counters& cnt) {
-  if (ps.z24 || ps.rgb565 || ps.fog || ps.color_bias_lsb != 0 || !ps.depth_test || !ps.depth_write)
+  // A flat triangle (plane_first > 0) has no colour planes to step: the core's flat loop.
+  if (ps.z24 || ps.rgb565 || ps.fog || ps.color_bias_lsb != 0 || !ps.depth_test || !ps.depth_write || t.plane_first != 0)
     return core::shade_span(s, t, ps, mem, cnt);
   const uint32_t n = static_cast<uint32_t>(s.x1 - s.x0);
   const uint32_t zaddr = ps.depth_base + static_cast<uint32_t>(s.y) * ps.depth_pitch + static_cast<uint32_t>(s.x0) * 2;

@@ -238,9 +238,13 @@ TEST(Interp, Flat) {
   SetupState s = state();
   s.flat = true;
   ASSERT_EQ(setup_triangle(s, at(0, 0, 0), at(64, 0, 1), at(0, 48, 0.2f), flat, t), SetupOutcome::Ok);
-  EXPECT_EQ(t.plane[kPlaneR].dx, 0);
-  EXPECT_EQ(t.plane[kPlaneR].dy, 0);
-  EXPECT_EQ(plane_at(t, kPlaneR, 5, 5, 8, 8), int64_t{32640} << 16);
+  // No colour plane: the one colour, as a plane through it would give it at every sample.
+  EXPECT_EQ(t.plane_first, kPlaneZ);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(t.flat_rgb[k], int64_t{32640} << 16);
+  SpanWalker w(t, 8, 8);
+  Span span;
+  ASSERT_TRUE(w.next(span));
+  EXPECT_EQ(span.start[kPlaneG], int64_t{32640} << 16);
 }
 
 TEST(Setup, SpanWalkerStepsLikeSpanExtent) {

@@ -62,7 +62,7 @@ TEST(Setup, RoundDivFastPathMatches128Bit) {
 }
 
 TEST(Setup, ConstantPlanesEqualTheGeneralSums) {
-  // Flat-shaded triangles: the colour planes are built from one value. Their nx, ny, nc must be
+  // Flat-shaded triangles through setup_fixed(): the colour planes are built from one value. Their nx, ny, nc must be
   // the sums a general plane gets, and the plane must hold the value at every sample.
   std::mt19937_64 rng(0xf1a7);
   std::uniform_real_distribution<float> pos(-1.5f, 1.5f), col(-0.1f, 1.1f), wd(0.5f, 3.0f);
@@ -81,8 +81,13 @@ TEST(Setup, ConstantPlanesEqualTheGeneralSums) {
       x.a[kW] = w;
       for (int k = kR; k <= kB; ++k) x.a[k] = col(rng);
     }
+    // setup_fixed(), the RTL's contract, builds them; setup_triangle() builds none
+    // (Setup.FlatShadingBuildsNoColourPlanes).
+    SetupInput in;
+    setup_input(s, v[0], v[1], v[2], &v[0].a[kR], in);
     Triangle t;
-    if (setup_triangle(s, v[0], v[1], v[2], &v[0].a[kR], t) != SetupOutcome::Ok) continue;
+    if (setup_fixed(s, in, t) != SetupOutcome::Ok) continue;
+    ASSERT_EQ(t.plane_first, 0);
     const int opp[3] = {1, 2, 0};
     for (int p = kPlaneR; p <= kPlaneB; ++p) {
       // The flat colour in 8.8 (docs/arithmetic.md, Setup: attributes): first vertex, clamped.
