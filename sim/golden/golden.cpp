@@ -162,15 +162,36 @@ void collect_edges(const SampleLayer& layer, const LayerBuffers& buf, int w, std
       uint8_t any = 0;
       for (int j = y; j <= y + reach && j < buf.ny; ++j)
         for (int i = x; i <= x + reach && i < buf.nx; ++i)
-          any |= buf.edge[static_cast<size_t>(j) * static_cast<size_t>(buf.nx) + static_cast<size_t>(i)];
+          any |= buf.edge[static_cast<size_t>(j - buf.j_base) * static_cast<size_t>(buf.nx) + static_cast<size_t>(i)];
       if (any) edge[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)] = 1;
     }
   }
 }
 
 // Rows per band: small enough that two threads balance over a frame whose drawing sits in a
-// few rows, large enough that each band's pass over the triangle list is noise.
+// few rows and that a band's buffers (every sample layer in turn) stay in the core's cache,
+// large enough that a triangle is drawn in few bands.
 constexpr int kBandRows = 8;
+
+// The triangles each band of rows draws, in submission order: those whose rows in some layer
+// (`spans`, [layer][triangle]) meet the band's rows widened by `reach` below.
+std::vector<std::vector<uint32_t>> bin_triangles(const std::vector<std::vector<RowSpan>>& spans, size_t count,
+                                                 const Bands& bands, int reach) {
+  std::vector<std::vector<uint32_t>> bins(static_cast<size_t>(bands.count()));
+  for (size_t k = 0; k < count; ++k) {
+    int first = std::numeric_limits<int>::max(), last = -1;
+    for (const std::vector<RowSpan>& layer : spans) {
+      if (layer[k].first > layer[k].last) continue;
+      first = std::min(first, layer[k].first);
+      last = std::max(last, layer[k].last);
+    }
+    if (last < 0) continue;
+    // Band b reads rows [begin(b), end(b) + reach).
+    const int b0 = std::max(0, (first - reach) / bands.grain), b1 = std::min(bands.count() - 1, last / bands.grain);
+    for (int b = b0; b <= b1; ++b) bins[static_cast<size_t>(b)].push_back(static_cast<uint32_t>(k));
+  }
+  return bins;
+}
 
 }  // namespace
 
@@ -211,39 +232,59 @@ Result render(const scene::Scene& s, const Options& opt, const FrameMatrices& m)
 
   Accumulator acc;
   accumulator_init(acc, w, h);
-  LayerBuffers buf;
   if (e.spec) r.edge.assign(static_cast<size_t>(w) * static_cast<size_t>(h), 0);
-  // RG1_THREADS=1 is the serial definition; the result is the same bit for bit at any count.
-  const int threads = worker_threads();
-  for (const SampleLayer& layer : e.pattern.layers) {
-    // Each band of rows clears and draws its own samples, every triangle in order; then each
-    // band of pixels resolves and gathers edges from the finished layer. The counts are
-    // integers, summed per band.
-    size_layer(layer, fs, buf);
-    const Bands sample_rows{layer.ny, kBandRows};
-    std::vector<Counts> band_counts(static_cast<size_t>(sample_rows.count()));
-    std::vector<RowSpan> spans(tris.size());
-    for (size_t k = 0; k < tris.size(); ++k) spans[k] = row_span(tris[k], layer, fs);
-    for_each_band(sample_rows, threads, [&](int b, int j0, int j1) {
-      clear_rows(fs, s.state.clear_color, s.state.clear_depth, buf, j0, j1);
-      Counts& c = band_counts[static_cast<size_t>(b)];
-      for (size_t k = 0; k < tris.size(); ++k) {
-        if (spans[k].last < j0 || spans[k].first >= j1) continue;
-        rasterize(tris[k], layer, fs, buf, c, j0, j1);
+  const std::vector<SampleLayer>& layers = e.pattern.layers;
+  const bool one_layer = layers.size() == 1;
+  if (one_layer) {
+    r.depth.assign(static_cast<size_t>(w) * static_cast<size_t>(h), std::numeric_limits<double>::quiet_NaN());
+    r.ambiguous.assign(static_cast<size_t>(w) * static_cast<size_t>(h), 0);
+  }
+  // Every layer has the viewport's cells; a quincunx corner pixel also reads the row below.
+  int reach = 0;
+  for (const SampleLayer& layer : layers) reach = std::max(reach, layer.corner_splat ? 1 : 0);
+  // Band by band, every layer in turn: a band clears and draws its rows of a layer (plus the
+  // `reach` rows below that its pixels read), every triangle in order, then adds them to its
+  // pixels. A sample depends only on the triangles and its own cell, and a pixel adds its
+  // layers in layer order, so the result is that of layer after layer over the whole frame, at
+  // any thread count (RG1_THREADS=1 is the serial definition). The triangles are set up, clipped
+  // and binned to the bands once; a band's buffers stay in cache across its layers. Rows below
+  // the band are drawn again by the next band, counted there only.
+  const Bands bands{h, kBandRows};
+  std::vector<std::vector<RowSpan>> spans(layers.size(), std::vector<RowSpan>(tris.size()));
+  for (size_t l = 0; l < layers.size(); ++l)
+    for (size_t k = 0; k < tris.size(); ++k) spans[l][k] = row_span(tris[k], layers[l], fs);
+  const std::vector<std::vector<uint32_t>> bins = bin_triangles(spans, tris.size(), bands, reach);
+  std::vector<Counts> band_counts(static_cast<size_t>(bands.count()));
+  for_each_band(bands, worker_threads(), [&](int b, int y0, int y1) {
+    const int j1 = std::min(h, y1 + reach);
+    LayerBuffers buf;
+    // On the stack, not in band_counts: neighbouring bands run at once on other cores, and a
+    // count bumped at every sample in a shared cache line costs more than the drawing.
+    Counts c;
+    Counts below;  // the rows under the band: the next band's to count
+    for (size_t l = 0; l < layers.size(); ++l) {
+      const SampleLayer& layer = layers[l];
+      size_band(layer, fs, y0, j1, buf);
+      clear_rows(fs, s.state.clear_color, s.state.clear_depth, buf, y0, j1);
+      for (const uint32_t k : bins[static_cast<size_t>(b)]) {
+        const RowSpan& sp = spans[l][k];
+        if (sp.last < y0 || sp.first >= j1) continue;
+        rasterize(tris[k], layer, fs, buf, c, y0, y1);
+        if (j1 > y1) rasterize(tris[k], layer, fs, buf, below, y1, j1);
       }
-    });
-    for (const Counts& c : band_counts) {
-      r.counts.samples_covered += c.samples_covered;
-      r.counts.pixels_drawn += c.pixels_drawn;
-    }
-    for_each_band(Bands{h, kBandRows}, threads, [&](int, int y0, int y1) {
       accumulate(layer, buf, acc, y0, y1);
       collect_edges(layer, buf, w, r.edge, y0, y1);
-    });
-    if (e.pattern.layers.size() == 1) {
-      r.depth = buf.surface_z;
-      r.ambiguous = buf.ambiguous;
     }
+    if (one_layer) {
+      const size_t o = static_cast<size_t>(y0) * static_cast<size_t>(w), n = static_cast<size_t>(y1 - y0) * static_cast<size_t>(w);
+      std::copy_n(buf.surface_z.begin(), n, r.depth.begin() + static_cast<std::ptrdiff_t>(o));
+      std::copy_n(buf.ambiguous.begin(), n, r.ambiguous.begin() + static_cast<std::ptrdiff_t>(o));
+    }
+    band_counts[static_cast<size_t>(b)] = c;
+  });
+  for (const Counts& c : band_counts) {
+    r.counts.samples_covered += c.samples_covered;
+    r.counts.pixels_drawn += c.pixels_drawn;
   }
 
   OutputFormat fmt;

@@ -276,7 +276,7 @@ void raster_spec(const SetupTriangle& t, const SampleLayer& layer, const Fragmen
       }
       if (!inside && !uncertain) continue;
       const int64_t w[3] = {e[1], e[2], e[0]};  // each vertex weighs by the edge opposite it
-      const size_t idx = static_cast<size_t>(j * layer.nx + i);
+      const size_t idx = static_cast<size_t>((j - buf.j_base) * layer.nx + i);
       const double z = spec_depth(t, w, fs);
       if (!inside) {
         // Outside here, inside on the chip if a vertex snapped one step the other way.
@@ -328,7 +328,7 @@ void raster_ideal(const SetupTriangle& t, const SampleLayer& layer, const Fragme
       }
       const double zw = l[0] * t.zw[0] + l[1] * t.zw[1] + l[2] * t.zw[2];
       const double z = fs.depth == DepthStore::Exact ? zw : depth_quantise(fs.depth, zw);
-      const size_t idx = static_cast<size_t>(j * layer.nx + i);
+      const size_t idx = static_cast<size_t>((j - buf.j_base) * layer.nx + i);
       fragment(idx, z, fs, buf, counts, false, [&](double* out) { ideal_color(t, l, fs, out); });
     }
   }
@@ -337,9 +337,14 @@ void raster_ideal(const SetupTriangle& t, const SampleLayer& layer, const Fragme
 }  // namespace
 
 void size_layer(const SampleLayer& layer, const FragmentState& fs, LayerBuffers& buf) {
+  size_band(layer, fs, 0, layer.ny, buf);
+}
+
+void size_band(const SampleLayer& layer, const FragmentState& fs, int j0, int j1, LayerBuffers& buf) {
   buf.nx = layer.nx;
   buf.ny = layer.ny;
-  const size_t n = static_cast<size_t>(layer.nx) * static_cast<size_t>(layer.ny);
+  buf.j_base = j0;
+  const size_t n = static_cast<size_t>(layer.nx) * static_cast<size_t>(std::max(0, j1 - j0));
   buf.color.resize(n * 3);
   buf.depth.resize(n);
   buf.surface_z.resize(fs.track_surface ? n : 0);
@@ -351,7 +356,7 @@ void size_layer(const SampleLayer& layer, const FragmentState& fs, LayerBuffers&
 void clear_rows(const FragmentState& fs, const glm::dvec3& clear_color, double clear_depth, LayerBuffers& buf,
                 int j0, int j1) {
   const size_t nx = static_cast<size_t>(buf.nx);
-  const size_t s0 = static_cast<size_t>(j0) * nx, s1 = static_cast<size_t>(j1) * nx;
+  const size_t s0 = static_cast<size_t>(j0 - buf.j_base) * nx, s1 = static_cast<size_t>(j1 - buf.j_base) * nx;
   std::fill(buf.depth.begin() + s0, buf.depth.begin() + s1, depth_clear_value(fs.depth, clear_depth));
   if (fs.track_surface) {
     std::fill(buf.surface_z.begin() + s0, buf.surface_z.begin() + s1, std::numeric_limits<double>::quiet_NaN());

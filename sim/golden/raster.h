@@ -16,7 +16,10 @@ namespace rg1::golden {
 // One sample per cell of a layer. Spec mode keeps colours as 8-bit integers (0..255, as read
 // back from the buffer format), Ideal mode as doubles in [0, 1].
 struct LayerBuffers {
-  int nx = 0, ny = 0;
+  int nx = 0, ny = 0;  // the layer's cells
+  // The buffers hold the layer's rows [j_base, j_base + rows) (a band: size_band()); row j is at
+  // offset (j - j_base) * nx. A whole layer (size_layer()) has j_base = 0.
+  int j_base = 0;
   std::vector<double> color;      // 3 per sample
   std::vector<double> depth;      // the stored representation (depth.h)
   std::vector<double> surface_z;  // window z of the last fragment written, NaN where none
@@ -64,6 +67,9 @@ RowSpan row_span(const SetupTriangle& t, const SampleLayer& layer, const Fragmen
 
 // Gives the buffers the layer's size; their contents are the clear_rows' to set.
 void size_layer(const SampleLayer& layer, const FragmentState& fs, LayerBuffers& buf);
+// The same for rows [j0, j1) of the layer only: clear_rows, rasterize and accumulate then take
+// rows inside that band.
+void size_band(const SampleLayer& layer, const FragmentState& fs, int j0, int j1, LayerBuffers& buf);
 
 // Fills rows [j0, j1) of a sized layer with the clear colour (Spec: rounded to 8 bits and
 // converted to the buffer format once, without dither) and the clear depth.

@@ -32,14 +32,15 @@ void accumulate(const SampleLayer& layer, const LayerBuffers& buf, Accumulator& 
       for (int x = 0; x < acc.width; ++x)
         for (int dy = 0; dy < 2; ++dy)
           for (int dx = 0; dx < 2; ++dx) {
-            const int i = std::min(x + dx, acc.width - 1), j = std::min(y + dy, acc.height - 1);
+            const int i = std::min(x + dx, acc.width - 1), j = std::min(y + dy, acc.height - 1) - buf.j_base;
             add(x, y, &buf.color[(static_cast<size_t>(j) * static_cast<size_t>(buf.nx) + static_cast<size_t>(i)) * 3]);
           }
     return;
   }
   for (int j = y0; j < std::min(y1, buf.ny); ++j) {
     for (int i = 0; i < buf.nx; ++i) {
-      const double* c = &buf.color[(static_cast<size_t>(j) * static_cast<size_t>(buf.nx) + static_cast<size_t>(i)) * 3];
+      const double* c =
+          &buf.color[(static_cast<size_t>(j - buf.j_base) * static_cast<size_t>(buf.nx) + static_cast<size_t>(i)) * 3];
       add(i, j, c);
     }
   }
