@@ -266,6 +266,7 @@ Result render(const scene::Scene& s, const Options& opt, const FrameMatrices& m)
       const SampleLayer& layer = layers[l];
       size_band(layer, fs, y0, j1, buf);
       clear_rows(fs, s.state.clear_color, s.state.clear_depth, buf, y0, j1);
+      fill_positions(layer, fs, buf, y0, j1);
       for (const uint32_t k : bins[static_cast<size_t>(b)]) {
         const RowSpan& sp = spans[l][k];
         if (sp.last < y0 || sp.first >= j1) continue;

@@ -306,9 +306,11 @@ void raster_ideal(const SetupTriangle& t, const SampleLayer& layer, const Fragme
     eb[k] = t.xw[n] - t.xw[k];
     tl[k] = top_left(eb[k], -ea[k]);
   }
+  const bool table = !buf.position.empty();
   for (int64_t j = j_lo; j <= j_hi; ++j) {
     for (int64_t i = i_lo; i <= i_hi; ++i) {
-      const glm::dvec2 p = sample_position(layer, static_cast<int>(i), static_cast<int>(j));
+      const glm::dvec2 p = table ? buf.position[static_cast<size_t>((j - buf.j_base) * layer.nx + i)]
+                                 : sample_position(layer, static_cast<int>(i), static_cast<int>(j));
       double e[3];
       bool inside = true;
       for (int k = 0; k < 3; ++k) {
@@ -379,6 +381,18 @@ void clear_rows(const FragmentState& fs, const glm::dvec3& clear_color, double c
   }
   for (size_t s = s0; s < s1; ++s)
     for (int ch = 0; ch < 3; ++ch) buf.color[s * 3 + ch] = rgb[ch];
+}
+
+void fill_positions(const SampleLayer& layer, const FragmentState& fs, LayerBuffers& buf, int j0, int j1) {
+  if (fs.spec || !layer.stratified) {
+    buf.position.clear();
+    return;
+  }
+  const size_t nx = static_cast<size_t>(buf.nx);
+  buf.position.resize(static_cast<size_t>(j1 - buf.j_base) * nx);
+  for (int j = j0; j < j1; ++j)
+    for (int i = 0; i < buf.nx; ++i)
+      buf.position[static_cast<size_t>(j - buf.j_base) * nx + static_cast<size_t>(i)] = sample_position(layer, i, j);
 }
 
 void clear_layer(const SampleLayer& layer, const FragmentState& fs, const glm::dvec3& clear_color,

@@ -33,6 +33,10 @@ struct LayerBuffers {
   // the sample.
   std::vector<uint8_t> edge;
   std::vector<double> edge_z;
+  // Ideal mode, stratified layers: each cell's sample position (sample_position()), formed once
+  // per layer by fill_positions() instead of once per triangle whose box covers the cell. Empty:
+  // rasterize() forms them itself.
+  std::vector<glm::dvec2> position;
 };
 
 struct FragmentState {
@@ -75,6 +79,10 @@ void size_band(const SampleLayer& layer, const FragmentState& fs, int j0, int j1
 // converted to the buffer format once, without dither) and the clear depth.
 void clear_rows(const FragmentState& fs, const glm::dvec3& clear_color, double clear_depth, LayerBuffers& buf,
                 int j0, int j1);
+
+// The sample positions of rows [j0, j1) of a stratified layer into buf.position (ideal mode;
+// nothing for other layers, whose positions are two additions).
+void fill_positions(const SampleLayer& layer, const FragmentState& fs, LayerBuffers& buf, int j0, int j1);
 
 // size_layer and clear_rows of every row.
 void clear_layer(const SampleLayer& layer, const FragmentState& fs, const glm::dvec3& clear_color,
