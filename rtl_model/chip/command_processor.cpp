@@ -7,6 +7,7 @@
 
 #include "rtl_model/core/clip.h"
 #include "rtl_model/core/color.h"
+#include "rtl_model/core/features.h"
 #include "rtl_model/core/raster.h"
 #include "rtl_model/core/resolve_unit.h"
 #include "rtl_model/core/setup_if.h"
@@ -344,7 +345,7 @@ void CommandProcessor::raster_triangle(const DrawState& ds, const ClipVertex& a,
                                  after.written - before.written});
     }
   };
-  const int n = ds.pattern.count;
+  const int n = core::kBuildAa ? ds.pattern.count : 1;
   if (units_.raster) {
     // Every sample offset in one walk, so an RTL interpolator streams them back to back; its
     // spans are SpanWalker's in SpanWalker's order (raster_if.h), so memory sees the same writes.
@@ -439,7 +440,7 @@ void CommandProcessor::restart_flip_chain(uint32_t buffers) {
 }
 
 void CommandProcessor::swap(uint32_t interval, WorkItem& w) {
-  if (decode_draw_state().aa) resolve(w);
+  if (core::kBuildAa && decode_draw_state().aa) resolve(w);
   w.swap_interval = interval;
   const uint32_t buffers = reg(BUFFER_COUNT);
   front_ = back_;

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "rtl_model/core/features.h"
+
 namespace rg1::core {
 
 namespace {
@@ -52,7 +54,7 @@ void setup_attributes(const SetupState& s, const ClipVertex* const cv[3], const 
     in.val[kPlaneQ][i] = in.val[kPlaneDQ][i] = 0;
   }
   in.fog_dmax = 0;
-  if (s.fog_per_pixel) {
+  if (kBuildFog && s.fog_per_pixel) {
     // Normalised so both planes use the 24 bits; w >= 2^-20 after clipping, d >= 0.
     float wmin = cv[0]->a[kW], dmax = 0.0f;
     for (int i = 0; i < 3; ++i) {
@@ -118,7 +120,7 @@ void setup_planes(const SetupState& s, const SetupInput& in, const int order[3],
     t.bias[k] = (left || top) ? 0 : 1;
   }
 
-  t.plane_count = s.fog_per_pixel ? kPlaneCount : (s.fog_per_vertex ? kPlaneFog + 1 : kPlaneZ + 1);
+  t.plane_count = !kBuildFog ? kPlaneZ + 1 : (s.fog_per_pixel ? kPlaneCount : (s.fog_per_vertex ? kPlaneFog + 1 : kPlaneZ + 1));
   t.plane_first = first;
   t.fog_dmax = in.fog_dmax;
   // Vertex i's barycentric weight is the edge function of the opposite edge.

@@ -7,6 +7,7 @@
 
 #include "rtl_model/core/color.h"
 #include "rtl_model/core/color_unit.h"
+#include "rtl_model/core/features.h"
 #include "rtl_model/core/fmath.h"
 #include "rtl_model/core/fog.h"
 
@@ -190,7 +191,7 @@ constexpr std::array<LoopFn, kLoops> kLoopTable = make_loops(std::make_index_seq
 static_assert(key_index(SpanZ::kZ24, SpanFog::kExp2, true, true, true) == kLoops - 1, "table covers every key");
 
 SpanFog fog_path(const PixelState& ps, const FogCoeffs& fc) {
-  if (!ps.fog) return SpanFog::kNone;
+  if (!kBuildFog || !ps.fog) return SpanFog::kNone;
   if (!ps.fog_per_pixel) return SpanFog::kVertex;
   switch (fc.func) {
     case FogFunc::Linear: return SpanFog::kLinear;
@@ -227,7 +228,7 @@ bool fused_state(const PixelState& ps) {
 
 // The fog unit's constants, as the reference forms them per span.
 FogCoeffs span_fog_coeffs(const Triangle& t, const PixelState& ps) {
-  return ps.fog && ps.fog_per_pixel ? fog_coeffs(ps.fog_kind, true, ps.fog_start, ps.fog_end, ps.fog_density, t.fog_dmax)
+  return kBuildFog && ps.fog && ps.fog_per_pixel ? fog_coeffs(ps.fog_kind, true, ps.fog_start, ps.fog_end, ps.fog_density, t.fog_dmax)
                                     : FogCoeffs{};
 }
 

@@ -1,5 +1,7 @@
 #include "rtl_model/core/tnl.h"
 
+#include "rtl_model/core/features.h"
+
 namespace rg1::core {
 
 namespace {
@@ -154,7 +156,7 @@ V3 light_term_prepared(const TnlLighting& s, const TnlLighting::Light& l, V3 p, 
   }
   const float n_dot_l = dot(n, L);
   const float diff = max_nan_lo(n_dot_l, 0.0f);
-  if (!l.specular_on) return (l.diffuse * diff) * scale;
+  if (!kBuildSpecular || !l.specular_on) return (l.diffuse * diff) * scale;
   float spec = 0.0f;
   if (n_dot_l > 0.0f || !s.spec_needs_ndotl) {
     h = (l.kind == LightKind::Directional && !s.local_viewer) ? l.h_dir : normalize(L + v);
@@ -185,7 +187,7 @@ ClipVertex tnl_vertex(const TnlState& s, const TnlLighting* lit, const VertexIn&
   clip_position(s.modelview, s.projection, in.position, out.clip);
   for (int k = 0; k < 4; ++k) out.a[kX + k] = round_to_binary32_sat(out.clip[k]);
   V3 c = s.diffuse;
-  if (s.lighting) {
+  if (kBuildLighting && s.lighting) {
     const V3 n = normalize(mul(s.normal_matrix, in.normal));
     c = lit ? light_vertex(*lit, p, n) : light_vertex(s, p, n);
   } else {
@@ -194,7 +196,7 @@ ClipVertex tnl_vertex(const TnlState& s, const TnlLighting* lit, const VertexIn&
   out.a[kR] = c.x;
   out.a[kG] = c.y;
   out.a[kB] = c.z;
-  if (s.fog != FogKind::Off) {
+  if (kBuildFog && s.fog != FogKind::Off) {
     // Eye depth is signed (positive in front) so that the clipper's interpolation across the
     // eye plane stays exact; for every visible point it equals |z|.
     const float d = s.fog_radial ? __builtin_sqrtf(dot(p, p)) : 0.0f - p.z;
