@@ -54,7 +54,10 @@ glm::dmat4 gl_projection(const scene::Scene& s) {
 
 }  // namespace
 
-GlReference::GlReference(const scene::Scene& s, int lp_threads) : s_(s) {
+GlReference::GlReference(const scene::Scene& s, int lp_threads, const std::string& driver) : s_(s) {
+  if (driver != "llvmpipe" && driver != "softpipe")
+    throw std::runtime_error("GL driver '" + driver + "': llvmpipe or softpipe");
+  setenv("GALLIUM_DRIVER", driver.c_str(), 1);
   setenv("LP_NUM_THREADS", std::to_string(lp_threads).c_str(), 1);
   ctx_ = OSMesaCreateContextExt(OSMESA_RGBA, 16, 0, 0, nullptr);
   if (!ctx_) throw std::runtime_error("OSMesaCreateContextExt(OSMESA_RGBA, 16-bit depth) failed");

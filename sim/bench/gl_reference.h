@@ -12,15 +12,17 @@
 
 namespace rg1::bench {
 
-// One OSMesa context for the process. llvmpipe reads LP_NUM_THREADS when its screen is made,
-// so the constructor sets it before creating the context; a second instance in the same
-// process would get the first one's thread count.
+// One OSMesa context for the process. Gallium picks its driver from GALLIUM_DRIVER and llvmpipe
+// reads LP_NUM_THREADS when the screen is made, so the constructor sets both before creating the
+// context; a second instance in the same process would get the first one's driver and threads.
+// `driver` is "llvmpipe" (the JIT rasterizer, lp_threads workers; 0 draws on the calling thread)
+// or "softpipe" (Mesa's reference rasterizer: no JIT, always on the calling thread).
 class GlReference {
  public:
   // Throws std::runtime_error if OSMesa cannot create the context or the scene needs what the
   // reference cannot express (Z24/Z32F depth is rounded to the 16-bit buffer, anti-aliasing is
   // ignored: both leave the work per frame about the same, and the demo uses neither).
-  GlReference(const scene::Scene& s, int lp_threads = 1);
+  GlReference(const scene::Scene& s, int lp_threads = 1, const std::string& driver = "llvmpipe");
   ~GlReference();
   GlReference(const GlReference&) = delete;
   GlReference& operator=(const GlReference&) = delete;

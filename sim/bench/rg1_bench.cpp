@@ -46,6 +46,7 @@ struct Options {
   std::string scene = RG1_SOURCE_DIR "/scenes/demo.json";
   std::string gl_png, chip_png;
   int lp_threads = 1;
+  std::string gl_driver = "llvmpipe";  // or softpipe: GALLIUM_DRIVER of the OSMesa reference
   bool gl = true;  // false: the chip alone, e.g. under callgrind, where llvmpipe's JIT crawls
 };
 
@@ -134,6 +135,8 @@ const scene::Scene* g_scene = nullptr;
 GlReference* g_gl = nullptr;
 double g_chip_samples_per_frame = 0;  // the chip's SAMPLES_WRITTEN for one frame (frame 0)
 double g_gl_samples_per_frame = 0;    // llvmpipe's GL_SAMPLES_PASSED for frame 0
+// The GL reference's Gallium driver (--gl-driver): it names the GL benchmarks and their counters.
+std::string g_gl_name = "llvmpipe";
 
 int frame_of(int64_t i) { return static_cast<int>(i % g_scene->frames); }
 
@@ -255,13 +258,13 @@ void chip_vs_llvmpipe(benchmark::State& st) {
   }
   const double n = static_cast<double>(st.iterations());
   st.counters["chip_ms"] = 1e3 * chip_s / n;
-  st.counters["llvmpipe_ms"] = 1e3 * gl_s / n;
+  st.counters[g_gl_name + "_ms"] = 1e3 * gl_s / n;
   st.counters["ratio"] = gl_s > 0 ? chip_s / gl_s : 0;
   st.counters["chip_cpu_ms"] = 1e3 * chip_cpu / n;
-  st.counters["llvmpipe_cpu_ms"] = 1e3 * gl_cpu / n;
+  st.counters[g_gl_name + "_cpu_ms"] = 1e3 * gl_cpu / n;
   st.counters["cpu_ratio"] = gl_cpu > 0 ? chip_cpu / gl_cpu : 0;
   st.counters["chip_Mpix_s"] = chip_s > 0 ? 1e-6 * g_chip_samples_per_frame * n / chip_s : 0;
-  st.counters["llvmpipe_Mpix_s"] = gl_s > 0 ? 1e-6 * g_chip_samples_per_frame * n / gl_s : 0;
+  st.counters[g_gl_name + "_Mpix_s"] = gl_s > 0 ? 1e-6 * g_chip_samples_per_frame * n / gl_s : 0;
 }
 
 // ---- Micro-benchmarks of the cores, on one frame's work --------------------------------------
@@ -485,11 +488,12 @@ int run(int argc, char** argv) {
   // Google Benchmark answers --help itself and exits, so ours has to come first.
   for (int i = 1; i < argc; ++i) {
     if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
-      std::printf("rg1_bench [--scene=FILE] [--gl-png=PNG] [--chip-png=PNG] [--lp-threads=N] [--no-gl] [benchmark flags]\n"
+      std::printf("rg1_bench [--scene=FILE] [--gl-png=PNG] [--chip-png=PNG] [--lp-threads=N] [--gl-driver=NAME] [--no-gl] [benchmark flags]\n"
                   "  --scene       scene to render (default scenes/demo.json)\n"
                   "  --gl-png      write llvmpipe's frame 0 as PNG\n"
                   "  --chip-png    write the chip's frame 0 (render_scene, functional) as PNG\n"
-                  "  --lp-threads  LP_NUM_THREADS for llvmpipe (default 1)\n"
+                  "  --lp-threads  LP_NUM_THREADS for llvmpipe (default 1; 0 draws on the calling thread)\n"
+                  "  --gl-driver   llvmpipe (default) or softpipe: the GL reference's Gallium driver\n"
                   "  --no-gl       chip benchmarks only, no OSMesa context (for profiling)\n"
                   "  --memory-mib  video memory of the chips in MiB (default 4)\n"
                   "Google Benchmark's flags (docs/benchmarks.md):\n");
@@ -511,6 +515,12 @@ int run(int argc, char** argv) {
       opt.gl_png = v;
     } else if (take(argv[i], "--chip-png", v)) {
       opt.chip_png = v;
+    } else if (take(argv[i], "--gl-driver", v)) {
+      if (v != "llvmpipe" && v != "softpipe") {
+        std::fprintf(stderr, "rg1_bench: --gl-driver takes llvmpipe or softpipe, not '%s'\n", v.c_str());
+        return 2;
+      }
+      opt.gl_driver = v;
     } else if (take(argv[i], "--lp-threads", v)) {
       opt.lp_threads = std::stoi(v);
     } else if (take(argv[i], "--memory-mib", v)) {
@@ -536,7 +546,8 @@ int run(int argc, char** argv) {
 
   std::unique_ptr<GlReference> gl;
   if (opt.gl) {
-    gl = std::make_unique<GlReference>(s, opt.lp_threads);
+    g_gl_name = opt.gl_driver;
+    gl = std::make_unique<GlReference>(s, opt.lp_threads, opt.gl_driver);
     gl->upload();
     gl->frame(0);  // llvmpipe compiles its shaders on the first draw: keep that out of the timings
     g_gl = gl.get();
@@ -577,10 +588,10 @@ int run(int argc, char** argv) {
     const Comparison cmp = compare(chip_image.frames.front(), gl->image());
     char psnr[64];
     std::snprintf(psnr, sizeof psnr, "%.2f dB, %lld pixels differ", cmp.psnr_db, static_cast<long long>(cmp.differing_pixels));
-    benchmark::AddCustomContext("chip_vs_llvmpipe_frame0", psnr);
-    if (gl->renderer().find("llvmpipe") == std::string::npos) {
-      std::fprintf(stderr, "rg1_bench: OSMesa runs on '%s', not llvmpipe: the comparison would be meaningless\n",
-                   gl->renderer().c_str());
+    benchmark::AddCustomContext("chip_vs_" + g_gl_name + "_frame0", psnr);
+    if (gl->renderer().find(g_gl_name) == std::string::npos) {
+      std::fprintf(stderr, "rg1_bench: OSMesa runs on '%s', not %s: the comparison would be meaningless\n",
+                   gl->renderer().c_str(), g_gl_name.c_str());
       return 1;
     }
   }
@@ -594,8 +605,8 @@ int run(int argc, char** argv) {
   benchmark::RegisterBenchmark("golden/ideal_phong_8x8", golden_render, golden::Mode::Ideal, scene::Shading::Phong, 8)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
   benchmark::RegisterBenchmark("chip/clear", chip_clear)->Unit(benchmark::kMicrosecond);
   if (gl) {
-    benchmark::RegisterBenchmark("llvmpipe/frame", llvmpipe_frame)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
-    benchmark::RegisterBenchmark("ratio/chip_vs_llvmpipe", chip_vs_llvmpipe)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+    benchmark::RegisterBenchmark((g_gl_name + "/frame").c_str(), llvmpipe_frame)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+    benchmark::RegisterBenchmark(("ratio/chip_vs_" + g_gl_name).c_str(), chip_vs_llvmpipe)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
   }
   benchmark::RegisterBenchmark("core/tnl", core_tnl)->Unit(benchmark::kMicrosecond);
   benchmark::RegisterBenchmark("core/clip", core_clip)->Unit(benchmark::kMicrosecond);
