@@ -54,8 +54,11 @@ constexpr FogFunc fog_func(SpanFog f) {
                                : (f == SpanFog::kStep ? FogFunc::Step : (f == SpanFog::kExp ? FogFunc::Exp : FogFunc::Exp2));
 }
 
+// Aligned to a cache line: where a loop this tight starts within its 64-byte line moved its
+// speed by up to 20 % between identical copies of this file in one binary (rg1_feature_bench,
+// docs/benchmarks.md), so the start is pinned instead of left to the link order.
 template <SpanZ kZ, SpanFog kFog, bool kRgb565, bool kFlat, bool kClamp>
-void fused_loop(const Span& s, const Triangle& t, const PixelState& ps, const FogCoeffs& fc, uint8_t* zrow,
+__attribute__((aligned(64))) void fused_loop(const Span& s, const Triangle& t, const PixelState& ps, const FogCoeffs& fc, uint8_t* zrow,
                 uint8_t* crow, uint32_t n, uint32_t& passed) {
   constexpr int64_t kZMax = kZ == SpanZ::kZ24 ? 0xFFFFFF : 0xFFFF;
   const uint32_t func = depth_func_bits(ps);
