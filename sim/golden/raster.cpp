@@ -276,7 +276,7 @@ void raster_spec(const SetupTriangle& t, const SampleLayer& layer, const Fragmen
       }
       if (!inside && !uncertain) continue;
       const int64_t w[3] = {e[1], e[2], e[0]};  // each vertex weighs by the edge opposite it
-      const size_t idx = static_cast<size_t>(j * layer.nx + i);
+      const size_t idx = static_cast<size_t>((j - buf.j_base) * layer.nx + i);
       const double z = spec_depth(t, w, fs);
       if (!inside) {
         // Outside here, inside on the chip if a vertex snapped one step the other way.
@@ -306,9 +306,11 @@ void raster_ideal(const SetupTriangle& t, const SampleLayer& layer, const Fragme
     eb[k] = t.xw[n] - t.xw[k];
     tl[k] = top_left(eb[k], -ea[k]);
   }
+  const bool table = !buf.position.empty();
   for (int64_t j = j_lo; j <= j_hi; ++j) {
     for (int64_t i = i_lo; i <= i_hi; ++i) {
-      const glm::dvec2 p = sample_position(layer, static_cast<int>(i), static_cast<int>(j));
+      const glm::dvec2 p = table ? buf.position[static_cast<size_t>((j - buf.j_base) * layer.nx + i)]
+                                 : sample_position(layer, static_cast<int>(i), static_cast<int>(j));
       double e[3];
       bool inside = true;
       for (int k = 0; k < 3; ++k) {
@@ -328,7 +330,7 @@ void raster_ideal(const SetupTriangle& t, const SampleLayer& layer, const Fragme
       }
       const double zw = l[0] * t.zw[0] + l[1] * t.zw[1] + l[2] * t.zw[2];
       const double z = fs.depth == DepthStore::Exact ? zw : depth_quantise(fs.depth, zw);
-      const size_t idx = static_cast<size_t>(j * layer.nx + i);
+      const size_t idx = static_cast<size_t>((j - buf.j_base) * layer.nx + i);
       fragment(idx, z, fs, buf, counts, false, [&](double* out) { ideal_color(t, l, fs, out); });
     }
   }
@@ -337,9 +339,14 @@ void raster_ideal(const SetupTriangle& t, const SampleLayer& layer, const Fragme
 }  // namespace
 
 void size_layer(const SampleLayer& layer, const FragmentState& fs, LayerBuffers& buf) {
+  size_band(layer, fs, 0, layer.ny, buf);
+}
+
+void size_band(const SampleLayer& layer, const FragmentState& fs, int j0, int j1, LayerBuffers& buf) {
   buf.nx = layer.nx;
   buf.ny = layer.ny;
-  const size_t n = static_cast<size_t>(layer.nx) * static_cast<size_t>(layer.ny);
+  buf.j_base = j0;
+  const size_t n = static_cast<size_t>(layer.nx) * static_cast<size_t>(std::max(0, j1 - j0));
   buf.color.resize(n * 3);
   buf.depth.resize(n);
   buf.surface_z.resize(fs.track_surface ? n : 0);
@@ -351,7 +358,7 @@ void size_layer(const SampleLayer& layer, const FragmentState& fs, LayerBuffers&
 void clear_rows(const FragmentState& fs, const glm::dvec3& clear_color, double clear_depth, LayerBuffers& buf,
                 int j0, int j1) {
   const size_t nx = static_cast<size_t>(buf.nx);
-  const size_t s0 = static_cast<size_t>(j0) * nx, s1 = static_cast<size_t>(j1) * nx;
+  const size_t s0 = static_cast<size_t>(j0 - buf.j_base) * nx, s1 = static_cast<size_t>(j1 - buf.j_base) * nx;
   std::fill(buf.depth.begin() + s0, buf.depth.begin() + s1, depth_clear_value(fs.depth, clear_depth));
   if (fs.track_surface) {
     std::fill(buf.surface_z.begin() + s0, buf.surface_z.begin() + s1, std::numeric_limits<double>::quiet_NaN());
@@ -374,6 +381,18 @@ void clear_rows(const FragmentState& fs, const glm::dvec3& clear_color, double c
   }
   for (size_t s = s0; s < s1; ++s)
     for (int ch = 0; ch < 3; ++ch) buf.color[s * 3 + ch] = rgb[ch];
+}
+
+void fill_positions(const SampleLayer& layer, const FragmentState& fs, LayerBuffers& buf, int j0, int j1) {
+  if (fs.spec || !layer.stratified) {
+    buf.position.clear();
+    return;
+  }
+  const size_t nx = static_cast<size_t>(buf.nx);
+  buf.position.resize(static_cast<size_t>(j1 - buf.j_base) * nx);
+  for (int j = j0; j < j1; ++j)
+    for (int i = 0; i < buf.nx; ++i)
+      buf.position[static_cast<size_t>(j - buf.j_base) * nx + static_cast<size_t>(i)] = sample_position(layer, i, j);
 }
 
 void clear_layer(const SampleLayer& layer, const FragmentState& fs, const glm::dvec3& clear_color,
