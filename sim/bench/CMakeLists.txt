@@ -30,6 +30,9 @@ set_tests_properties(Bench.ScalingSmoke PROPERTIES TIMEOUT 300 ENVIRONMENT SYSTE
 # a clash and the benchmark can interleave them frame by frame. `copy` is one more build with
 # every feature in: the product against a second copy of itself, the floor of what the
 # comparison can resolve (code placement alone moves a copy's speed by a few per cent).
+# Five more builds of the chip buy nothing under the sanitizers (the plain suite runs the bench
+# and its image check), so a sanitizer build leaves them out.
+if(NOT RG1_SANITIZE)
 function(rg1_absolute_sources out target)
   get_target_property(srcs ${target} SOURCES)
   get_target_property(dir ${target} SOURCE_DIR)
@@ -71,3 +74,4 @@ target_link_libraries(rg1_feature_bench PRIVATE ${RG1_FEATURE_BUILDS} rg1_player
   rg1_core benchmark::benchmark rg1_options)
 add_test(NAME Bench.FeatureOffSmoke COMMAND rg1_feature_bench --benchmark_min_time=0.01)
 set_tests_properties(Bench.FeatureOffSmoke PROPERTIES TIMEOUT 120)
+endif()
