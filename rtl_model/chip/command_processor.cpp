@@ -41,7 +41,9 @@ core::V3 v3(const CommandProcessor& cp, uint32_t addr) {
 }  // namespace
 
 CommandProcessor::CommandProcessor(uint32_t memory_bytes, int color_bias_lsb, uint32_t vertex_cache_entries)
-    : state_(REGS_SIZE / 4, 0), mem_(memory_bytes), color_bias_lsb_(color_bias_lsb), vertex_cache_(vertex_cache_entries) {
+    // Up to the last register (the table is sorted by address), not the whole 64 KiB window:
+    // the host interface passes only mapped addresses on.
+    : state_(kRegTable[kRegTableSize - 1].addr / 4 + 1, 0), mem_(memory_bytes), color_bias_lsb_(color_bias_lsb), vertex_cache_(vertex_cache_entries) {
   for (uint32_t i = 0; i < kRegTableSize; ++i) state_[kRegTable[i].addr / 4] = kRegTable[i].reset;
 }
 

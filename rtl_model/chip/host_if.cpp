@@ -1,12 +1,27 @@
 #include "rtl_model/chip/host_if.h"
 
+#include <vector>
+
 namespace rg1::chip {
 
 using namespace rg1::regs;
 
-HostInterface::HostInterface(ImmediateSource& src) : src_(src), index_(REGS_SIZE / 4, -1) {
-  for (uint32_t i = 0; i < kRegTableSize; ++i) index_[kRegTable[i].addr / 4] = static_cast<int16_t>(i);
+namespace {
+
+// A function of the generated table alone, so it is built once rather than by every chip (a
+// chip is built per fuzz input, per test and per replay).
+const int16_t* decode_index() {
+  static const std::vector<int16_t> index = [] {
+    std::vector<int16_t> v(REGS_SIZE / 4, -1);
+    for (uint32_t i = 0; i < kRegTableSize; ++i) v[kRegTable[i].addr / 4] = static_cast<int16_t>(i);
+    return v;
+  }();
+  return index.data();
 }
+
+}  // namespace
+
+HostInterface::HostInterface(ImmediateSource& src) : src_(src), index_(decode_index()) {}
 
 const RegInfo* HostInterface::decode(uint32_t addr) const {
   if (addr % 4 != 0 || addr >= REGS_BASE + REGS_SIZE) return nullptr;

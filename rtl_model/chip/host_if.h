@@ -57,7 +57,7 @@ class HostInterface {
   BusStatus bus_error(uint32_t addr);
 
   ImmediateSource& src_;
-  std::vector<int16_t> index_;  // register window word -> kRegTable entry, -1 unmapped
+  const int16_t* index_;  // register window word -> kRegTable entry, -1 unmapped (one table for every chip)
   uint32_t int_status_ = 0, int_enable_ = 0;
   uint32_t bus_error_count_ = 0, bus_error_addr_ = 0;
   uint32_t bad_value_count_ = 0, bad_value_addr_ = 0;
