@@ -2,6 +2,7 @@
 // the functional chip. Each access is 1 selector byte and the bytes it needs; addresses lean
 // towards the register map, commands and the memory aperture so that the fuzzer reaches draws,
 // clears, resolves and swaps. Every refusal must be a bus error or a counter, never a crash.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 
@@ -14,12 +15,17 @@ using namespace rg1::regs;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   rg1::fuzz::Input in(data, size);
-  // Mostly tiny boards (4..64 KiB): building the chip zero-fills its memory, and with 1..4 MiB
-  // every input that fill (mmap, page faults, memset under ASan) was most of the harness's time,
-  // about 60 inputs/s. One input in 16 still gets a real board of 1..4 MiB. A 64 x 64 target
-  // fits a tiny board; larger ones, meshes and FB_BASE values past its end exercise the
-  // bus-error and out-of-range paths.
-  const uint32_t memory = in.pick(16) == 0 ? (1u + in.pick(4)) << 20 : (1u + in.pick(16)) << 12;
+  // Mostly tiny boards (4..64 KiB), where a 64 x 64 target fits and larger ones, meshes and
+  // FB_BASE values past the end exercise the bus-error and out-of-range paths. A board costs its
+  // size per input even though calloc leaves it untouched: ASan poisons and unpoisons its shadow
+  // when it is mapped, handed out and freed. With one input in 16 on 1..4 MiB, that was most of
+  // the harness's time. Now an input whose first byte is a multiple of 16 gets 256 KiB..1 MiB
+  // (a 64 x 64 target with 4 samples and two buffers fits), and one whose first byte is 0 (one
+  // in 256) the default board's 1..4 MiB.
+  const uint8_t board = in.u8();
+  const uint32_t memory = board % 16 != 0 ? (1u + in.pick(16)) << 12
+                          : board == 0    ? (1u + in.pick(4)) << 20
+                                          : (1u + in.pick(4)) << 18;
   rg1::chip::FunctionalChip chip({memory});
   // The reset render target is 640 x 480; a small one keeps each clear and draw to microseconds,
   // so the fuzzer spends its time on decode paths rather than on filling pixels.
@@ -56,7 +62,16 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       chip.write32(addr, value);
     }
   }
-  int w = 0, h = 0;
-  if (chip.capture_front(w, h).size() != static_cast<size_t>(w) * static_cast<size_t>(h) * 4) __builtin_trap();
+  // The scanout is w x h x 4 bytes whatever the board holds, allocated and zeroed: 16 MiB for a
+  // 2048 x 2048 target, most of an input's time when it was read back every time. The read
+  // stops at the first row past the board's end and leaves the rest zero, so it is checked
+  // where the scanout is at most twice the board (which runs past the end) or 256 KiB; a larger
+  // one only adds zeros to allocate.
+  const uint32_t target = chip.processor().reg(FB_SIZE);
+  const uint64_t scanout = uint64_t{fb_size::WIDTH.get(target)} * fb_size::HEIGHT.get(target) * 4;
+  if (scanout <= std::max<uint64_t>(2ull * memory, 256u << 10)) {
+    int w = 0, h = 0;
+    if (chip.capture_front(w, h).size() != static_cast<size_t>(w) * static_cast<size_t>(h) * 4) __builtin_trap();
+  }
   return 0;
 }
