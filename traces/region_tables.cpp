@@ -30,8 +30,8 @@ Limiter limiter_of(const uint64_t (&busy)[sc::kUnitCount], uint64_t mem_busy, ui
   // Most work first; ties by name, so the answer is deterministic.
   std::sort(load.begin(), load.end(), [](const auto& a, const auto& b) { return a.first != b.first ? a.first > b.first : a.second < b.second; });
   Limiter l;
-  l.unit = load[0].second;
-  l.next = load[1].second;
+  l.unit = load[0].first > 0 ? load[0].second : kNoUnit;
+  l.next = load[1].first > 0 ? load[1].second : kNoUnit;
   l.pct = pct(load[0].first, span);
   l.next_pct = pct(load[1].first, span);
   l.margin_pct = l.pct - l.next_pct;

@@ -17,9 +17,14 @@ namespace rg1::traces {
 // it, and the margin between them in percent of the stretch: a unit at 97 % with the next at
 // 50 % limits the stretch by 47 points.
 struct Limiter {
-  std::string unit, next;
+  std::string unit, next;  // kNoUnit where no unit is left with work of its own
   double pct = 0, next_pct = 0, margin_pct = 0;
 };
+// What a stretch in which no unit has work of its own (a swap waiting for the pipeline to
+// drain) names as its limiter, and what a stretch in which only one unit worked names as the
+// next: no unit, rather than whichever sorts first at 0 %. Every reader (the text summary, the
+// HTML report, the report's and the trace's JSON, the stats dump) shows this decision.
+inline constexpr const char* kNoUnit = "-";
 // busy[u]: each unit's busy cycles; mem_busy: the memory's; span: the stretch's cycles.
 Limiter limiter_of(const uint64_t (&busy)[sc::kUnitCount], uint64_t mem_busy, uint64_t span);
 

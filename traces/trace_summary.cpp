@@ -47,10 +47,6 @@ void add_region_busy(Summary& s, const nlohmann::json& j) {
   }
 }
 
-// A unit with no work of its own in the region limits nothing (a swap waiting for the pipeline
-// to drain, say): "-" rather than whichever unit happens to sort first at 0 %.
-const char* unit_or_none(const std::string& unit, double pct) { return pct > 0 ? unit.c_str() : "-"; }
-
 }  // namespace
 
 Summary summarize(const nlohmann::json& doc) {
@@ -110,8 +106,8 @@ std::string summary_text(const Summary& s) {
   for (const SummaryRow& r : s.frames) {
     if (r.has_stats) {
       std::snprintf(b, sizeof b, "  %-10s %10.3f %10.3f %10llu  %-8s %7.1f%%  %-8s %7.1f%% %7.1f%% %12llu\n", r.label.c_str(),
-                    r.begin_ms, r.end_ms - r.begin_ms, static_cast<unsigned long long>(r.cycles), unit_or_none(r.limiter, r.limiter_pct),
-                    r.limiter_pct, unit_or_none(r.next, r.next_pct), r.next_pct, r.margin_pct, static_cast<unsigned long long>(r.vsync_wait_cycles));
+                    r.begin_ms, r.end_ms - r.begin_ms, static_cast<unsigned long long>(r.cycles), r.limiter.c_str(),
+                    r.limiter_pct, r.next.c_str(), r.next_pct, r.margin_pct, static_cast<unsigned long long>(r.vsync_wait_cycles));
     } else {
       std::snprintf(b, sizeof b, "  %-10s %10.3f %10.3f %10s  (a trace's frame slices carry no counters: summarize the report)\n",
                     r.label.c_str(), r.begin_ms, r.end_ms - r.begin_ms, "");
@@ -124,8 +120,8 @@ std::string summary_text(const Summary& s) {
   o += b;
   for (const SummaryRow& r : s.regions) {
     std::snprintf(b, sizeof b, "  %-12s %5u %10.3f %10llu  %-8s %7.1f%%  %-8s %7.1f%% %7.1f%% %9llu %9llu %10llu\n",
-                  r.label.c_str(), r.frame, r.begin_ms, static_cast<unsigned long long>(r.cycles), unit_or_none(r.limiter, r.limiter_pct),
-                  r.limiter_pct, unit_or_none(r.next, r.next_pct), r.next_pct, r.margin_pct, static_cast<unsigned long long>(r.triangles),
+                  r.label.c_str(), r.frame, r.begin_ms, static_cast<unsigned long long>(r.cycles), r.limiter.c_str(),
+                  r.limiter_pct, r.next.c_str(), r.next_pct, r.margin_pct, static_cast<unsigned long long>(r.triangles),
                   static_cast<unsigned long long>(r.samples), static_cast<unsigned long long>(r.bytes));
     o += b;
   }

@@ -12,6 +12,7 @@
 #include "rtl_model/sc/work_batch.h"
 #include "sim/compare/png_io.h"
 #include "sim/render/pareto.h"
+#include "traces/region_tables.h"
 #include "traces/trace_summary.h"
 
 namespace rg1::report {
@@ -407,8 +408,9 @@ void stretch_table(Page& p, const std::vector<traces::SummaryRow>& rows, const n
     h += fmt::format("<tr class=\"{}\"><td class=\"l\">{}</td>", escape(r.kind), escape(r.label));
     if (!frames) h += fmt::format("<td>{}</td>", r.frame);
     h += fmt::format("<td>{:.3f}</td><td>{:.3f}</td><td>{}</td>", r.begin_ms, r.end_ms - r.begin_ms, r.cycles);
-    // A stretch where nothing worked (a swap waiting for nothing) has no limiter worth marking.
-    const bool limited = r.limiter_pct > 0;
+    // traces::limiter_of names no unit where none had work of its own (a swap waiting for the
+    // pipe to drain): nothing to mark.
+    const bool limited = r.limiter != traces::kNoUnit;
     for (const std::string& u : units)
       h += fmt::format("<td{}>{}</td>", limited && u == r.limiter ? " class=\"lim\"" : "",
                        pct(static_cast<double>(busy_of(s, u)), static_cast<double>(r.cycles)));

@@ -12,6 +12,8 @@
 
 #include "sim/render/timing_report.h"
 #include "tests/sc/approx_test_util.h"
+#include "rtl_model/sc/region_stats.h"
+#include "traces/region_tables.h"
 #include "traces/trace_summary.h"
 
 namespace rg1::test {
@@ -163,29 +165,61 @@ TEST(TraceSize, SelectionAndGzipShrinkTheTraceAndKeepItReadable) {
 }  // namespace rg1::test
 
 // A region in which no unit has work of its own (a swap waiting for the pipe to drain) names no
-// limiter: "-", not whichever unit sorts first at 0 %. One with work names its units.
+// limiter: "-", not whichever unit sorts first at 0 %. traces::limiter_of decides it, so the
+// report's JSON, the stats dump and the summary (text and JSON) all say the same.
 TEST(TraceSummary, ARegionWithoutWorkNamesNoLimiter) {
-  rg1::traces::Summary s;
-  rg1::traces::SummaryRow idle;
-  idle.label = "swap 1";
-  idle.limiter = "color";
-  idle.next = "cp";
-  rg1::traces::SummaryRow busy = idle;
-  busy.label = "draw 1";
-  busy.limiter = "tnl";
-  busy.limiter_pct = 96.0;
-  busy.next = "memory";
-  busy.next_pct = 40.0;
-  s.regions = {busy, idle};
-  const std::string text = rg1::traces::summary_text(s);
+  namespace sc = rg1::sc;
+  namespace traces = rg1::traces;
+  uint64_t busy[sc::kUnitCount] = {};
+  traces::Limiter none = traces::limiter_of(busy, 0, 500);
+  EXPECT_EQ(none.unit, traces::kNoUnit);
+  EXPECT_EQ(none.next, traces::kNoUnit);
+  EXPECT_EQ(none.pct, 0.0);
+  EXPECT_EQ(none.margin_pct, 0.0);
+  busy[sc::kZunit] = 7;  // one unit at work: it limits, and nothing comes next
+  const traces::Limiter one = traces::limiter_of(busy, 0, 500);
+  EXPECT_EQ(one.unit, sc::unit_name(sc::kZunit));
+  EXPECT_EQ(one.next, traces::kNoUnit);
+  const traces::Limiter two = traces::limiter_of(busy, 3, 500);
+  EXPECT_EQ(two.unit, sc::unit_name(sc::kZunit));
+  EXPECT_EQ(two.next, "memory");
+
+  sc::RegionRecord draw, swap;
+  draw.kind = sc::RegionKind::Draw;
+  draw.index = 1;
+  draw.done = true;
+  draw.end_ps = 1000000;
+  draw.cycles = 100;
+  draw.unit[sc::kTnl].busy = 96;
+  draw.mem_busy_cycles = 40;
+  swap.kind = sc::RegionKind::Swap;
+  swap.index = 1;
+  swap.done = true;
+  swap.begin_ps = 1000000;
+  swap.end_ps = 2000000;
+  swap.cycles = 100;
+  nlohmann::json rep;
+  rep["per_frame"] = nlohmann::json::array();
+  rep["per_region"] = {traces::to_json(traces::region_stats(draw)), traces::to_json(traces::region_stats(swap))};
+  EXPECT_EQ(rep["per_region"][0]["limiter"], "tnl");
+  EXPECT_EQ(rep["per_region"][0]["next"], "memory");
+  EXPECT_EQ(rep["per_region"][1]["limiter"], traces::kNoUnit);
+  EXPECT_EQ(rep["per_region"][1]["next"], traces::kNoUnit);
+
+  const traces::Summary s = traces::summarize(rep);
+  const std::string text = traces::summary_text(s);
   const auto line = [&](const std::string& label) {
     const size_t at = text.find("  " + label + " ");
     EXPECT_NE(at, std::string::npos) << label;
     return text.substr(at, text.find('\n', at) - at);
   };
-  EXPECT_NE(line("draw 1").find("tnl"), std::string::npos);
-  EXPECT_NE(line("draw 1").find("memory"), std::string::npos);
-  EXPECT_EQ(line("swap 1").find("color"), std::string::npos) << line("swap 1");
-  EXPECT_EQ(line("swap 1").find("cp"), std::string::npos) << line("swap 1");
+  EXPECT_NE(line("draw 1").find(" tnl "), std::string::npos) << line("draw 1");
+  EXPECT_NE(line("draw 1").find(" memory "), std::string::npos) << line("draw 1");
   EXPECT_NE(line("swap 1").find(" - "), std::string::npos) << line("swap 1");
+  for (const int u : {sc::kCp, sc::kColor}) EXPECT_EQ(line("swap 1").find(sc::unit_name(u)), std::string::npos) << line("swap 1");
+  const nlohmann::json sj = traces::summary_json(s);
+  EXPECT_EQ(sj["regions"][1]["limiter"], traces::kNoUnit);
+  EXPECT_EQ(sj["regions"][1]["next"], traces::kNoUnit);
+  const std::string stats = traces::stats_text({}, {traces::region_stats(swap)});
+  EXPECT_NE(stats.find(std::string(" ") + traces::kNoUnit + "  # unit with the most own work"), std::string::npos) << stats;
 }

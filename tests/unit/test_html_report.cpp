@@ -67,7 +67,15 @@ nlohmann::json timed_report(const std::string& scene) {
                         {"total_cycles", 100}, {"chip_seconds", 1e-6}, {"clock_hz", 1e8}, {"bottleneck", "tnl"},
                         {"wall_seconds", 0.5}, {"version", "test"}};
   rep["per_frame"] = {traces::to_json(traces::frame_stats(0, sc::TimingSnapshot{}, end))};
-  rep["per_region"] = {traces::to_json(traces::region_stats(r))};
+  // And a swap in which no unit had work of its own: limiter_of names no unit for it.
+  sc::RegionRecord idle;
+  idle.kind = sc::RegionKind::Swap;
+  idle.index = 1;
+  idle.done = true;
+  idle.begin_ps = 1000000;
+  idle.end_ps = 1000000;
+  idle.cycles = 20;
+  rep["per_region"] = {traces::to_json(traces::region_stats(r)), traces::to_json(traces::region_stats(idle))};
   rep["memory_bytes"] = {{"z_read", 64}};
   return rep;
 }
@@ -118,6 +126,9 @@ TEST(HtmlReport, LimiterIsMarkedInTheTables) {
   EXPECT_NE(page.find("<td class=\"lim\">96.0</td>"), std::string::npos);
   EXPECT_NE(page.find("<td class=\"l lim\">tnl</td><td>46.0</td><td class=\"l\">memory</td>"), std::string::npos);
   EXPECT_EQ(count(page, "<td class=\"lim\">"), 2u);  // the frame's and the draw's
+  // The idle swap: no cell marked, and the limiter and next columns name no unit.
+  EXPECT_EQ(count(page, "<td class=\"l lim\">"), 2u);
+  EXPECT_NE(page.find("<td class=\"l\">-</td><td>0.0</td><td class=\"l\">-</td>"), std::string::npos);
 }
 
 TEST(HtmlReport, TextFromTheReportIsEscaped) {
