@@ -83,8 +83,11 @@ void Device::configure(const FramebufferConfig& fb) {
   if (fb.width < 1 || fb.width > max_w || fb.height < 1 || fb.height > max_h)
     throw DriverError("framebuffer size " + std::to_string(fb.width) + "x" + std::to_string(fb.height) +
                       " is outside 1.." + std::to_string(max_w) + " x 1.." + std::to_string(max_h) + " (FB_SIZE)");
-  if (fb.buffers < 2 || fb.buffers > 3)
-    throw DriverError("buffers " + std::to_string(fb.buffers) + " is outside 2..3 (BUFFER_COUNT)");
+  // BUFFER_COUNT's own rules, as above.
+  const int min_b = static_cast<int>(buffer_count::MIN), max_b = static_cast<int>(buffer_count::MAX);
+  if (fb.buffers < min_b || fb.buffers > max_b)
+    throw DriverError("buffers " + std::to_string(fb.buffers) + " is outside " + std::to_string(min_b) + ".." +
+                      std::to_string(max_b) + " (BUFFER_COUNT)");
   if (static_cast<uint32_t>(fb.color) > 1) throw DriverError("color format " + str(static_cast<uint32_t>(fb.color)) + " is not RGBA8888 (0) or RGB565 (1)");
   if (static_cast<uint32_t>(fb.depth) > 2) throw DriverError("depth format " + str(static_cast<uint32_t>(fb.depth)) + " is not Z16, Z24 or Z32F");
   if (fb.depth == Depth::Z32F) throw DriverError("the chip has no Z32F depth unit yet (Z16 and Z24 only)");

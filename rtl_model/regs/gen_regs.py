@@ -3,7 +3,8 @@
 
 The JSON file is the single source of truth. This script writes:
   <out>/rg1/regs.h         driver header: addresses, fields, enums, counters (C++17)
-  <out>/rg1/regs_limits.h  the fields' "max" rules as constants (sim/input/limits.h uses them)
+  <out>/rg1/regs_limits.h  the "max" rules of fields and the "min" and "max" rules of whole registers as
+                           constants (sim/input/limits.h and the driver use them)
   <out>/rg1/regs_table.cpp the chip's decode table (rtl_model/regs/reg_info.h types)
   <out>/rg1_regs_pkg.sv    SystemVerilog package with the same addresses and fields
   <out>/registers.md       the Markdown reference (checked in as docs/registers.md)
@@ -189,16 +190,22 @@ def emit_fields(o, reg, prefix=""):
 
 
 def gen_limits(spec):
-    """Each field's "max" rule as FIELD_MAX in the register's namespace: chip limits that the
-    driver and the scene loader check before the chip would drop the write. A header of its own,
-    so that only the code that reads limits depends on it."""
-    o = [f"// {GENERATED}", "// The chip's field limits: every \"max:FIELD:N\" rule of the register map.",
+    """Each field's "max" rule as FIELD_MAX and each whole-register "min" and "max" rule as MIN
+    and MAX, in the register's namespace: chip limits that the driver and the scene loader check
+    before the chip would drop the write. A header of its own, so that only the code that reads
+    limits depends on it."""
+    o = [f"// {GENERATED}",
+         "// The chip's limits: every \"max:FIELD:N\" rule and every whole-register \"min:N\" and \"max:N\" rule",
+         "// of the register map.",
          "#pragma once", "", "#include <cstdint>", "", "namespace rg1::regs {"]
     for reg in spec["registers"]:
         for r in reg.get("rules", []):
             parts = r.split(":")
             if parts[0] == "max" and len(parts) == 3:
                 o.append(f"namespace {reg['name'].lower()} {{ constexpr uint32_t {parts[1]}_MAX = {num(parts[2])}; }}"
+                         f"  // {reg['name']} rule {r}")
+            elif parts[0] in ("min", "max") and len(parts) == 2:
+                o.append(f"namespace {reg['name'].lower()} {{ constexpr uint32_t {parts[0].upper()} = {num(parts[1])}; }}"
                          f"  // {reg['name']} rule {r}")
     o += ["}  // namespace rg1::regs", ""]
     return "\n".join(o)

@@ -19,6 +19,11 @@ namespace rg1::limits {
 constexpr int kMaxViewport = static_cast<int>(regs::fb_size::WIDTH_MAX);
 static_assert(regs::fb_size::WIDTH_MAX == regs::fb_size::HEIGHT_MAX, "one viewport limit for both axes");
 
+// Display buffers, i.e. frames in flight: BUFFER_COUNT's "min" and "max" rules (double or triple
+// buffering).
+constexpr int kMinBuffers = static_cast<int>(regs::buffer_count::MIN);
+constexpr int kMaxBuffers = static_cast<int>(regs::buffer_count::MAX);
+
 // Video memory: the aperture of the MEMORY window (a board has 1 MiB to all of it).
 constexpr uint32_t kMaxMemoryBytes = regs::MEMORY_SIZE;
 constexpr int kMaxMemoryMib = static_cast<int>(kMaxMemoryBytes >> 20);

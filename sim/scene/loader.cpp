@@ -733,7 +733,7 @@ class Loader {
               } else if (m.key == "swap_interval") {
                 s.swap_interval = static_cast<int>(integer(v, p, 0, 4));
               } else if (m.key == "buffers") {
-                s.buffers = static_cast<int>(integer(v, p, 2, 3));
+                s.buffers = static_cast<int>(integer(v, p, limits::kMinBuffers, limits::kMaxBuffers));
               }
             });
     if (s.aa == AAMode::Random && s.jitter.empty())

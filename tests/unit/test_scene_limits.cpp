@@ -15,6 +15,7 @@
 #include "sim/input/limits.h"
 #include "sim/scene/loader.h"
 #include "sim/scene/obj.h"
+#include "rtl_model/regs/reg_info.h"
 
 namespace fs = std::filesystem;
 using namespace rg1::scene;
@@ -155,6 +156,26 @@ TEST(SceneLimits, ViewportLimitIsTheChipsFbSizeLimit) {
   const SceneError e = scene_error("{ \"viewport\": { \"width\": 2049, \"height\": 16 }, " + std::string(kCube) + " }");
   EXPECT_EQ(e.column(), 26);
   EXPECT_TRUE(contains(e.message(), "viewport.width: must be from 1 to 2048, got 2049")) << e.what();
+}
+
+// Frames in flight: the loader, the driver and the chip take BUFFER_COUNT's rules (min:2 max:3).
+TEST(SceneLimits, BufferCountIsTheChipsBufferCountRule) {
+  EXPECT_EQ(limits::kMinBuffers, 2);
+  EXPECT_EQ(limits::kMaxBuffers, 3);
+  const rg1::regs::RegInfo* reg = rg1::regs::find_register(rg1::regs::BUFFER_COUNT);
+  ASSERT_NE(reg, nullptr);
+  for (int n = 0; n <= limits::kMaxBuffers + 1; ++n) {
+    const std::string text = "{ \"state\": { \"buffers\": " + std::to_string(n) + " }, " + std::string(kCube) + " }";
+    const bool in_range = n >= limits::kMinBuffers && n <= limits::kMaxBuffers;
+    EXPECT_EQ(rg1::regs::check_value(*reg, static_cast<uint32_t>(n)) == nullptr, in_range) << n;
+    if (in_range) {
+      EXPECT_EQ(parse_scene(text, "t.json", "").state.buffers, n);
+    } else {
+      const SceneError e = scene_error(text);
+      EXPECT_EQ(e.column(), 25) << e.what();
+      EXPECT_TRUE(contains(e.message(), "state.buffers: must be from 2 to 3, got " + std::to_string(n))) << e.what();
+    }
+  }
 }
 
 TEST(SceneLimits, ViewportPositionIsKeptForLaterErrors) {
