@@ -30,6 +30,8 @@ rg1_error_test(Render_FramebufferTooBigForAnyBoard 1 "that is more than the larg
   render ${RG1_CLI_DIR}/too_big_for_memory.json --no-golden --memory-mib 16)
 rg1_error_test(Render_FramebufferNamesTheOption 1 "needs_more_memory.json:2:15: error: out of video memory: the framebuffer (2 colour buffers, depth) needs 10485760 bytes, which makes 10485760 bytes of video memory in all; the board has 4194304; --memory-mib 10 would fit it (now 4)"
   render ${RG1_CLI_DIR}/needs_more_memory.json --no-golden)
+rg1_error_test(Render_MeshTooBig 1 "mesh_too_big.json: error: out of video memory: a mesh of 130562 vertices and 783360 indices needs 6266932 bytes, which makes 6274628 bytes of video memory in all; the board has 4194304; --memory-mib 6 would fit it (now 4)"
+  render ${RG1_CLI_DIR}/mesh_too_big.json --no-golden)
 rg1_error_test(Render_BadOption 1 "pipes=3: out of range: expected one of 1, 2, 4" render ${tiny} --pipes 3)
 
 # golden, quality, compare, diff, sweep, sweep-merge.
@@ -41,6 +43,16 @@ rg1_error_test(Diff_MissingReport 1 "no_such.json" diff ${RG1_CLI_DIR}/no_such.j
 rg1_error_test(Sweep_UnwritableOutDir 1 "" sweep ${tiny} --set pipes=1,2 --out-dir ${RG1_UNWRITABLE})
 rg1_error_test(Sweep_BadParameter 1 "no_such_parameter" sweep ${tiny} --set no_such_parameter=1 --out-dir ${RG1_CLI_OUT}/sweep)
 rg1_error_test(SweepMerge_MissingDir 1 "no_such_dir" sweep-merge ${RG1_CLI_DIR}/no_such_dir --csv ${RG1_CLI_OUT}/m.csv)
+
+# trace, chip, calibrate: a file that is missing or not a run, an unknown tunable, a calibration
+# whose chip file cannot be written after its RTL runs.
+rg1_error_test(Trace_SummaryMissingFile 1 "cannot read ${RG1_CLI_DIR}/no_such.json" trace summary ${RG1_CLI_DIR}/no_such.json)
+rg1_error_test(Trace_SummaryNotARun 1 "neither an rg1 report (per_region) nor a Chrome trace (traceEvents)" trace summary ${tiny})
+rg1_error_test(Trace_SummaryNotJson 1 "CMakeLists.txt: not JSON" trace summary ${RG1_CLI_DIR}/CMakeLists.txt)
+rg1_error_test(Trace_DiffMissingReport 1 "cannot read ${RG1_CLI_DIR}/no_such.json" trace diff ${RG1_CLI_DIR}/no_such.json ${RG1_CLI_DIR}/no_such.json)
+rg1_error_test(Chip_UnknownTunable 1 "no_such_parameter" chip --set no_such_parameter=1)
+rg1_error_test(Chip_MissingChipFile 1 "no_such_chip.json" chip --chip ${RG1_CLI_DIR}/no_such_chip.json)
+rg1_error_test(Calibrate_UnwritableOut 1 "cannot write" calibrate ${tiny} --out ${RG1_UNWRITABLE}/c.json)
 
 # replay and dump: a capture made here, then errors after each fidelity's replay.
 add_test(NAME CliError.Setup_Capture
