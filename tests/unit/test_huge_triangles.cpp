@@ -2,9 +2,8 @@
 // through driver and chip (functional) against the golden spec mode, judged by the contract's
 // bound. The cases are built so that the triangle matters: each lies in a random plane through a
 // random point in front of the eye and usually covers it, so near, far and the guard band all
-// cut it. RG1_HUGE_TRIANGLES sets the count (CI default 300; the full run is
-// `RG1_HUGE_TRIANGLES=10000 build/tests/rg1_unit_tests --gtest_filter='HugeTriangles.*'`),
-// RG1_HUGE_SEED the seed.
+// cut it. RG1_HUGE_TRIANGLES sets the count (default 10 000, about 5 CPU seconds in a release
+// build; scripts/test.sh --sanitize runs 300 under ASan), RG1_HUGE_SEED the seed.
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -178,7 +177,7 @@ TEST(HugeTriangles, TiltedVariantsFrom3e6To1e12) {
 }
 
 TEST(HugeTriangles, RandomFromRandomEyesMatchGolden) {
-  const int count = env_int("RG1_HUGE_TRIANGLES", 300);
+  const int count = env_int("RG1_HUGE_TRIANGLES", 10000);
   const uint64_t seed = static_cast<uint64_t>(env_int("RG1_HUGE_SEED", 12));
   const int log10_max = env_int("RG1_HUGE_LOG10_MAX", 12);
   std::string failure;
