@@ -1,6 +1,7 @@
 #include "rtl_model/core/span_kernel.h"
 
 #include <array>
+#include <atomic>
 #include <cstring>
 #include <utility>
 #include <type_traits>
@@ -9,6 +10,7 @@
 #include "rtl_model/core/color_unit.h"
 #include "rtl_model/core/fmath.h"
 #include "rtl_model/core/fog.h"
+#include "rtl_model/core/span_simd.h"
 
 namespace rg1::core {
 
@@ -51,6 +53,31 @@ constexpr bool per_pixel(SpanFog f) { return f != SpanFog::kNone && f != SpanFog
 constexpr FogFunc fog_func(SpanFog f) {
   return f == SpanFog::kLinear ? FogFunc::Linear
                                : (f == SpanFog::kStep ? FogFunc::Step : (f == SpanFog::kExp ? FogFunc::Exp : FogFunc::Exp2));
+}
+
+// The lane loops (span_simd.h): the baseline's 4 lanes, and 8 then 4 in an AVX2 copy of the same
+// code. Each returns where the scalar loop takes over (fewer than 4 samples before the end).
+template <SpanZ kZ, simd::FogSrc kFog>
+uint32_t lanes4(const simd::SpanIn& in, uint8_t* zrow, uint8_t* crow, uint32_t& passed) {
+  return simd::span<simd::Lanes4, kZ, kFog>(in, zrow, crow, 0, passed);
+}
+template <SpanZ kZ, simd::FogSrc kFog>
+__attribute__((target("avx2"))) uint32_t lanes8(const simd::SpanIn& in, uint8_t* zrow, uint8_t* crow,
+                                                uint32_t& passed) {
+  const uint32_t i = simd::span<simd::Lanes8, kZ, kFog>(in, zrow, crow, 0, passed);
+  return simd::span<simd::Lanes4, kZ, kFog>(in, zrow, crow, i, passed);
+}
+
+bool cpu_has_avx2() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2");
+}
+SpanLanes widest_lanes() { return cpu_has_avx2() ? SpanLanes::k8 : SpanLanes::k4; }
+std::atomic<SpanLanes> g_lanes{widest_lanes()};
+
+template <SpanZ kZ, simd::FogSrc kFog>
+uint32_t run_lanes(SpanLanes lanes, const simd::SpanIn& in, uint8_t* zrow, uint8_t* crow, uint32_t& passed) {
+  return lanes == SpanLanes::k8 ? lanes8<kZ, kFog>(in, zrow, crow, passed) : lanes4<kZ, kFog>(in, zrow, crow, passed);
 }
 
 template <SpanZ kZ, SpanFog kFog, bool kRgb565, bool kClamp>
@@ -106,9 +133,35 @@ void fused_loop(const Span& s, const Triangle& t, const PixelState& ps, const Fo
         f9s[i] = static_cast<uint16_t>(fog_f9_of_ratio<fog_func(kFog)>(ports, fog_ratio_in_range(fv, qv)));
     }
   }
-  uint32_t count = 0;
+  // The unclamped RGBA8888 keys run most of a span of 4 or more in lanes; the loop below does the
+  // rest from sample i0 (or everything, with kScalar or a per-pixel fog span out of range).
+  uint32_t i0 = 0, count = 0;
+  if constexpr (!kClamp && !kRgb565) {
+    const SpanLanes lanes = g_lanes.load(std::memory_order_relaxed);
+    if (lanes != SpanLanes::kScalar && n >= 4) {
+      simd::SpanIn in{&s, &t, n, func, zwrite, {ps.fog_rgb[0], ps.fog_rgb[1], ps.fog_rgb[2]}, nullptr, 0};
+      if constexpr (kFog == SpanFog::kNone) {
+        i0 = run_lanes<kZ, simd::FogSrc::kNone>(lanes, in, zrow, crow, count);
+      } else if constexpr (kFog == SpanFog::kVertex) {
+        i0 = run_lanes<kZ, simd::FogSrc::kPlane>(lanes, in, zrow, crow, count);
+      } else if (fog_flat) {
+        in.flat_f9 = flat_f9;
+        i0 = run_lanes<kZ, simd::FogSrc::kFlat>(lanes, in, zrow, crow, count);
+      } else if (ratio_in_range) {
+        in.f9 = f9s;
+        i0 = run_lanes<kZ, simd::FogSrc::kArray>(lanes, in, zrow, crow, count);
+      }
+      const int64_t k = i0;
+      z += k * dz;
+      r += k * dr;
+      g += k * dg;
+      b += k * db;
+      f += k * df;
+      q += k * dq;
+    }
+  }
   // Planes a key leaves out are dead stores here, which the compiler drops.
-  for (uint32_t i = 0; i < n; ++i, z += dz, r += dr, g += dg, b += db, f += df, q += dq) {
+  for (uint32_t i = i0; i < n; ++i, z += dz, r += dr, g += dg, b += db, f += df, q += dq) {
     if constexpr (kZ != SpanZ::kNone) {
       using Word = std::conditional_t<kZ == SpanZ::kZ24, uint32_t, uint16_t>;
       const int64_t zr = z >> kFracBits;
@@ -305,6 +358,12 @@ void SpanShader::run(const Span& s, VideoMemory& mem, Counters& cnt, uint32_t za
   cnt.add(Counter::Z_WRITES, need_z_ && ps_.depth_write ? passed : 0);
   cnt.add(Counter::SAMPLES_WRITTEN, passed);
   cnt.add(Counter::SPANS);
+}
+
+bool span_lanes_supported(SpanLanes lanes) { return lanes != SpanLanes::k8 || cpu_has_avx2(); }
+SpanLanes span_lanes() { return g_lanes.load(std::memory_order_relaxed); }
+void set_span_lanes(SpanLanes lanes) {
+  g_lanes.store(span_lanes_supported(lanes) ? lanes : SpanLanes::k4, std::memory_order_relaxed);
 }
 
 bool shade_span(const Span& s, const Triangle& t, const PixelState& ps, VideoMemory& mem, Counters& cnt) {

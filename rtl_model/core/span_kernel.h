@@ -32,6 +32,15 @@ struct SpanKey {
   bool clamp = true;
 };
 
+// How the unclamped RGBA8888 loops step (span_simd.h): kScalar is the reference loop, k4 the
+// baseline's vectors (SSE2), k8 AVX2. The default is the widest the CPU runs; the setting is
+// process-wide and meant for tests and benchmarks, which compare the widths. Asking for k8 on a
+// CPU without AVX2 gives k4.
+enum class SpanLanes : uint8_t { kScalar, k4, k8 };
+bool span_lanes_supported(SpanLanes lanes);
+SpanLanes span_lanes();
+void set_span_lanes(SpanLanes lanes);
+
 // True when the fused path can run this span: the C++ Z, fog and colour cores (no RTL unit
 // installed), no fault bias, a non-empty span, and colour and depth rows that do not overlap
 // (the reference finishes the Z row before it writes colour).

@@ -8,6 +8,7 @@
 #include <cstdlib>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "rtl_model/core/pixel_pipe.h"
 #include "rtl_model/core/raster.h"
@@ -80,15 +81,37 @@ struct Harness {
   }
 };
 
-// Shades `s` both ways on copies of `base` and compares everything either path touches.
+// The lane widths this CPU runs; the scalar loop first, as the reference of the others.
+std::vector<SpanLanes> lane_widths() {
+  std::vector<SpanLanes> w;
+  for (SpanLanes l : {SpanLanes::kScalar, SpanLanes::k4, SpanLanes::k8})
+    if (span_lanes_supported(l)) w.push_back(l);
+  return w;
+}
+const char* lanes_name(SpanLanes l) { return l == SpanLanes::kScalar ? "scalar" : (l == SpanLanes::k4 ? "4 lanes" : "8 lanes"); }
+
+// Restores the process-wide lane width when a test ends, however it ends.
+struct LanesGuard {
+  SpanLanes saved = span_lanes();
+  ~LanesGuard() { set_span_lanes(saved); }
+};
+
+// Shades `s` with the fused path at every lane width and with the reference, on copies of
+// `base`, and compares everything either path touches.
 void expect_same(const Span& s, const Triangle& t, const PixelState& ps, const VideoMemory& base, const std::string& what) {
-  VideoMemory fused = base, ref = base;
-  Counters cf, cr;
-  const bool of = shade_span(s, t, ps, fused, cf);
+  LanesGuard guard;
+  VideoMemory ref = base;
+  Counters cr;
   const bool orf = shade_span_reference(s, t, ps, ref, cr);
-  ASSERT_EQ(of, orf) << what;
-  ASSERT_EQ(cf.v, cr.v) << what;
-  ASSERT_EQ(std::memcmp(fused.raw(0), ref.raw(0), base.size()), 0) << what;
+  for (SpanLanes lanes : lane_widths()) {
+    set_span_lanes(lanes);
+    VideoMemory fused = base;
+    Counters cf;
+    const bool of = shade_span(s, t, ps, fused, cf);
+    ASSERT_EQ(of, orf) << what << ", " << lanes_name(lanes);
+    ASSERT_EQ(cf.v, cr.v) << what << ", " << lanes_name(lanes);
+    ASSERT_EQ(std::memcmp(fused.raw(0), ref.raw(0), base.size()), 0) << what << ", " << lanes_name(lanes);
+  }
 }
 
 }  // namespace
@@ -190,4 +213,60 @@ TEST(Pixel, FusedSpanLeavesOverlappingRowsAndUnitsToTheReference) {
   ps.color_bias_lsb = 0;
   s.x1 = 0;
   EXPECT_FALSE(fused_span_applies(s, ps, 0, 16));  // empty span
+}
+
+TEST(Pixel, LaneLoopsMatchTheScalarLoopOnDirectedSpans) {
+  // Every unclamped RGBA8888 key the lanes take (Z none / 16 / 24 with every function and write
+  // enable; fog none, per vertex, per pixel flat and varying) over spans of 1 to 27 samples (every
+  // tail of both widths), with plane ends on 0 and on the format's maximum and steps near the
+  // clamp-free loop's overflow guard; the random stored depths make every outcome occur.
+  ASSERT_TRUE(span_lanes_supported(SpanLanes::k4));
+  Harness h(0x1a9e5);
+  VideoMemory base(kMem);
+  h.fill(base);
+  int cases = 0;
+  for (int zk = 0; zk < 3; ++zk)
+    for (uint32_t func = 0; func < 8; ++func)
+      for (int fog = 0; fog < 4; ++fog)
+        for (int len = 1; len <= 27; ++len) {
+          PixelState ps;
+          ps.depth_test = zk != 0;
+          ps.depth_write = zk != 0 && (func & 1) == 0;
+          ps.depth_func = static_cast<DepthFunc>(func);
+          ps.z24 = zk == 2;
+          ps.depth_pitch = kWidth * depth_bytes(ps.z24);
+          ps.color_base = 1u << 15;
+          ps.color_pitch = kWidth * 4;
+          ps.fog = fog != 0;
+          ps.fog_per_pixel = fog >= 2;
+          ps.fog_kind = FogKind::Linear;
+          ps.fog_start = 0.5f;
+          ps.fog_end = 9.0f;
+          for (uint8_t& c : ps.fog_rgb) c = static_cast<uint8_t>(h.u(256));
+          Triangle t;
+          t.fog_dmax = 10.0f;
+          Span s;
+          s.y = static_cast<int>(h.u(kHeight));
+          s.x0 = static_cast<int>(h.u(static_cast<uint32_t>(kWidth - len + 1)));
+          s.x1 = s.x0 + len;
+          for (int p = 0; p < kPlaneCount; ++p) {
+            const int64_t max = p == kPlaneZ ? (ps.z24 ? 0xFFFFFF : 0xFFFF) : (p == kPlaneFog ? 256 : 255);
+            // From the lowest value that rounds to 0 up to the highest that rounds to max, or down.
+            const int64_t lo = -(int64_t{1} << 23), hi = (max << 24) + (int64_t{1} << 23) - 1;
+            const bool up = h.u(2) != 0;
+            const int64_t a = up ? lo : hi;
+            const int64_t span = (hi - lo) / (len > 1 ? len - 1 : 1);
+            s.start[p] = a;
+            t.plane[p].dx = len > 1 ? (up ? span : -span) : static_cast<int64_t>(h.rng() % (int64_t{1} << 47));
+          }
+          s.start[kPlaneQ] = 1 << 23;
+          t.plane[kPlaneQ].dx = fog == 3 ? 1000 : 0;
+          s.start[kPlaneDQ] = 1 << 22;
+          t.plane[kPlaneDQ].dx = fog == 3 ? 777 : 0;
+          expect_same(s, t, ps, base, "z " + std::to_string(zk) + " func " + std::to_string(func) + " fog " +
+                                          std::to_string(fog) + " length " + std::to_string(len));
+          if (HasFatalFailure()) return;
+          ++cases;
+        }
+  EXPECT_EQ(cases, 3 * 8 * 4 * 27);
 }
