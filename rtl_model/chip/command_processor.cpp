@@ -363,6 +363,13 @@ void CommandProcessor::raster_triangle(const DrawState& ds, const ClipVertex& a,
   for (int si = 0; si < n; ++si) {
     const core::PixelState ps = sample_state(ds, si);
     const core::SpanShader shader(t, ps, mem_);
+    // Without an observer no one looks between spans: the shader walks the triangle itself.
+    uint32_t spans = 0, samples = 0;
+    if (!observer_ && shader.shade_triangle(ds.pattern.s[si].x, ds.pattern.s[si].y, mem_, cnt_, spans, samples)) {
+      w.spans += spans;
+      w.samples += samples;
+      continue;
+    }
     core::SpanWalker walker(t, ds.pattern.s[si].x, ds.pattern.s[si].y);
     core::Span span;
     while (walker.next(span)) shade(span, shader, ps);

@@ -20,6 +20,9 @@ class SpanWalker {
   SpanWalker(const Triangle& t, int ox, int oy);
   // Next non-empty span; false when the triangle is done.
   bool next(Span& s);
+  // Plane p's value at (bbox.x0, the next row): before the first next(), the origin every span
+  // start is stepped from (a span on row j at pixel x0 starts at origin + j·dy + (x0 − bbox.x0)·dx).
+  int64_t row_start(int p) const { return row_[p]; }
 
  private:
   // One edge's bound on the row's pixels, stepped from row to row exactly: the bound is

@@ -360,6 +360,51 @@ void SpanShader::run(const Span& s, VideoMemory& mem, Counters& cnt, uint32_t za
   cnt.add(Counter::SPANS);
 }
 
+bool SpanShader::shade_triangle(int ox, int oy, VideoMemory& mem, Counters& cnt, uint32_t& spans,
+                                uint32_t& samples) const {
+  // Inside the box every walker span goes to run() (shade()'s first test), since rows_ok_.
+  if (!fused_ || !rows_ok_) return false;
+  SpanWalker walker(t_, ox, oy);
+  const Rect& bb = t_.bbox;
+  const int64_t wm1 = bb.x1 - bb.x0 - 1, hm1 = bb.y1 - bb.y0 - 1;  // < 2048 (rows_ok_, viewport)
+  // The plane's rounded value at the four corners in [0, max], with origin and steps below 2^48
+  // so that no corner value overflows: then every sample in the box is in range.
+  auto box_in = [&](int p, uint64_t max) {
+    constexpr int64_t kLimit = int64_t{1} << 48;
+    const int64_t o = walker.row_start(p), dx = t_.plane[p].dx, dy = t_.plane[p].dy;
+    auto small = [&](int64_t v) { return v > -kLimit && v < kLimit; };
+    if (!(small(o) && small(dx) && small(dy))) return false;
+    auto in = [&](int64_t v) { return static_cast<uint64_t>(rounded(v)) <= max; };
+    return in(o) && in(o + wm1 * dx) && in(o + hm1 * dy) && in(o + wm1 * dx + hm1 * dy);
+  };
+  bool clamp_free = box_in(kPlaneR, 255) && box_in(kPlaneG, 255) && box_in(kPlaneB, 255);
+  if (need_z_) clamp_free = clamp_free && box_in(kPlaneZ, z24_ ? 0xFFFFFFu : 0xFFFFu);
+  if (vertex_fog_) clamp_free = clamp_free && box_in(kPlaneFog, kFogFull);
+  const PixelState& ps = ps_;
+  uint32_t nspans = 0, nsamples = 0, npassed = 0;
+  Span s;
+  while (walker.next(s)) {
+    const uint32_t n = static_cast<uint32_t>(s.x1 - s.x0);
+    const uint32_t zaddr = ps.depth_base + static_cast<uint32_t>(s.y) * ps.depth_pitch + static_cast<uint32_t>(s.x0) * zb_;
+    const uint32_t caddr = ps.color_base + static_cast<uint32_t>(s.y) * ps.color_pitch + static_cast<uint32_t>(s.x0) * cb_;
+    const bool clamp = !clamp_free && !span_in_range(s, t_, need_z_, z24_, vertex_fog_);
+    uint32_t passed = 0;
+    kLoopTable[loop_ + (clamp ? 1 : 0)](s, t_, ps, fc_, need_z_ ? mem.raw(zaddr) : nullptr, mem.raw(caddr), n, passed);
+    ++nspans;
+    nsamples += n;
+    npassed += passed;
+  }
+  // The sums of what run() adds span by span (the counters wrap alike).
+  cnt.add(Counter::SAMPLES_RASTERIZED, nsamples);
+  cnt.add(Counter::Z_FAILED, need_z_ ? nsamples - npassed : 0);
+  cnt.add(Counter::Z_WRITES, need_z_ && ps.depth_write ? npassed : 0);
+  cnt.add(Counter::SAMPLES_WRITTEN, npassed);
+  cnt.add(Counter::SPANS, nspans);
+  spans = nspans;
+  samples = nsamples;
+  return true;
+}
+
 bool span_lanes_supported(SpanLanes lanes) { return lanes != SpanLanes::k8 || cpu_has_avx2(); }
 SpanLanes span_lanes() { return g_lanes.load(std::memory_order_relaxed); }
 void set_span_lanes(SpanLanes lanes) {

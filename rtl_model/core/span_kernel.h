@@ -61,6 +61,14 @@ class SpanShader {
   SpanShader(const Triangle& t, const PixelState& ps, const VideoMemory& mem);
   bool shade(const Span& s, VideoMemory& mem, Counters& cnt) const;
 
+  // Every span SpanWalker(t, ox, oy) yields, each shaded as shade() would shade it, with the same
+  // bytes and counters, but with the per-span decisions made once: when the planes' values at the
+  // bounding box's corners all round into range, no sample of any span needs the clamp (the values
+  // are affine over the box). False, with nothing done, when some span could take another path
+  // than the fused loop (reference path, or a row the box check did not clear): the caller then
+  // walks span by span. `spans` and `samples` return what was shaded.
+  bool shade_triangle(int ox, int oy, VideoMemory& mem, Counters& cnt, uint32_t& spans, uint32_t& samples) const;
+
  private:
   void check_rows(const VideoMemory& mem);
   void run(const Span& s, VideoMemory& mem, Counters& cnt, uint32_t zaddr, uint32_t caddr, uint32_t n) const;

@@ -270,3 +270,69 @@ TEST(Pixel, LaneLoopsMatchTheScalarLoopOnDirectedSpans) {
         }
   EXPECT_EQ(cases, 3 * 8 * 4 * 27);
 }
+
+TEST(Pixel, TriangleWalkMatchesSpanBySpan) {
+  // SpanShader::shade_triangle() against SpanWalker + shade() per span, at every lane width: the
+  // same bytes, counters, span and sample counts. Some planes are pushed out of range (a larger
+  // step, or a shifted origin) so that both the box-wide clamp decision and the per-span one run;
+  // states with planes anywhere in memory make it refuse, and then it must not have touched
+  // anything.
+  LanesGuard guard;
+  Harness h(0x7a1c);
+  const int cases = cases_from_env(1000);
+  VideoMemory base(kMem);
+  h.fill(base);
+  int walked = 0, refused = 0;
+  for (int c = 0; c < cases; ++c) {
+    const PixelState ps = h.state();
+    SetupState ss;
+    ss.width = kWidth;
+    ss.height = kHeight;
+    ss.cull = CullFace::None;
+    ss.z24 = ps.z24;
+    ss.fog_per_vertex = ps.fog && !ps.fog_per_pixel;
+    ss.fog_per_pixel = ps.fog && ps.fog_per_pixel;
+    const ClipVertex v0 = h.vertex(), v1 = h.vertex(), v2 = h.vertex();
+    Triangle t;
+    if (setup_triangle(ss, v0, v1, v2, &v0.a[kR], t) != SetupOutcome::Ok) continue;
+    if (h.u(3) == 0) {
+      const int p = static_cast<int>(h.u(kPlaneFog + 1));
+      if (h.u(2)) {
+        t.plane[p].dx += static_cast<int64_t>(h.u(1u << 30)) - (1 << 29);
+      } else {
+        t.plane[p].nc += static_cast<i128>(h.u(1u << 20)) * t.area2 * 32;  // origin up by ~2^20 LSB / 2^11
+      }
+    }
+    const int ox = static_cast<int>(h.u(16)), oy = static_cast<int>(h.u(16));
+    for (SpanLanes lanes : lane_widths()) {
+      set_span_lanes(lanes);
+      VideoMemory whole = base, each = base;
+      Counters cw, ce;
+      uint32_t spans = 0, samples = 0;
+      const SpanShader shader(t, ps, whole);
+      const bool ok = shader.shade_triangle(ox, oy, whole, cw, spans, samples);
+      const std::string what = "case " + std::to_string(c) + ", " + lanes_name(lanes);
+      if (!ok) {
+        ++refused;
+        ASSERT_EQ(std::memcmp(whole.raw(0), base.raw(0), base.size()), 0) << what;
+        ASSERT_EQ(cw.v, Counters{}.v) << what;
+        continue;
+      }
+      ++walked;
+      SpanWalker walker(t, ox, oy);
+      Span s;
+      uint32_t espans = 0, esamples = 0;
+      while (walker.next(s)) {
+        ASSERT_TRUE(shader.shade(s, each, ce)) << what;
+        ++espans;
+        esamples += static_cast<uint32_t>(s.x1 - s.x0);
+      }
+      ASSERT_EQ(spans, espans) << what;
+      ASSERT_EQ(samples, esamples) << what;
+      ASSERT_EQ(cw.v, ce.v) << what;
+      ASSERT_EQ(std::memcmp(whole.raw(0), each.raw(0), base.size()), 0) << what;
+    }
+  }
+  EXPECT_GT(walked, cases);
+  EXPECT_GT(refused, cases / 20);
+}
