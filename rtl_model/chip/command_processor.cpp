@@ -231,10 +231,10 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
     shaded_.begin_draw(planes >= 1 && h >= 1 && color_end <= vb && depth_end <= vb);
   }
   if (observer_) observer_->draw_begin(ds);
+  ClipVertex tri[3];  // out of the loop: a fresh array would zero 216 bytes per triangle
   for (uint32_t first = 0; first + 3 <= count; first += 3) {
     TriangleWork tw;
     const TriangleReport report(observer_, tw);
-    ClipVertex tri[3];
     bool ok = true;
     for (uint32_t k = 0; k < 3 && ok; ++k) {
       uint32_t index = 0;
@@ -279,14 +279,21 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
     cnt_.add(Counter::TRIANGLES_IN);
     ++w.triangles;
     tw.assembled = true;
+    const float* flat = &tri[0].a[core::kR];
+    // An accepted triangle (most of them) is its own polygon: no copy into one.
+    core::ClipOutcome outcome = clipper.classify(tri[0], tri[1], tri[2]);
+    if (outcome == core::ClipOutcome::Accepted) {
+      raster_triangle(ds, tri[0], tri[1], tri[2], flat, w, tw);
+      continue;
+    }
     core::ClipPolygon& poly = clip_poly_;  // kept: a fresh one would zero 720 bytes per triangle
-    switch (clipper.clip(tri[0], tri[1], tri[2], poly)) {
+    if (outcome == core::ClipOutcome::Clipped) outcome = clipper.clip(tri[0], tri[1], tri[2], poly);
+    switch (outcome) {
       case core::ClipOutcome::NonFinite: cnt_.add(Counter::TRI_NONFINITE); continue;
       case core::ClipOutcome::Rejected: cnt_.add(Counter::TRI_CLIP_REJECTED); continue;
       case core::ClipOutcome::Clipped: cnt_.add(Counter::TRI_CLIPPED); tw.clipped = true; break;
       case core::ClipOutcome::Accepted: break;
     }
-    const float* flat = &tri[0].a[core::kR];
     for (int i = 1; i + 1 < poly.count; ++i) raster_triangle(ds, poly.v[0], poly.v[i], poly.v[i + 1], flat, w, tw);
   }
   if (observer_) observer_->draw_end();
@@ -319,7 +326,7 @@ void CommandProcessor::raster_triangle(const DrawState& ds, const ClipVertex& a,
     core::setup_input(ds.setup, a, b, c, flat, in);
     outcome = units_.setup->setup(ds.setup, in, t);
   } else {
-    outcome = core::setup_triangle(ds.setup, a, b, c, flat, t);
+    outcome = core::setup_triangle(ds.setup, a, b, c, flat, t, setup_in_);
   }
   switch (outcome) {
     case core::SetupOutcome::CulledBack: cnt_.add(Counter::TRI_CULLED_BACK); return;

@@ -145,6 +145,7 @@ class CommandProcessor {
   // bytes) and the set-up triangle (about 600).
   core::ClipPolygon clip_poly_;
   core::Triangle tri_;
+  core::SetupInput setup_in_;  // setup_triangle()'s scratch, kept: a fresh one is zeroed (200 bytes)
 };
 
 }  // namespace rg1::chip

@@ -52,26 +52,33 @@ void Clipper::clamp_inside(ClipVertex& v) const {
   y = min_nan_hi(max_nan_lo(y, 0.0f - ky_hi * w), ky_lo * w);
 }
 
-ClipOutcome Clipper::clip(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
-                          ClipPolygon& out) const {
+ClipOutcome Clipper::test(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, uint32_t& out_any) const {
   const ClipVertex* tri[3] = {&a, &b, &c};
   for (const ClipVertex* v : tri) {
     for (double q : v->clip) {
       if (!(q - q == 0.0)) return ClipOutcome::NonFinite;  // NaN or Inf
     }
   }
-  uint32_t out_any = 0;
+  out_any = 0;
   for (int p = 0; p < kClipPlanes; ++p) {
     int outside = 0;
     for (const ClipVertex* v : tri) outside += distance(p, *v) < 0.0 ? 1 : 0;
     if (outside == 3) return ClipOutcome::Rejected;
     if (outside) out_any |= 1u << p;
   }
+  return out_any == 0 ? ClipOutcome::Accepted : ClipOutcome::Clipped;
+}
+
+ClipOutcome Clipper::clip(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
+                          ClipPolygon& out) const {
+  uint32_t out_any = 0;
+  const ClipOutcome o = test(a, b, c, out_any);
+  if (o == ClipOutcome::NonFinite || o == ClipOutcome::Rejected) return o;
   out.count = 3;
   out.v[0] = a;
   out.v[1] = b;
   out.v[2] = c;
-  if (out_any == 0) return ClipOutcome::Accepted;
+  if (o == ClipOutcome::Accepted) return o;
 
   ClipPolygon tmp;
   for (int p = 0; p < kClipPlanes; ++p) {

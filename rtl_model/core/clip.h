@@ -38,10 +38,20 @@ struct Clipper {
   // Clips one triangle; on Accepted or Clipped, `out` holds a convex polygon to fan from v[0].
   ClipOutcome clip(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
                    ClipPolygon& out) const;
+  // clip()'s outcome without the polygon: NonFinite, Rejected or Accepted as clip() returns them,
+  // and Clipped where clip() would cut (its result may still be Rejected: then call clip()).
+  // An accepted triangle is its own polygon, so a caller can skip the copy into one.
+  ClipOutcome classify(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c) const {
+    uint32_t out_any = 0;
+    return test(a, b, c, out_any);
+  }
   // Signed distance to plane `p` (inside when >= 0), binary64 from the 53-bit position.
   double distance(int p, const ClipVertex& v) const;
 
  private:
+  // The trivial tests: non-finite input, a plane with all three outside, none outside; otherwise
+  // Clipped with the planes some vertex is outside of in out_any.
+  ClipOutcome test(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, uint32_t& out_any) const;
   void clamp_inside(ClipVertex& v) const;
 };
 

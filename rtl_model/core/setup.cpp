@@ -171,9 +171,16 @@ SetupOutcome setup_fixed(const SetupState& s, const SetupInput& in, Triangle& t)
 
 SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1,
                             const ClipVertex& v2, const float* flat_color, Triangle& t) {
-  // setup_input() then setup_fixed(), with the culling tests moved before the attributes they
-  // do not read: a culled triangle (half of a closed mesh) quantises nothing.
   SetupInput in;
+  return setup_triangle(s, v0, v1, v2, flat_color, t, in);
+}
+
+SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1,
+                            const ClipVertex& v2, const float* flat_color, Triangle& t, SetupInput& in) {
+  // setup_input() then setup_fixed(), with the culling tests moved before the attributes they
+  // do not read: a culled triangle (half of a closed mesh) quantises nothing. Every field of `in`
+  // that setup_geometry() and setup_planes() read is written first (setup_attributes() writes
+  // all planes' values and fog_dmax).
   const ClipVertex* const cv[3] = {&v0, &v1, &v2};
   float zw[3];
   for (int i = 0; i < 3; ++i) {

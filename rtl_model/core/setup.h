@@ -83,6 +83,10 @@ SetupOutcome setup_fixed(const SetupState& s, const SetupInput& in, Triangle& ou
 // Setup of one triangle: setup_input() then setup_fixed().
 SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1,
                             const ClipVertex& v2, const float* flat_color, Triangle& out);
+// The same with the caller's SetupInput as scratch (its contents before and after are unspecified),
+// which spares zeroing a fresh one per triangle.
+SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1,
+                            const ClipVertex& v2, const float* flat_color, Triangle& out, SetupInput& scratch);
 
 // The plane's value (with kPlaneExtraBits fraction bits) at the sample (16*px + ox, 16*py + oy).
 int64_t plane_at(const Triangle& t, int attr, int px, int py, int ox, int oy);

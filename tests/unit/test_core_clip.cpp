@@ -1,5 +1,6 @@
 // Clip: the homogeneous clipper against near, far, w and the guard band.
 #include <cmath>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -137,4 +138,31 @@ TEST(Clip, HugeEdgeKeepsTheNearPointsW) {
   ClipPolygon poly;
   EXPECT_EQ(kClip.clip(front, behind, at(-0.05, -1e7), poly), ClipOutcome::Clipped);
   for (int i = 0; i < poly.count; ++i) EXPECT_GT(poly.v[i].a[kW], 0.0f);
+}
+
+TEST(Clip, ClassifyAgreesWithClip) {
+  // classify() is clip()'s outcome without the polygon; where it says Clipped, clip() cuts and
+  // may still reject. Random triangles inside, across and outside every plane, some non-finite.
+  std::mt19937 rng(0xc1a551);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  int seen[4] = {};
+  for (int c = 0; c < 20000; ++c) {
+    ClipVertex v[3];
+    const float spread = (c % 4 == 0) ? 20.0f : (c % 4 == 1 ? 2.0f : 1.0f);
+    for (ClipVertex& x : v) {
+      const float w = (c % 7 == 0) ? u(rng) : 0.5f + 2.0f * std::fabs(u(rng));
+      x = cv(u(rng) * spread * w, u(rng) * spread * w, (0.5f + 0.8f * u(rng)) * w, w);
+    }
+    if (c % 97 == 0) v[c % 3].clip[c % 4] = (c % 2) ? NAN : INFINITY;
+    ClipPolygon p;
+    const ClipOutcome full = kClip.clip(v[0], v[1], v[2], p);
+    const ClipOutcome quick = kClip.classify(v[0], v[1], v[2]);
+    if (quick == ClipOutcome::Clipped) {
+      EXPECT_TRUE(full == ClipOutcome::Clipped || full == ClipOutcome::Rejected) << c;
+    } else {
+      EXPECT_EQ(quick, full) << c;
+    }
+    ++seen[static_cast<int>(quick)];
+  }
+  for (int o = 0; o < 4; ++o) EXPECT_GT(seen[o], 20) << o;
 }
