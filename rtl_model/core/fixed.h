@@ -4,6 +4,8 @@
 
 #include <cstdint>
 
+#include "rtl_model/core/fmath.h"
+
 namespace rg1::core {
 
 __extension__ typedef __int128 i128;  // GCC and Clang; setup products need 80 bits
@@ -13,8 +15,7 @@ inline int32_t floor_to_i32_sat(float x) {
   if (!(x == x)) return 0;
   if (x >= 2147483520.0f) return INT32_MAX;  // largest float below 2^31
   if (x <= -2147483648.0f) return INT32_MIN;
-  const float f = __builtin_floorf(x);
-  return static_cast<int32_t>(f);
+  return floor_to_i32(x);
 }
 
 template <typename T>

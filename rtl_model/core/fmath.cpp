@@ -2,14 +2,6 @@
 
 namespace rg1::core {
 
-float rcp(float x) { return 1.0f / x; }
-
-float rsqrt(float x) {
-  // sqrtf is an IEEE basic operation (correctly rounded), not a libm approximation; the
-  // compiler emits sqrtss for it.
-  return 1.0f / __builtin_sqrtf(x);
-}
-
 float log2_core(float x) {
   if (!(x > 0.0f)) return x == 0.0f ? -u2f(0x7F800000u) : u2f(0x7FC00000u);
   if (!is_finite(x)) return x;
@@ -45,8 +37,8 @@ float exp2_core(float x) {
   if (x < -150.0f) return 0.0f;
   // x = n + f with n an integer and |f| <= 1/2; 2^f by its Taylor series in f*ln2 to degree 7
   // (truncation below 2^-27 relative for |f*ln2| <= 0.347).
-  const float nf = __builtin_floorf(x + 0.5f);
-  const int32_t n = static_cast<int32_t>(nf);
+  const int32_t n = floor_to_i32(x + 0.5f);  // x + 0.5 in [-149.5, 128.5)
+  const float nf = static_cast<float>(n);
   const float f = x - nf;
   const float y = f * 0.693147181f;
   float p = 1.0f / 5040.0f;

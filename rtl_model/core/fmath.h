@@ -22,9 +22,19 @@ inline float u2f(uint32_t u) {
 }
 inline bool is_finite(float f) { return (f2u(f) & 0x7F800000u) != 0x7F800000u; }
 
-// One correctly rounded IEEE division / square root each: exact by construction.
-float rcp(float x);
-float rsqrt(float x);
+// One correctly rounded IEEE division / square root each: exact by construction. Inline, since
+// setup and T&L call them per vertex; sqrtf is an IEEE basic operation (correctly rounded), not a
+// libm approximation, and the compiler emits sqrtss for it.
+inline float rcp(float x) { return 1.0f / x; }
+inline float rsqrt(float x) { return 1.0f / __builtin_sqrtf(x); }
+
+// floor(x) for a binary32 x in (-2^31, 2^31), exactly: the conversion truncates, which is one too
+// high for a negative non-integer. (float)i is exact: |i| < 2^24, or x is already an integer.
+// Without SSE4.1 (the x86-64 baseline) the compiler makes floorf a libm call; this stays inline.
+inline int32_t floor_to_i32(float x) {
+  const int32_t i = static_cast<int32_t>(x);
+  return i - (static_cast<float>(i) > x ? 1 : 0);
+}
 
 // log2 of x > 0 (denormals included); -inf for 0, NaN for x < 0 or NaN, +inf for +inf.
 float log2_core(float x);

@@ -9,17 +9,17 @@ namespace {
 // Vertex attribute as the integer the plane equation carries (docs/arithmetic.md).
 int64_t color_fixed(float c) {  // 8.8
   const float v = clamp01(c) * 65280.0f + 0.5f;
-  return static_cast<int64_t>(__builtin_floorf(v));
+  return floor_to_i32(v);
 }
 int64_t z_fixed(float zw, bool z24) {
   const float scale = z24 ? 16777215.0f : 65535.0f;
   // 256 * scale * zw exceeds float32's mantissa for Z24: compute in double, which represents
   // every product of a binary32 and a 24-bit integer exactly.
   const double v = static_cast<double>(clamp01(zw)) * static_cast<double>(scale) * 256.0 + 0.5;
-  return static_cast<int64_t>(__builtin_floor(v));
+  return static_cast<int64_t>(v);  // v >= 0.5: truncation is floor
 }
 int64_t fog_fixed(float f) {  // 0.16
-  return static_cast<int64_t>(__builtin_floorf(clamp01(f) * 65536.0f + 0.5f));
+  return floor_to_i32(clamp01(f) * 65536.0f + 0.5f);
 }
 
 }  // namespace

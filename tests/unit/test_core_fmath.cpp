@@ -84,3 +84,27 @@ TEST(FMath, NanComparisonsClampToTheLowBound) {
   EXPECT_EQ(clamp01(-1.0f), 0.0f);
   EXPECT_EQ(clamp01(INFINITY), 1.0f);
 }
+
+TEST(FMath, InlineFloorMatchesFloorf) {
+  // floor_to_i32 against libm's floorf over its whole domain (-2^31, 2^31): directed values
+  // (integers, halves, the neighbours of 2^k for every k, signed zeros, denormals) and random bit
+  // patterns.
+  auto check = [](float x) {
+    if (!(x > -2147483648.0f && x < 2147483648.0f)) return;
+    ASSERT_EQ(floor_to_i32(x), static_cast<int32_t>(std::floor(x))) << x;
+  };
+  for (float x : {0.0f, -0.0f, 0.5f, -0.5f, 1.0f, -1.0f, 1e-45f, -1e-45f, 1e-38f, -1e-38f, 2147483520.0f, -2147483520.0f})
+    check(x);
+  for (int k = -30; k < 31; ++k) {
+    const float p = std::ldexp(1.0f, k);
+    for (float x : {p, -p, std::nextafter(p, 0.0f), -std::nextafter(p, 0.0f), std::nextafter(p, 1e30f),
+                    -std::nextafter(p, 1e30f), p + 0.5f, -p - 0.5f})
+      check(x);
+  }
+  std::mt19937 rng(0xf1002);
+  for (int i = 0; i < 2000000; ++i) {
+    check(u2f(static_cast<uint32_t>(rng())));
+    check(static_cast<float>(static_cast<int32_t>(rng() % 4001) - 2000) / 8.0f);
+    if (HasFatalFailure()) return;
+  }
+}
