@@ -45,7 +45,7 @@ CommandProcessor::CommandProcessor(uint32_t memory_bytes, int color_bias_lsb, ui
   for (uint32_t i = 0; i < kRegTableSize; ++i) state_[kRegTable[i].addr / 4] = kRegTable[i].reset;
 }
 
-VertexCache::VertexCache(uint32_t entries) : tag_(entries), data_(entries) {
+VertexCache::VertexCache(uint32_t entries) : tag_(entries), data_(entries), win_(entries) {
   if (entries == 0) throw std::invalid_argument("vertex cache needs at least one entry");
 }
 
@@ -59,6 +59,7 @@ const ClipVertex& VertexCache::insert(uint32_t index, const ClipVertex& v) {
   const size_t slot = next_;
   tag_[slot] = index;
   data_[slot] = v;
+  win_[slot] = core::to_window(v, width_, height_);
   next_ = (next_ + 1) % tag_.size();
   if (used_ < tag_.size()) ++used_;
   return data_[slot];
@@ -214,7 +215,7 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
   const uint32_t ib = reg(IB_BASE), isize = u32 ? 4 : 2;
   const core::TnlLighting lighting = core::prepare_lighting(ds.tnl);
   VertexCache& cache = vertex_cache_;
-  cache.clear();  // a draw starts cold: the index buffer may have changed since the last one
+  cache.clear(ds.setup.width, ds.setup.height);  // a draw starts cold: the index buffer may have changed
   {
     // The memo holds while every sample plane the draw writes ends below the vertex buffer (the
     // driver's layout: render targets first, meshes after them).
@@ -232,6 +233,7 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
   }
   if (observer_) observer_->draw_begin(ds);
   ClipVertex tri[3];  // out of the loop: a fresh array would zero 216 bytes per triangle
+  core::WindowVertex win[3];  // the corners' window transforms, kept by the cache
   for (uint32_t first = 0; first + 3 <= count; first += 3) {
     TriangleWork tw;
     const TriangleReport report(observer_, tw);
@@ -254,6 +256,7 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
       const ClipVertex* done = shaded_.find(index);
       if (const ClipVertex* hit = done ? cache.find_at(shaded_.cache_slot(index), index) : cache.find(index)) {
         tri[k] = *hit;
+        win[k] = cache.window(hit);
         cnt_.add(Counter::VERTEX_CACHE_HITS);
         ++w.cache_hits;
         continue;
@@ -261,12 +264,17 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
       const uint32_t slot = cache.next_slot();
       if (done) {
         shaded_.set_cache_slot(index, slot);
-        tri[k] = cache.insert(index, *done);
+        const core::ClipVertex& in = cache.insert(index, *done);
+        tri[k] = in;
+        win[k] = cache.window(&in);
       } else {
         core::VertexIn vin;
         ok = fetch_vertex(index, vin);
         if (!ok) break;
-        tri[k] = cache.insert(index, shaded_.insert(index, core::transform_and_light(ds.tnl, lighting, vin), slot));
+        const core::ClipVertex& in =
+            cache.insert(index, shaded_.insert(index, core::transform_and_light(ds.tnl, lighting, vin), slot));
+        tri[k] = in;
+        win[k] = cache.window(&in);
       }
       cnt_.add(Counter::VERTICES_SHADED);
       ++w.vertices_shaded;
@@ -283,7 +291,7 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
     // An accepted triangle (most of them) is its own polygon: no copy into one.
     core::ClipOutcome outcome = clipper.classify(tri[0], tri[1], tri[2]);
     if (outcome == core::ClipOutcome::Accepted) {
-      raster_triangle(ds, tri[0], tri[1], tri[2], flat, w, tw);
+      raster_triangle(ds, tri[0], tri[1], tri[2], flat, w, tw, win);
       continue;
     }
     core::ClipPolygon& poly = clip_poly_;  // kept: a fresh one would zero 720 bytes per triangle
@@ -314,7 +322,8 @@ core::PixelState sample_state(const DrawState& ds, int si) {
 }  // namespace
 
 void CommandProcessor::raster_triangle(const DrawState& ds, const ClipVertex& a, const ClipVertex& b,
-                                       const ClipVertex& c, const float* flat, WorkItem& w, TriangleWork& tw) {
+                                       const ClipVertex& c, const float* flat, WorkItem& w, TriangleWork& tw,
+                                       const core::WindowVertex* win) {
   cnt_.add(Counter::TRI_SETUP_IN);
   ++tw.pieces;
   core::Triangle& t = tri_;  // setup writes every field a later stage reads
@@ -326,7 +335,8 @@ void CommandProcessor::raster_triangle(const DrawState& ds, const ClipVertex& a,
     core::setup_input(ds.setup, a, b, c, flat, in);
     outcome = units_.setup->setup(ds.setup, in, t);
   } else {
-    outcome = core::setup_triangle(ds.setup, a, b, c, flat, t, setup_in_);
+    outcome = win ? core::setup_triangle(ds.setup, a, b, c, win, flat, t, setup_in_)
+                  : core::setup_triangle(ds.setup, a, b, c, flat, t, setup_in_);
   }
   switch (outcome) {
     case core::SetupOutcome::CulledBack: cnt_.add(Counter::TRI_CULLED_BACK); return;

@@ -14,6 +14,7 @@
 #include "rtl_model/core/memory.h"
 #include "rtl_model/core/pixel_pipe.h"
 #include "rtl_model/core/raster_if.h"
+#include "rtl_model/core/setup.h"
 #include "rtl_model/core/samples.h"
 #include "rtl_model/core/setup.h"
 #include "rtl_model/core/tnl.h"
@@ -53,11 +54,21 @@ class VertexCache {
   }
   uint32_t next_slot() const { return static_cast<uint32_t>(next_); }  // where insert() puts the next one
   const core::ClipVertex& insert(uint32_t index, const core::ClipVertex& v);
-  void clear() { used_ = next_ = 0; }
+  // Empties the cache for a draw on a width x height target: insert() also keeps each vertex's
+  // window transform (core::to_window), which window() returns for a found vertex, so setup
+  // transforms a shared vertex once, not once per triangle corner.
+  void clear(int width, int height) {
+    used_ = next_ = 0;
+    width_ = width;
+    height_ = height;
+  }
+  const core::WindowVertex& window(const core::ClipVertex* found) const { return win_[static_cast<size_t>(found - data_.data())]; }
 
  private:
   std::vector<uint32_t> tag_;
   std::vector<core::ClipVertex> data_;
+  std::vector<core::WindowVertex> win_;
+  int width_ = 0, height_ = 0;
   size_t used_ = 0, next_ = 0;
 };
 
@@ -125,7 +136,8 @@ class CommandProcessor {
   void restart_flip_chain(uint32_t buffers);
   void resolve(WorkItem& w);
   void raster_triangle(const DrawState& ds, const core::ClipVertex& a, const core::ClipVertex& b,
-                       const core::ClipVertex& c, const float* flat, WorkItem& w, TriangleWork& tw);
+                       const core::ClipVertex& c, const float* flat, WorkItem& w, TriangleWork& tw,
+                       const core::WindowVertex* win = nullptr);  // win: to_window() of a, b, c, if known
   SpanWork span_counts() const;
   bool fetch_vertex(uint32_t index, core::VertexIn& v);
 

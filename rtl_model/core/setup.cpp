@@ -177,6 +177,14 @@ SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const Cli
 
 SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1,
                             const ClipVertex& v2, const float* flat_color, Triangle& t, SetupInput& in) {
+  const WindowVertex win[3] = {to_window(v0, s.width, s.height), to_window(v1, s.width, s.height),
+                               to_window(v2, s.width, s.height)};
+  return setup_triangle(s, v0, v1, v2, win, flat_color, t, in);
+}
+
+SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1,
+                            const ClipVertex& v2, const WindowVertex win[3], const float* flat_color, Triangle& t,
+                            SetupInput& in) {
   // setup_input() then setup_fixed(), with the culling tests moved before the attributes they
   // do not read: a culled triangle (half of a closed mesh) quantises nothing. Every field of `in`
   // that setup_geometry() and setup_planes() read is written first (setup_attributes() writes
@@ -184,10 +192,9 @@ SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const Cli
   const ClipVertex* const cv[3] = {&v0, &v1, &v2};
   float zw[3];
   for (int i = 0; i < 3; ++i) {
-    const WindowVertex w = to_window(*cv[i], s.width, s.height);
-    in.xs[i] = w.xs;
-    in.ys[i] = w.ys;
-    zw[i] = w.zw;
+    in.xs[i] = win[i].xs;
+    in.ys[i] = win[i].ys;
+    zw[i] = win[i].zw;
   }
   int order[3];
   const SetupOutcome o = setup_geometry(s, in, t, order);

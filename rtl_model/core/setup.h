@@ -87,6 +87,11 @@ SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const Cli
 // which spares zeroing a fresh one per triangle.
 SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1,
                             const ClipVertex& v2, const float* flat_color, Triangle& out, SetupInput& scratch);
+// The same with each vertex's window transform given: win[i] must be to_window(v_i, s.width,
+// s.height), which a caller that shares vertices between triangles computes once per vertex.
+SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1,
+                            const ClipVertex& v2, const WindowVertex win[3], const float* flat_color, Triangle& out,
+                            SetupInput& scratch);
 
 // The plane's value (with kPlaneExtraBits fraction bits) at the sample (16*px + ox, 16*py + oy).
 int64_t plane_at(const Triangle& t, int attr, int px, int py, int ox, int oy);
