@@ -55,11 +55,11 @@ const ClipVertex* VertexCache::find(uint32_t index) const {
   return nullptr;
 }
 
-const ClipVertex& VertexCache::insert(uint32_t index, const ClipVertex& v) {
+const ClipVertex& VertexCache::insert(uint32_t index, const ClipVertex& v, const core::WindowVertex& w) {
   const size_t slot = next_;
   tag_[slot] = index;
   data_[slot] = v;
-  win_[slot] = core::to_window(v, width_, height_);
+  win_[slot] = w;
   next_ = (next_ + 1) % tag_.size();
   if (used_ < tag_.size()) ++used_;
   return data_[slot];
@@ -73,11 +73,13 @@ void ShadedVertexMemo::begin_draw(bool enabled) {
   }
 }
 
-const ClipVertex& ShadedVertexMemo::insert(uint32_t index, const ClipVertex& v, uint32_t cache_slot) {
+const ClipVertex& ShadedVertexMemo::insert(uint32_t index, const ClipVertex& v, uint32_t cache_slot,
+                                           const core::WindowVertex& w) {
   if (!on_ || index >= kMaxIndex) return v;
   if (index >= e_.size()) e_.resize(std::min<size_t>(std::max<size_t>(size_t{index} + 1, e_.size() * 2), kMaxIndex));
   Entry& e = e_[index];
   e.v = v;
+  e.w = w;
   e.draw = draw_;
   e.slot = cache_slot;
   return e.v;
@@ -215,7 +217,7 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
   const uint32_t ib = reg(IB_BASE), isize = u32 ? 4 : 2;
   const core::TnlLighting lighting = core::prepare_lighting(ds.tnl);
   VertexCache& cache = vertex_cache_;
-  cache.clear(ds.setup.width, ds.setup.height);  // a draw starts cold: the index buffer may have changed
+  cache.clear();  // a draw starts cold: the index buffer may have changed since the last one
   {
     // The memo holds while every sample plane the draw writes ends below the vertex buffer (the
     // driver's layout: render targets first, meshes after them).
@@ -264,17 +266,15 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
       const uint32_t slot = cache.next_slot();
       if (done) {
         shaded_.set_cache_slot(index, slot);
-        const core::ClipVertex& in = cache.insert(index, *done);
-        tri[k] = in;
-        win[k] = cache.window(&in);
+        win[k] = shaded_.window(index);
+        tri[k] = cache.insert(index, *done, win[k]);
       } else {
         core::VertexIn vin;
         ok = fetch_vertex(index, vin);
         if (!ok) break;
-        const core::ClipVertex& in =
-            cache.insert(index, shaded_.insert(index, core::transform_and_light(ds.tnl, lighting, vin), slot));
-        tri[k] = in;
-        win[k] = cache.window(&in);
+        const ClipVertex v = core::transform_and_light(ds.tnl, lighting, vin);
+        win[k] = core::to_window(v, ds.setup.width, ds.setup.height);
+        tri[k] = cache.insert(index, shaded_.insert(index, v, slot, win[k]), win[k]);
       }
       cnt_.add(Counter::VERTICES_SHADED);
       ++w.vertices_shaded;

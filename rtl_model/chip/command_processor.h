@@ -53,22 +53,17 @@ class VertexCache {
     return slot < used_ && tag_[slot] == index ? &data_[slot] : nullptr;
   }
   uint32_t next_slot() const { return static_cast<uint32_t>(next_); }  // where insert() puts the next one
-  const core::ClipVertex& insert(uint32_t index, const core::ClipVertex& v);
-  // Empties the cache for a draw on a width x height target: insert() also keeps each vertex's
-  // window transform (core::to_window), which window() returns for a found vertex, so setup
-  // transforms a shared vertex once, not once per triangle corner.
-  void clear(int width, int height) {
-    used_ = next_ = 0;
-    width_ = width;
-    height_ = height;
-  }
-  const core::WindowVertex& window(const core::ClipVertex* found) const { return win_[static_cast<size_t>(found - data_.data())]; }
+  // `w` is the vertex's window transform (core::to_window on the draw's target), which window()
+  // returns for a vertex find() or insert() gave: setup then transforms a shared vertex once, not
+  // once per triangle corner.
+  const core::ClipVertex& insert(uint32_t index, const core::ClipVertex& v, const core::WindowVertex& w);
+  void clear() { used_ = next_ = 0; }
+  const core::WindowVertex& window(const core::ClipVertex* held) const { return win_[static_cast<size_t>(held - data_.data())]; }
 
  private:
   std::vector<uint32_t> tag_;
   std::vector<core::ClipVertex> data_;
   std::vector<core::WindowVertex> win_;
-  int width_ = 0, height_ = 0;
   size_t used_ = 0, next_ = 0;
 };
 
@@ -86,7 +81,10 @@ class ShadedVertexMemo {
   }
   // The vertex (a reference to the memo's copy, or `v` itself when the memo does not keep it);
   // `cache_slot` is where the FIFO cache put it.
-  const core::ClipVertex& insert(uint32_t index, const core::ClipVertex& v, uint32_t cache_slot);
+  // `w` is its window transform, which window() returns (the caller's business, kept alongside).
+  const core::ClipVertex& insert(uint32_t index, const core::ClipVertex& v, uint32_t cache_slot,
+                                 const core::WindowVertex& w = {});
+  const core::WindowVertex& window(uint32_t index) const { return e_[index].w; }
   // The cache slot of a vertex find() returned.
   uint32_t cache_slot(uint32_t index) const { return e_[index].slot; }
   void set_cache_slot(uint32_t index, uint32_t slot) { e_[index].slot = slot; }
@@ -94,6 +92,7 @@ class ShadedVertexMemo {
  private:
   struct Entry {
     core::ClipVertex v;
+    core::WindowVertex w;
     uint32_t draw = 0;  // the draw that shaded v
     uint32_t slot = 0;  // the FIFO cache's slot it was last inserted at
   };
