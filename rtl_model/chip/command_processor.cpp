@@ -48,7 +48,7 @@ CommandProcessor::CommandProcessor(uint32_t memory_bytes, int color_bias_lsb, ui
   for (uint32_t i = 0; i < kRegTableSize; ++i) state_[kRegTable[i].addr / 4] = kRegTable[i].reset;
 }
 
-VertexCache::VertexCache(uint32_t entries) : tag_(entries), data_(entries) {
+VertexCache::VertexCache(uint32_t entries) : tag_(entries), data_(entries), win_(entries) {
   if (entries == 0) throw std::invalid_argument("vertex cache needs at least one entry");
 }
 
@@ -58,10 +58,11 @@ const ClipVertex* VertexCache::find(uint32_t index) const {
   return nullptr;
 }
 
-const ClipVertex& VertexCache::insert(uint32_t index, const ClipVertex& v) {
+const ClipVertex& VertexCache::insert(uint32_t index, const ClipVertex& v, const core::WindowVertex& w) {
   const size_t slot = next_;
   tag_[slot] = index;
   data_[slot] = v;
+  win_[slot] = w;
   next_ = (next_ + 1) % tag_.size();
   if (used_ < tag_.size()) ++used_;
   return data_[slot];
@@ -75,11 +76,13 @@ void ShadedVertexMemo::begin_draw(bool enabled) {
   }
 }
 
-const ClipVertex& ShadedVertexMemo::insert(uint32_t index, const ClipVertex& v, uint32_t cache_slot) {
+const ClipVertex& ShadedVertexMemo::insert(uint32_t index, const ClipVertex& v, uint32_t cache_slot,
+                                           const core::WindowVertex& w) {
   if (!on_ || index >= kMaxIndex) return v;
   if (index >= e_.size()) e_.resize(std::min<size_t>(std::max<size_t>(size_t{index} + 1, e_.size() * 2), kMaxIndex));
   Entry& e = e_[index];
   e.v = v;
+  e.w = w;
   e.draw = draw_;
   e.slot = cache_slot;
   return e.v;
@@ -234,10 +237,11 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
     shaded_.begin_draw(planes >= 1 && h >= 1 && color_end <= vb && depth_end <= vb);
   }
   if (observer_) observer_->draw_begin(ds);
+  ClipVertex tri[3];  // out of the loop: a fresh array would zero 216 bytes per triangle
+  core::WindowVertex win[3];  // the corners' window transforms, kept by the cache
   for (uint32_t first = 0; first + 3 <= count; first += 3) {
     TriangleWork tw;
     const TriangleReport report(observer_, tw);
-    ClipVertex tri[3];
     bool ok = true;
     for (uint32_t k = 0; k < 3 && ok; ++k) {
       uint32_t index = 0;
@@ -257,6 +261,7 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
       const ClipVertex* done = shaded_.find(index);
       if (const ClipVertex* hit = done ? cache.find_at(shaded_.cache_slot(index), index) : cache.find(index)) {
         tri[k] = *hit;
+        win[k] = cache.window(hit);
         cnt_.add(Counter::VERTEX_CACHE_HITS);
         ++w.cache_hits;
         continue;
@@ -264,12 +269,15 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
       const uint32_t slot = cache.next_slot();
       if (done) {
         shaded_.set_cache_slot(index, slot);
-        tri[k] = cache.insert(index, *done);
+        win[k] = shaded_.window(index);
+        tri[k] = cache.insert(index, *done, win[k]);
       } else {
         core::VertexIn vin;
         ok = fetch_vertex(index, vin);
         if (!ok) break;
-        tri[k] = cache.insert(index, shaded_.insert(index, core::transform_and_light(ds.tnl, lighting, vin), slot));
+        const ClipVertex v = core::transform_and_light(ds.tnl, lighting, vin);
+        win[k] = core::to_window(v, ds.setup.width, ds.setup.height);
+        tri[k] = cache.insert(index, shaded_.insert(index, v, slot, win[k]), win[k]);
       }
       cnt_.add(Counter::VERTICES_SHADED);
       ++w.vertices_shaded;
@@ -282,14 +290,21 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
     cnt_.add(Counter::TRIANGLES_IN);
     ++w.triangles;
     tw.assembled = true;
+    const float* flat = &tri[0].a[core::kR];
+    // An accepted triangle (most of them) is its own polygon: no copy into one.
+    core::ClipOutcome outcome = clipper.classify(tri[0], tri[1], tri[2]);
+    if (outcome == core::ClipOutcome::Accepted) {
+      raster_triangle(ds, tri[0], tri[1], tri[2], flat, w, tw, win);
+      continue;
+    }
     core::ClipPolygon& poly = clip_poly_;  // kept: a fresh one would zero 720 bytes per triangle
-    switch (clipper.clip(tri[0], tri[1], tri[2], poly)) {
+    if (outcome == core::ClipOutcome::Clipped) outcome = clipper.clip(tri[0], tri[1], tri[2], poly);
+    switch (outcome) {
       case core::ClipOutcome::NonFinite: cnt_.add(Counter::TRI_NONFINITE); continue;
       case core::ClipOutcome::Rejected: cnt_.add(Counter::TRI_CLIP_REJECTED); continue;
       case core::ClipOutcome::Clipped: cnt_.add(Counter::TRI_CLIPPED); tw.clipped = true; break;
       case core::ClipOutcome::Accepted: break;
     }
-    const float* flat = &tri[0].a[core::kR];
     for (int i = 1; i + 1 < poly.count; ++i) raster_triangle(ds, poly.v[0], poly.v[i], poly.v[i + 1], flat, w, tw);
   }
   if (observer_) observer_->draw_end();
@@ -310,7 +325,8 @@ core::PixelState sample_state(const DrawState& ds, int si) {
 }  // namespace
 
 void CommandProcessor::raster_triangle(const DrawState& ds, const ClipVertex& a, const ClipVertex& b,
-                                       const ClipVertex& c, const float* flat, WorkItem& w, TriangleWork& tw) {
+                                       const ClipVertex& c, const float* flat, WorkItem& w, TriangleWork& tw,
+                                       const core::WindowVertex* win) {
   cnt_.add(Counter::TRI_SETUP_IN);
   ++tw.pieces;
   core::Triangle& t = tri_;  // setup writes every field a later stage reads
@@ -322,7 +338,8 @@ void CommandProcessor::raster_triangle(const DrawState& ds, const ClipVertex& a,
     core::setup_input(ds.setup, a, b, c, flat, in);
     outcome = units_.setup->setup(ds.setup, in, t);
   } else {
-    outcome = core::setup_triangle(ds.setup, a, b, c, flat, t);
+    outcome = win ? core::setup_triangle(ds.setup, a, b, c, win, flat, t, setup_in_)
+                  : core::setup_triangle(ds.setup, a, b, c, flat, t, setup_in_);
   }
   switch (outcome) {
     case core::SetupOutcome::CulledBack: cnt_.add(Counter::TRI_CULLED_BACK); return;
@@ -366,6 +383,13 @@ void CommandProcessor::raster_triangle(const DrawState& ds, const ClipVertex& a,
   for (int si = 0; si < n; ++si) {
     const core::PixelState ps = sample_state(ds, si);
     const core::SpanShader shader(t, ps, mem_);
+    // Without an observer no one looks between spans: the shader walks the triangle itself.
+    uint32_t spans = 0, samples = 0;
+    if (!observer_ && shader.shade_triangle(ds.pattern.s[si].x, ds.pattern.s[si].y, mem_, cnt_, spans, samples)) {
+      w.spans += spans;
+      w.samples += samples;
+      continue;
+    }
     core::SpanWalker walker(t, ds.pattern.s[si].x, ds.pattern.s[si].y);
     core::Span span;
     while (walker.next(span)) shade(span, shader, ps);

@@ -14,6 +14,7 @@
 #include "rtl_model/core/memory.h"
 #include "rtl_model/core/pixel_pipe.h"
 #include "rtl_model/core/raster_if.h"
+#include "rtl_model/core/setup.h"
 #include "rtl_model/core/samples.h"
 #include "rtl_model/core/setup.h"
 #include "rtl_model/core/tnl.h"
@@ -52,12 +53,17 @@ class VertexCache {
     return slot < used_ && tag_[slot] == index ? &data_[slot] : nullptr;
   }
   uint32_t next_slot() const { return static_cast<uint32_t>(next_); }  // where insert() puts the next one
-  const core::ClipVertex& insert(uint32_t index, const core::ClipVertex& v);
+  // `w` is the vertex's window transform (core::to_window on the draw's target), which window()
+  // returns for a vertex find() or insert() gave: setup then transforms a shared vertex once, not
+  // once per triangle corner.
+  const core::ClipVertex& insert(uint32_t index, const core::ClipVertex& v, const core::WindowVertex& w);
   void clear() { used_ = next_ = 0; }
+  const core::WindowVertex& window(const core::ClipVertex* held) const { return win_[static_cast<size_t>(held - data_.data())]; }
 
  private:
   std::vector<uint32_t> tag_;
   std::vector<core::ClipVertex> data_;
+  std::vector<core::WindowVertex> win_;
   size_t used_ = 0, next_ = 0;
 };
 
@@ -75,7 +81,10 @@ class ShadedVertexMemo {
   }
   // The vertex (a reference to the memo's copy, or `v` itself when the memo does not keep it);
   // `cache_slot` is where the FIFO cache put it.
-  const core::ClipVertex& insert(uint32_t index, const core::ClipVertex& v, uint32_t cache_slot);
+  // `w` is its window transform, which window() returns (the caller's business, kept alongside).
+  const core::ClipVertex& insert(uint32_t index, const core::ClipVertex& v, uint32_t cache_slot,
+                                 const core::WindowVertex& w = {});
+  const core::WindowVertex& window(uint32_t index) const { return e_[index].w; }
   // The cache slot of a vertex find() returned.
   uint32_t cache_slot(uint32_t index) const { return e_[index].slot; }
   void set_cache_slot(uint32_t index, uint32_t slot) { e_[index].slot = slot; }
@@ -83,6 +92,7 @@ class ShadedVertexMemo {
  private:
   struct Entry {
     core::ClipVertex v;
+    core::WindowVertex w;
     uint32_t draw = 0;  // the draw that shaded v
     uint32_t slot = 0;  // the FIFO cache's slot it was last inserted at
   };
@@ -125,7 +135,8 @@ class CommandProcessor {
   void restart_flip_chain(uint32_t buffers);
   void resolve(WorkItem& w);
   void raster_triangle(const DrawState& ds, const core::ClipVertex& a, const core::ClipVertex& b,
-                       const core::ClipVertex& c, const float* flat, WorkItem& w, TriangleWork& tw);
+                       const core::ClipVertex& c, const float* flat, WorkItem& w, TriangleWork& tw,
+                       const core::WindowVertex* win = nullptr);  // win: to_window() of a, b, c, if known
   SpanWork span_counts() const;
   bool fetch_vertex(uint32_t index, core::VertexIn& v);
 
@@ -145,6 +156,7 @@ class CommandProcessor {
   // bytes) and the set-up triangle (about 600).
   core::ClipPolygon clip_poly_;
   core::Triangle tri_;
+  core::SetupInput setup_in_;  // setup_triangle()'s scratch, kept: a fresh one is zeroed (200 bytes)
 };
 
 }  // namespace rg1::chip

@@ -11,17 +11,17 @@ namespace {
 // Vertex attribute as the integer the plane equation carries (docs/arithmetic.md).
 int64_t color_fixed(float c) {  // 8.8
   const float v = clamp01(c) * 65280.0f + 0.5f;
-  return static_cast<int64_t>(__builtin_floorf(v));
+  return floor_to_i32(v);
 }
 int64_t z_fixed(float zw, bool z24) {
   const float scale = z24 ? 16777215.0f : 65535.0f;
   // 256 * scale * zw exceeds float32's mantissa for Z24: compute in double, which represents
   // every product of a binary32 and a 24-bit integer exactly.
   const double v = static_cast<double>(clamp01(zw)) * static_cast<double>(scale) * 256.0 + 0.5;
-  return static_cast<int64_t>(__builtin_floor(v));
+  return static_cast<int64_t>(v);  // v >= 0.5: truncation is floor
 }
 int64_t fog_fixed(float f) {  // 0.16
-  return static_cast<int64_t>(__builtin_floorf(clamp01(f) * 65536.0f + 0.5f));
+  return floor_to_i32(clamp01(f) * 65536.0f + 0.5f);
 }
 
 }  // namespace
@@ -175,16 +175,30 @@ SetupOutcome setup_fixed(const SetupState& s, const SetupInput& in, Triangle& t)
 
 SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1,
                             const ClipVertex& v2, const float* flat_color, Triangle& t) {
-  // setup_input() then setup_fixed(), with the culling tests moved before the attributes they
-  // do not read: a culled triangle (half of a closed mesh) quantises nothing.
   SetupInput in;
+  return setup_triangle(s, v0, v1, v2, flat_color, t, in);
+}
+
+SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1,
+                            const ClipVertex& v2, const float* flat_color, Triangle& t, SetupInput& in) {
+  const WindowVertex win[3] = {to_window(v0, s.width, s.height), to_window(v1, s.width, s.height),
+                               to_window(v2, s.width, s.height)};
+  return setup_triangle(s, v0, v1, v2, win, flat_color, t, in);
+}
+
+SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const ClipVertex& v1,
+                            const ClipVertex& v2, const WindowVertex win[3], const float* flat_color, Triangle& t,
+                            SetupInput& in) {
+  // setup_input() then setup_fixed(), with the culling tests moved before the attributes they
+  // do not read: a culled triangle (half of a closed mesh) quantises nothing. Every field of `in`
+  // that setup_geometry() and setup_planes() read is written first (setup_attributes() writes
+  // all planes' values and fog_dmax).
   const ClipVertex* const cv[3] = {&v0, &v1, &v2};
   float zw[3];
   for (int i = 0; i < 3; ++i) {
-    const WindowVertex w = to_window(*cv[i], s.width, s.height);
-    in.xs[i] = w.xs;
-    in.ys[i] = w.ys;
-    zw[i] = w.zw;
+    in.xs[i] = win[i].xs;
+    in.ys[i] = win[i].ys;
+    zw[i] = win[i].zw;
   }
   int order[3];
   const SetupOutcome o = setup_geometry(s, in, t, order);

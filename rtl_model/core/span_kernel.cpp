@@ -1,6 +1,7 @@
 #include "rtl_model/core/span_kernel.h"
 
 #include <array>
+#include <atomic>
 #include <cstring>
 #include <utility>
 #include <type_traits>
@@ -11,6 +12,7 @@
 #include "rtl_model/core/features.h"
 #include "rtl_model/core/fmath.h"
 #include "rtl_model/core/fog.h"
+#include "rtl_model/core/span_simd.h"
 
 namespace rg1::core {
 
@@ -53,6 +55,31 @@ constexpr bool per_pixel(SpanFog f) { return f != SpanFog::kNone && f != SpanFog
 constexpr FogFunc fog_func(SpanFog f) {
   return f == SpanFog::kLinear ? FogFunc::Linear
                                : (f == SpanFog::kStep ? FogFunc::Step : (f == SpanFog::kExp ? FogFunc::Exp : FogFunc::Exp2));
+}
+
+// The lane loops (span_simd.h): the baseline's 4 lanes, and 8 then 4 in an AVX2 copy of the same
+// code. Each returns where the scalar loop takes over (fewer than 4 samples before the end).
+template <SpanZ kZ, simd::FogSrc kFog>
+uint32_t lanes4(const simd::SpanIn& in, uint8_t* zrow, uint8_t* crow, uint32_t& passed) {
+  return simd::span<simd::Lanes4, kZ, kFog>(in, zrow, crow, 0, passed);
+}
+template <SpanZ kZ, simd::FogSrc kFog>
+__attribute__((target("avx2"))) uint32_t lanes8(const simd::SpanIn& in, uint8_t* zrow, uint8_t* crow,
+                                                uint32_t& passed) {
+  const uint32_t i = simd::span<simd::Lanes8, kZ, kFog>(in, zrow, crow, 0, passed);
+  return simd::span<simd::Lanes4, kZ, kFog>(in, zrow, crow, i, passed);
+}
+
+bool cpu_has_avx2() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2");
+}
+SpanLanes widest_lanes() { return cpu_has_avx2() ? SpanLanes::k8 : SpanLanes::k4; }
+std::atomic<SpanLanes> g_lanes{widest_lanes()};
+
+template <SpanZ kZ, simd::FogSrc kFog>
+uint32_t run_lanes(SpanLanes lanes, const simd::SpanIn& in, uint8_t* zrow, uint8_t* crow, uint32_t& passed) {
+  return lanes == SpanLanes::k8 ? lanes8<kZ, kFog>(in, zrow, crow, passed) : lanes4<kZ, kFog>(in, zrow, crow, passed);
 }
 
 // Aligned to a cache line: where a loop this tight starts within its 64-byte line moved its
@@ -126,9 +153,36 @@ __attribute__((aligned(64))) void fused_loop(const Span& s, const Triangle& t, c
     ct = &color_tables();
     for (int k = 0; k < 4; ++k) dither_row[k] = ColorTables::row(dither, k, s.y);
   }
-  uint32_t count = 0;
+  // The unclamped, Gouraud RGBA8888 keys run most of a span of 4 or more in lanes; the loop below
+  // does the rest from sample i0 (or everything, with kScalar or a per-pixel fog span out of
+  // range). A flat key stays scalar: the lanes step colour planes, and flat builds none.
+  uint32_t i0 = 0, count = 0;
+  if constexpr (!kClamp && !kRgb565 && !kFlat) {
+    const SpanLanes lanes = g_lanes.load(std::memory_order_relaxed);
+    if (lanes != SpanLanes::kScalar && n >= 4) {
+      simd::SpanIn in{&s, &t, n, func, zwrite, {ps.fog_rgb[0], ps.fog_rgb[1], ps.fog_rgb[2]}, nullptr, 0};
+      if constexpr (kFog == SpanFog::kNone) {
+        i0 = run_lanes<kZ, simd::FogSrc::kNone>(lanes, in, zrow, crow, count);
+      } else if constexpr (kFog == SpanFog::kVertex) {
+        i0 = run_lanes<kZ, simd::FogSrc::kPlane>(lanes, in, zrow, crow, count);
+      } else if (fog_flat) {
+        in.flat_f9 = flat_f9;
+        i0 = run_lanes<kZ, simd::FogSrc::kFlat>(lanes, in, zrow, crow, count);
+      } else if (ratio_in_range) {
+        in.f9 = f9s;
+        i0 = run_lanes<kZ, simd::FogSrc::kArray>(lanes, in, zrow, crow, count);
+      }
+      const int64_t k = i0;
+      z += k * dz;
+      r += k * dr;
+      g += k * dg;
+      b += k * db;
+      f += k * df;
+      q += k * dq;
+    }
+  }
   // Planes a key leaves out are dead stores here, which the compiler drops.
-  for (uint32_t i = 0; i < n; ++i, z += dz, r += dr, g += dg, b += db, f += df, q += dq) {
+  for (uint32_t i = i0; i < n; ++i, z += dz, r += dr, g += dg, b += db, f += df, q += dq) {
     if constexpr (kZ != SpanZ::kNone) {
       using Word = std::conditional_t<kZ == SpanZ::kZ24, uint32_t, uint16_t>;
       const int64_t zr = z >> kFracBits;
@@ -334,6 +388,59 @@ void SpanShader::run(const Span& s, VideoMemory& mem, Counters& cnt, uint32_t za
   cnt.add(Counter::Z_WRITES, need_z_ && ps_.depth_write ? passed : 0);
   cnt.add(Counter::SAMPLES_WRITTEN, passed);
   cnt.add(Counter::SPANS);
+}
+
+bool SpanShader::shade_triangle(int ox, int oy, VideoMemory& mem, Counters& cnt, uint32_t& spans,
+                                uint32_t& samples) const {
+  // Inside the box every walker span goes to run() (shade()'s first test), since rows_ok_.
+  if (!fused_ || !rows_ok_) return false;
+  SpanWalker walker(t_, ox, oy);
+  const Rect& bb = t_.bbox;
+  const int64_t wm1 = bb.x1 - bb.x0 - 1, hm1 = bb.y1 - bb.y0 - 1;  // < 2048 (rows_ok_, viewport)
+  // The plane's rounded value at the four corners in [0, max], with origin and steps below 2^48
+  // so that no corner value overflows: then every sample in the box is in range.
+  auto box_in = [&](int p, uint64_t max) {
+    constexpr int64_t kLimit = int64_t{1} << 48;
+    const int64_t o = walker.row_start(p), dx = t_.plane[p].dx, dy = t_.plane[p].dy;
+    auto small = [&](int64_t v) { return v > -kLimit && v < kLimit; };
+    if (!(small(o) && small(dx) && small(dy))) return false;
+    auto in = [&](int64_t v) { return static_cast<uint64_t>(rounded(v)) <= max; };
+    return in(o) && in(o + wm1 * dx) && in(o + hm1 * dy) && in(o + wm1 * dx + hm1 * dy);
+  };
+  // A flat triangle has no colour planes (plane_first > kPlaneR): its one colour needs no clamp.
+  const bool flat = t_.plane_first > kPlaneR;
+  bool clamp_free = flat || (box_in(kPlaneR, 255) && box_in(kPlaneG, 255) && box_in(kPlaneB, 255));
+  if (need_z_) clamp_free = clamp_free && box_in(kPlaneZ, z24_ ? 0xFFFFFFu : 0xFFFFu);
+  if (vertex_fog_) clamp_free = clamp_free && box_in(kPlaneFog, kFogFull);
+  const PixelState& ps = ps_;
+  uint32_t nspans = 0, nsamples = 0, npassed = 0;
+  Span s;
+  while (walker.next(s)) {
+    const uint32_t n = static_cast<uint32_t>(s.x1 - s.x0);
+    const uint32_t zaddr = ps.depth_base + static_cast<uint32_t>(s.y) * ps.depth_pitch + static_cast<uint32_t>(s.x0) * zb_;
+    const uint32_t caddr = ps.color_base + static_cast<uint32_t>(s.y) * ps.color_pitch + static_cast<uint32_t>(s.x0) * cb_;
+    const bool clamp = !clamp_free && !span_in_range(s, t_, need_z_, z24_, vertex_fog_);
+    uint32_t passed = 0;
+    kLoopTable[loop_ + (clamp ? 1 : 0)](s, t_, ps, fc_, need_z_ ? mem.raw(zaddr) : nullptr, mem.raw(caddr), n, passed);
+    ++nspans;
+    nsamples += n;
+    npassed += passed;
+  }
+  // The sums of what run() adds span by span (the counters wrap alike).
+  cnt.add(Counter::SAMPLES_RASTERIZED, nsamples);
+  cnt.add(Counter::Z_FAILED, need_z_ ? nsamples - npassed : 0);
+  cnt.add(Counter::Z_WRITES, need_z_ && ps.depth_write ? npassed : 0);
+  cnt.add(Counter::SAMPLES_WRITTEN, npassed);
+  cnt.add(Counter::SPANS, nspans);
+  spans = nspans;
+  samples = nsamples;
+  return true;
+}
+
+bool span_lanes_supported(SpanLanes lanes) { return lanes != SpanLanes::k8 || cpu_has_avx2(); }
+SpanLanes span_lanes() { return g_lanes.load(std::memory_order_relaxed); }
+void set_span_lanes(SpanLanes lanes) {
+  g_lanes.store(span_lanes_supported(lanes) ? lanes : SpanLanes::k4, std::memory_order_relaxed);
 }
 
 bool shade_span(const Span& s, const Triangle& t, const PixelState& ps, VideoMemory& mem, Counters& cnt) {

@@ -33,6 +33,15 @@ struct SpanKey {
   bool clamp = true;
 };
 
+// How the unclamped RGBA8888 loops step (span_simd.h): kScalar is the reference loop, k4 the
+// baseline's vectors (SSE2), k8 AVX2. The default is the widest the CPU runs; the setting is
+// process-wide and meant for tests and benchmarks, which compare the widths. Asking for k8 on a
+// CPU without AVX2 gives k4.
+enum class SpanLanes : uint8_t { kScalar, k4, k8 };
+bool span_lanes_supported(SpanLanes lanes);
+SpanLanes span_lanes();
+void set_span_lanes(SpanLanes lanes);
+
 // True when the fused path can run this span: the C++ Z, fog and colour cores (no RTL unit
 // installed), no fault bias, a non-empty span, and colour and depth rows that do not overlap
 // (the reference finishes the Z row before it writes colour).
@@ -52,6 +61,14 @@ class SpanShader {
   // `mem` is the memory later shade() calls write (its size decides what the checks can skip).
   SpanShader(const Triangle& t, const PixelState& ps, const VideoMemory& mem);
   bool shade(const Span& s, VideoMemory& mem, Counters& cnt) const;
+
+  // Every span SpanWalker(t, ox, oy) yields, each shaded as shade() would shade it, with the same
+  // bytes and counters, but with the per-span decisions made once: when the planes' values at the
+  // bounding box's corners all round into range, no sample of any span needs the clamp (the values
+  // are affine over the box). False, with nothing done, when some span could take another path
+  // than the fused loop (reference path, or a row the box check did not clear): the caller then
+  // walks span by span. `spans` and `samples` return what was shaded.
+  bool shade_triangle(int ox, int oy, VideoMemory& mem, Counters& cnt, uint32_t& spans, uint32_t& samples) const;
 
  private:
   void check_rows(const VideoMemory& mem);
