@@ -71,6 +71,8 @@ class ApproxChip : public sc_core::sc_module, private chip::ImmediateSource, pri
   // keep_history, else from the oldest still in flight on.
   const std::deque<RegionRecord>& regions() const { return st_.regions.held(); }
   const chip::CommandProcessor& processor() const { return st_.cp; }
+  // Every page of video memory mapped now (VideoMemory::map_pages), before a timed run.
+  void map_video_memory() { st_.cp.memory().map_pages(); }
   const chip::HostInterface& host() const { return st_.host; }
   const TimingConfig& config() const { return st_.cfg; }
   uint64_t cycle_ps() const { return st_.cycle_ps; }

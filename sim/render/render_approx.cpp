@@ -220,6 +220,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   // with the simulation itself. Start-up (a fresh kernel context, the modules, the chip's video
   // memory zeroed and first touched) counts in RenderResult::wall_seconds only.
   sc_core::sc_get_curr_simcontext()->initialize(true);
+  chip.map_video_memory();
   const auto t_run = std::chrono::steady_clock::now();
   RG1_RUN_MARK();
   // The kernel returns for a frame the sink should see (a pause) or at the end of the run (the
