@@ -24,6 +24,9 @@ static_assert(regs::fb_size::WIDTH_MAX == regs::fb_size::HEIGHT_MAX, "one viewpo
 constexpr int kMinBuffers = static_cast<int>(regs::buffer_count::MIN);
 constexpr int kMaxBuffers = static_cast<int>(regs::buffer_count::MAX);
 
+// Vertical blanks a SWAP waits for: CMD_SWAP.INTERVAL's range (0 flips at once and tears).
+constexpr int kMaxSwapInterval = static_cast<int>(regs::cmd_swap::INTERVAL.mask() >> regs::cmd_swap::INTERVAL.shift);
+
 // Video memory: the aperture of the MEMORY window (a board has 1 MiB to all of it).
 constexpr uint32_t kMaxMemoryBytes = regs::MEMORY_SIZE;
 constexpr int kMaxMemoryMib = static_cast<int>(kMaxMemoryBytes >> 20);

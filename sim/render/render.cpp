@@ -10,6 +10,7 @@
 #include "sim/render/scene_player.h"
 #include "sim/render/tunables.h"
 #include "sim/render/functional_bus.h"
+#include "sim/input/limits.h"
 
 namespace rg1::render {
 
@@ -92,7 +93,8 @@ RenderResult render_scene(const scene::Scene& scene_in, const RenderOptions& opt
   scene::Scene overridden;
   const scene::Scene* s = &scene_in;
   if (opt.swap_interval) {
-    if (*opt.swap_interval < 0 || *opt.swap_interval > 4) throw std::invalid_argument("swap interval must be 0..4");
+    if (*opt.swap_interval < 0 || *opt.swap_interval > limits::kMaxSwapInterval)
+      throw std::invalid_argument("swap interval must be 0.." + std::to_string(limits::kMaxSwapInterval));
     overridden = scene_in;
     overridden.state.swap_interval = *opt.swap_interval;
     s = &overridden;

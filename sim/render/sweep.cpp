@@ -1,5 +1,7 @@
 #include "sim/render/sweep.h"
 
+#include "sim/input/limits.h"
+
 #include <cmath>
 #include <stdexcept>
 
@@ -49,7 +51,7 @@ const std::vector<std::pair<std::string, std::string>>& sweep_parameters() {
   static const std::vector<std::pair<std::string, std::string>> p = [] {
     // The scene's parameters, then every chip tunable from the registry.
     std::vector<std::pair<std::string, std::string>> v = {
-        {"swap_interval", "0..4"},
+        {"swap_interval", "0.." + std::to_string(limits::kMaxSwapInterval)},
         {"aa", "none, grid2x2, grid4x4, rotated4, random, quincunx"},
         {"depth_format", "z16, z24"},
         {"color_format", "rgba8888, rgb565"},
@@ -128,7 +130,7 @@ void apply_point(const std::map<std::string, std::string>& point, scene::Scene& 
     if (find_tunable(name)) {
       set_tunable(o, name, v);
     } else if (name == "swap_interval") {
-      o.swap_interval = static_cast<int>(to_int(name, v, 0, 4));
+      o.swap_interval = static_cast<int>(to_int(name, v, 0, limits::kMaxSwapInterval));
     } else if (name == "aa") {
       s.state.aa = parse_aa_mode(v);
       ensure_jitter(s);

@@ -731,7 +731,7 @@ class Loader {
                 if (std::isfinite(s.clear_depth) && !(s.clear_depth >= 0.0 && s.clear_depth <= 1.0))
                   fail(v, p + ": must be from 0 (near) to 1 (far), got " + spelled(v));
               } else if (m.key == "swap_interval") {
-                s.swap_interval = static_cast<int>(integer(v, p, 0, 4));
+                s.swap_interval = static_cast<int>(integer(v, p, 0, limits::kMaxSwapInterval));
               } else if (m.key == "buffers") {
                 s.buffers = static_cast<int>(integer(v, p, limits::kMinBuffers, limits::kMaxBuffers));
               }

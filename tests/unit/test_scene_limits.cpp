@@ -178,6 +178,21 @@ TEST(SceneLimits, BufferCountIsTheChipsBufferCountRule) {
   }
 }
 
+TEST(SceneLimits, SwapIntervalIsCmdSwapIntervalsRange) {
+  // The loader, the sweep and rg1 render all take the chip's own range, so a scene the chip can
+  // run is never refused and one it cannot is refused at the scene's line.
+  EXPECT_EQ(limits::kMaxSwapInterval, 15);
+  for (int n : {0, 4, 5, limits::kMaxSwapInterval, limits::kMaxSwapInterval + 1}) {
+    const std::string text = "{ \"state\": { \"swap_interval\": " + std::to_string(n) + " }, " + std::string(kCube) + " }";
+    if (n <= limits::kMaxSwapInterval) {
+      EXPECT_EQ(parse_scene(text, "t.json", "").state.swap_interval, n);
+    } else {
+      const SceneError e = scene_error(text);
+      EXPECT_TRUE(contains(e.message(), "state.swap_interval: must be from 0 to 15, got 16")) << e.what();
+    }
+  }
+}
+
 TEST(SceneLimits, ViewportPositionIsKeptForLaterErrors) {
   const Scene s = parse_scene("{\n  \"viewport\": { \"width\": 64, \"height\": 64 },\n" + std::string(kCube) + " }", "t.json", "");
   EXPECT_EQ(format_pos(s.viewport_at), "t.json:2:15");
