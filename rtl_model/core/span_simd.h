@@ -1,7 +1,8 @@
 // The fused span loop in lanes (span_kernel.cpp's fused_loop, for its unclamped RGBA8888 keys):
 // L samples per step with the compiler's vector types, 4 lanes of 32 bits on the x86-64 baseline
 // (SSE2) and 8 with AVX2, picked when the program starts. The scalar fused_loop stays the
-// reference; Pixel.SimdSpan* compare both widths with it and with shade_span_reference().
+// reference; Pixel.FusedSpan* (at every width) and Pixel.LaneLoopsMatchTheScalarLoopOnDirectedSpans
+// compare both widths with it and with shade_span_reference().
 //
 // Why 32-bit lanes are exact: in an unclamped span every sample's rounded plane value lies in
 // [0, max] (span_in_range() checked both ends of the affine run). For a block starting at the
