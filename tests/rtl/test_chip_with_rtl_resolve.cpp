@@ -20,36 +20,12 @@
 #include "sim/render/functional_bus.h"
 #include "sim/render/scene_player.h"
 #include "sim/scene/loader.h"
+#include "tests/common/chip_frames.h"
 
 using namespace rg1;
 
-namespace {
-
-struct Frame {
-  std::vector<uint8_t> image, memory;
-  core::Counters counters;
-  uint32_t memory_faults = 0;
-};
-
-Frame render_frame(const scene::Scene& s, const core::PixelUnits& units) {
-  chip::FunctionalChip chip({8u << 20});
-  chip.processor().set_units(units);
-  render::FunctionalBus bus(chip);
-  driver::Device dev(bus, 8u << 20);
-  render::ScenePlayer player(s, dev);
-  player.upload();
-  for (int f = 0; f < s.frames; ++f) player.frame(f);
-  Frame out;
-  int w = 0, h = 0;
-  out.image = chip.capture_front(w, h);
-  const auto& mem = chip.processor().memory();
-  out.memory.assign(mem.raw(0), mem.raw(0) + mem.size());
-  out.counters = chip.processor().counters();
-  out.memory_faults = chip.processor().memory_faults();
-  return out;
-}
-
-}  // namespace
+using test::ChipFrame;
+using test::render_with_units;
 
 TEST(Rtl, ChipScenesIdenticalWithTheRtlResolve) {
   struct Case {
@@ -88,10 +64,10 @@ TEST(Rtl, ChipScenesIdenticalWithTheRtlResolve) {
     core::PixelUnits only_resolve, all;
     only_resolve.resolve = &resolve;
     all = {&z, &color, &fog, &raster, &setup, &resolve};
-    const Frame a = render_frame(s, {});
-    const Frame b = render_frame(s, only_resolve);
+    const ChipFrame a = render_with_units(s, {});
+    const ChipFrame b = render_with_units(s, only_resolve);
     const uint64_t clocks = resolve.cycles();
-    const Frame d = render_frame(s, all);
+    const ChipFrame d = render_with_units(s, all);
     for (const auto* f : {&b, &d}) {
       const std::string wh = what + (f == &b ? ", RTL resolve" : ", every RTL unit");
       EXPECT_EQ(a.image, f->image) << wh;

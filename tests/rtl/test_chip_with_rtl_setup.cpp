@@ -18,42 +18,15 @@
 #include "sim/render/functional_bus.h"
 #include "sim/render/scene_player.h"
 #include "sim/scene/loader.h"
+#include "tests/common/chip_frames.h"
 
 using namespace rg1;
 
-namespace {
-
-struct Frame {
-  std::vector<uint8_t> image, memory;
-  core::Counters counters;
-  uint32_t memory_faults = 0;
-};
-
-Frame render_frame(const scene::Scene& s, const core::PixelUnits& units) {
-  chip::FunctionalChip chip({8u << 20});
-  chip.processor().set_units(units);
-  render::FunctionalBus bus(chip);
-  driver::Device dev(bus, 8u << 20);
-  render::ScenePlayer player(s, dev);
-  player.upload();
-  for (int f = 0; f < s.frames; ++f) player.frame(f);
-  Frame out;
-  int w = 0, h = 0;
-  out.image = chip.capture_front(w, h);
-  const auto& mem = chip.processor().memory();
-  out.memory.assign(mem.raw(0), mem.raw(0) + mem.size());
-  out.counters = chip.processor().counters();
-  out.memory_faults = chip.processor().memory_faults();
-  return out;
-}
-
-}  // namespace
+using test::ChipFrame;
+using test::render_with_units;
 
 TEST(Rtl, ChipScenesIdenticalWithTheRtlSetup) {
-  std::vector<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(RG1_SOURCE_DIR) + "/scenes"))
-    if (e.path().extension() == ".json") files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
+  const std::vector<std::string> files = test::scene_files();
   ASSERT_GE(files.size(), 6u);
   uint64_t pieces = 0;
   for (const std::string& file : files) {
@@ -70,10 +43,10 @@ TEST(Rtl, ChipScenesIdenticalWithTheRtlSetup) {
     all.raster = &raster;
     all.zunit = &z;
     all.color = &color;
-    const Frame a = render_frame(s, {});
-    const Frame b = render_frame(s, only_setup);
+    const ChipFrame a = render_with_units(s, {});
+    const ChipFrame b = render_with_units(s, only_setup);
     const uint64_t clocks = setup.cycles();
-    const Frame c = render_frame(s, all);
+    const ChipFrame c = render_with_units(s, all);
     for (const auto* f : {&b, &c}) {
       const std::string what = file + (f == &b ? ", RTL setup" : ", every RTL unit");
       EXPECT_EQ(a.image, f->image) << what;

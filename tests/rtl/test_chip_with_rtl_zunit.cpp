@@ -11,34 +11,17 @@
 #include "sim/render/scene_player.h"
 #include "sim/scene/loader.h"
 #include "sim/render/functional_bus.h"
+#include "tests/common/chip_frames.h"
 
 using namespace rg1;
 
 namespace {
 
-struct Frame {
-  std::vector<uint8_t> image;
-  std::vector<uint8_t> memory;
-  core::Counters counters;
-};
-
-Frame render_frame(const scene::Scene& s, core::ZUnit* z) {
-  chip::FunctionalChip chip({8u << 20});
+// The chip with `z` as its Z unit (nullptr: the C++ core).
+test::ChipFrame render_frame(const scene::Scene& s, core::ZUnit* z) {
   core::PixelUnits units;
   units.zunit = z;
-  chip.processor().set_units(units);
-  render::FunctionalBus bus(chip);
-  driver::Device dev(bus, 8u << 20);
-  render::ScenePlayer player(s, dev);
-  player.upload();
-  for (int f = 0; f < s.frames; ++f) player.frame(f);
-  Frame out;
-  int w = 0, h = 0;
-  out.image = chip.capture_front(w, h);
-  const auto& mem = chip.processor().memory();
-  out.memory.assign(mem.raw(0), mem.raw(0) + mem.size());
-  out.counters = chip.processor().counters();
-  return out;
+  return test::render_with_units(s, units);
 }
 
 }  // namespace
@@ -49,7 +32,7 @@ TEST(Rtl, ChipDemoIdenticalWithTheRtlZUnit) {
   for (const bool z24 : {false, true}) {
     s.state.depth_format = z24 ? scene::DepthFormat::Z24 : scene::DepthFormat::Z16;
     rtl::ZUnitRtl rtl;
-    const Frame a = render_frame(s, nullptr), b = render_frame(s, &rtl);
+    const test::ChipFrame a = render_frame(s, nullptr), b = render_frame(s, &rtl);
     EXPECT_EQ(a.image, b.image) << "z24 " << z24;
     EXPECT_TRUE(a.memory == b.memory) << "z24 " << z24;  // depth buffers included
     EXPECT_EQ(a.counters.v, b.counters.v) << "z24 " << z24;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "driver/device.h"
+#include "tests/common/chip_frames.h"
 #include "rtl_model/chip/functional_chip.h"
 #include "rtl_model/core/fog.h"
 #include "rtl_model/rtl/fog_rtl.h"
@@ -302,28 +303,8 @@ TEST(Rtl, FogThroughputIsOneSamplePerClock) {
 
 // Whole scenes through the functional chip with the RTL fog unit installed: same image, memory
 // and counters as the C++ core, for every fog function per vertex and per pixel.
-struct Frame {
-  std::vector<uint8_t> image, memory;
-  rg1::core::Counters counters;
-};
-
-Frame render_frame(const rg1::scene::Scene& s, const rg1::core::PixelUnits& units) {
-  using namespace rg1;
-  chip::FunctionalChip chip({8u << 20});
-  chip.processor().set_units(units);
-  render::FunctionalBus bus(chip);
-  driver::Device dev(bus, 8u << 20);
-  render::ScenePlayer player(s, dev);
-  player.upload();
-  for (int f = 0; f < s.frames; ++f) player.frame(f);
-  Frame out;
-  int w = 0, h = 0;
-  out.image = chip.capture_front(w, h);
-  const auto& mem = chip.processor().memory();
-  out.memory.assign(mem.raw(0), mem.raw(0) + mem.size());
-  out.counters = chip.processor().counters();
-  return out;
-}
+using Frame = rg1::test::ChipFrame;
+const auto render_frame = rg1::test::render_with_units;
 
 TEST(Rtl, FogChipScenesIdenticalWithTheRtlFogUnit) {
   using namespace rg1;

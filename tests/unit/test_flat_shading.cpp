@@ -23,6 +23,7 @@
 #include "sim/render/render.h"
 #include "sim/render/scene_player.h"
 #include "sim/scene/loader.h"
+#include "tests/common/chip_frames.h"
 
 using namespace rg1;
 using namespace rg1::core;
@@ -136,41 +137,11 @@ TEST(Setup, FlatShadingBuildsNoColourPlanes) {
   EXPECT_GT(spans, 10000);
 }
 
-namespace {
-
-struct Frame {
-  std::vector<uint8_t> image, memory;
-  core::Counters counters;
-  uint32_t memory_faults = 0;
-};
-
-Frame render_frames(const scene::Scene& s, const core::PixelUnits& units) {
-  chip::FunctionalChip chip({8u << 20});
-  chip.processor().set_units(units);
-  render::FunctionalBus bus(chip);
-  driver::Device dev(bus, 8u << 20);
-  render::ScenePlayer player(s, dev);
-  player.upload();
-  for (int f = 0; f < s.frames; ++f) player.frame(f);
-  Frame out;
-  int w = 0, h = 0;
-  out.image = chip.capture_front(w, h);
-  const auto& mem = chip.processor().memory();
-  out.memory.assign(mem.raw(0), mem.raw(0) + mem.size());
-  out.counters = chip.processor().counters();
-  out.memory_faults = chip.processor().memory_faults();
-  return out;
-}
-
-}  // namespace
 
 TEST(Flat, ScenesIdenticalToTheFullPlanePath) {
   // Every scene rendered flat: the chip's own path (no colour plane) against the same chip with
   // the C++ setup unit installed, which runs setup_fixed() and so builds every colour plane.
-  std::vector<std::string> files;
-  for (const auto& e : std::filesystem::directory_iterator(std::string(RG1_SOURCE_DIR) + "/scenes"))
-    if (e.path().extension() == ".json") files.push_back(e.path().string());
-  std::sort(files.begin(), files.end());
+  const std::vector<std::string> files = test::scene_files();
   ASSERT_GE(files.size(), 6u);
   for (const std::string& file : files) {
     scene::Scene s = scene::load_scene(file);
@@ -180,8 +151,8 @@ TEST(Flat, ScenesIdenticalToTheFullPlanePath) {
     SetupCore full_setup;
     PixelUnits full;
     full.setup = &full_setup;
-    const Frame a = render_frames(s, {});
-    const Frame b = render_frames(s, full);
+    const test::ChipFrame a = test::render_with_units(s, {});
+    const test::ChipFrame b = test::render_with_units(s, full);
     EXPECT_EQ(a.image, b.image) << file;
     EXPECT_TRUE(a.memory == b.memory) << file;
     EXPECT_EQ(a.memory_faults, b.memory_faults) << file;
