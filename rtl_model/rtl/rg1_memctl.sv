@@ -292,8 +292,10 @@ module rg1_memctl
         rf_resv_q[c]  <= '0;
       end
     end else begin
+      // At most one client is pushed in a cycle, so its write pointer is addressed by index
+      // rather than by a loop over clients (the verilated model then updates one, not seven).
+      if (rd_valid_q) rf_wptr_q[rd_client_q] <= rf_wptr_q[rd_client_q] + ptr_t'(1);
       for (int unsigned c = 0; c < NumClients; c++) begin
-        if (rf_push[c]) rf_wptr_q[c] <= rf_wptr_q[c] + ptr_t'(1);
         if (rf_pop[c])  rf_rptr_q[c] <= rf_rptr_q[c] + ptr_t'(1);
         if (rf_push[c] && !rf_pop[c]) begin
           rf_count_q[c] <= rf_count_q[c] + cnt_t'(1);
@@ -306,13 +308,12 @@ module rg1_memctl
     end
   end
 
-  // Buffer words need no reset: they are only looked at under rsp_valid_o.
+  // Buffer words need no reset: they are only looked at under rsp_valid_o. One push at most
+  // per cycle, to the client the read beat was for.
   always_ff @(posedge clk_i) begin
-    for (int unsigned c = 0; c < NumClients; c++) begin
-      if (rf_push[c]) begin
-        rf_data_q[c][rf_wptr_q[c]] <= mem_rdata_i;
-        rf_last_q[c][rf_wptr_q[c]] <= rd_last_q;
-      end
+    if (rd_valid_q) begin
+      rf_data_q[rd_client_q][rf_wptr_q[rd_client_q]] <= mem_rdata_i;
+      rf_last_q[rd_client_q][rf_wptr_q[rd_client_q]] <= rd_last_q;
     end
   end
 
