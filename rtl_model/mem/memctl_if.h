@@ -56,6 +56,10 @@ struct MemCtlIn {
   ClientIn c[kMaxClients];
   uint64_t mem_rdata = 0;  // the word the array read in the previous cycle
   bool cnt_clear = false;
+  // Bit c: client c's fields may differ from the previous step's. A model may keep the inputs of
+  // the other clients as they were, so a caller that clears a bit must leave that client alone
+  // until it sets it again (BurstPlayer does; every other caller keeps the default, all set).
+  uint32_t changed = ~0u;
 };
 
 struct ClientOut {

@@ -239,6 +239,7 @@ DriveStats BurstPlayer::play(MemCtlModel& m, const std::vector<Burst>& bursts, s
   }
   in_.mem_rdata = 0;
   in_.cnt_clear = false;
+  in_.changed = ~0u;  // the model may hold another caller's inputs: all of them go in first
   DriveStats st;
   const uint8_t all = static_cast<uint8_t>((1u << cfg.bus_bytes) - 1);
   size_t next = 0;        // the burst offered (or to offer) now
@@ -265,9 +266,13 @@ DriveStats BurstPlayer::play(MemCtlModel& m, const std::vector<Burst>& bursts, s
       uint8_t s = all;
       if (o.left == b.words) s &= b.first_strb;
       if (o.left == 1) s &= b.last_strb;
-      in_.c[c].wr_strb = s;
+      if (in_.c[c].wr_strb != s) {
+        in_.c[c].wr_strb = s;
+        in_.changed |= 1u << c;
+      }
     }
     m.step(in_, out_);
+    in_.changed = 0;
     if (cycle == 0) {
       cnt_busy0 = out_.cnt_busy;
       cnt_miss0 = out_.cnt_row_miss;
@@ -289,6 +294,7 @@ DriveStats BurstPlayer::play(MemCtlModel& m, const std::vector<Burst>& bursts, s
         }
         ++open;
         in_.c[b.port].req_valid = false;
+        in_.changed |= 1u << b.port;
         ++next;
         granted = progress = true;
       }
@@ -332,6 +338,7 @@ DriveStats BurstPlayer::play(MemCtlModel& m, const std::vector<Burst>& bursts, s
       x.req_write = b.write;
       x.req_addr = b.addr;
       x.req_len = b.words - 1;
+      in_.changed |= 1u << b.port;
     }
     ++cycle;
     if (progress) {

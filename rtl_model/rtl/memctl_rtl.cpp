@@ -34,7 +34,10 @@ struct MemCtlRtl::Impl : VerilatedUnit<Vrg1_memctl> {
     auto& wr_data = t.wr_data_i;
     auto& wr_strb = t.wr_strb_i;
     auto& rsp_ready = t.rsp_ready_i;
-    for (uint32_t c = 0; c < n; ++c) {
+    // Only the clients the caller may have changed: the others' ports still hold what they were
+    // given (a burst's data beats change no input at all).
+    for (uint32_t m = in.changed & ((1u << n) - 1); m; m &= m - 1) {
+      const uint32_t c = static_cast<uint32_t>(__builtin_ctz(m));
       const mem::ClientIn& x = in.c[c];
       mem::check_request(x, cfg);
       req_valid[c] = x.req_valid;
