@@ -456,6 +456,46 @@ TEST(Rtl, MemCtlPlayerTimesLikeDrive) {
   EXPECT_THROW(player.play(ref, {burst(1, false, 0, 17)}, res), std::invalid_argument);
 }
 
+// BurstPlayer tells the model which clients' inputs it changed (MemCtlIn::changed) and
+// MemCtlRtl copies only those; whatever another driver left on the ports must not leak into a
+// play. drive() (every client copied, every cycle) and the player take turns on one RTL, in
+// lockstep with the reference, and must time every call as drive() alone does on a third model.
+TEST(Rtl, MemCtlPlayerAfterAnotherDriverStartsFromAllInputs) {
+  std::mt19937_64 rng(0x5EED11);
+  SdramController by_drive, ref;
+  MemCtlRtl rtl;
+  Lockstep pair(rtl, ref);
+  rg1::mem::BurstPlayer player;
+  WordArray a(16 * kRowWords), b(16 * kRowWords);
+  for (int call = 0; call < 120; ++call) {
+    std::vector<Burst> v;
+    const uint32_t n = 1 + static_cast<uint32_t>(rng() % 12);
+    for (uint32_t i = 0; i < n; ++i) {
+      const uint8_t port = static_cast<uint8_t>(rng() % rg1::mem::kPortCount);
+      const uint32_t row = static_cast<uint32_t>(rng() % 6), col = static_cast<uint32_t>(rng() % kRowWords);
+      uint32_t words = 1 + static_cast<uint32_t>(rng() % 16);
+      if (col + words > kRowWords) words = kRowWords - col;
+      Burst x = burst(port, rng() % 2 == 0, at(row, col), words);
+      x.first_strb = static_cast<uint8_t>(rng());
+      x.last_strb = static_cast<uint8_t>(rng());
+      v.push_back(x);
+    }
+    std::vector<Burst> chained = v;
+    for (size_t i = 1; i < chained.size(); ++i) chained[i].after = static_cast<int64_t>(i - 1);
+    std::vector<BurstResult> want, got;
+    const DriveStats ws = rg1::mem::drive(by_drive, chained, a, {}, &want);
+    const DriveStats gs = call % 2 ? rg1::mem::drive(pair, chained, b, {}, &got) : player.play(pair, v, got);
+    ASSERT_EQ(gs.cycles, ws.cycles) << "call " << call;
+    ASSERT_EQ(gs.busy, ws.busy) << "call " << call;
+    ASSERT_EQ(gs.row_misses, ws.row_misses) << "call " << call;
+    for (size_t i = 0; i < v.size(); ++i) {
+      ASSERT_EQ(got[i].grant, want[i].grant) << "call " << call << " burst " << i;
+      ASSERT_EQ(got[i].done, want[i].done) << "call " << call << " burst " << i;
+    }
+    ASSERT_EQ(pair.cycles(), by_drive.cycles());
+  }
+}
+
 TEST(Rtl, MemCtlTraceWritesAnFstWithItsSignals) {
   const std::string path = ::testing::TempDir() + "rg1_memctl_trace.fst";
   std::remove(path.c_str());
