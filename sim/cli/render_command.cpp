@@ -19,6 +19,7 @@
 #include "sim/render/accuracy.h"
 #include "sim/render/render.h"
 #include "sim/render/rtl_units.h"
+#include "sim/render/scene_player.h"
 #include "sim/render/timing_report.h"
 #include "sim/report/html_report.h"
 #include "sim/input/limits.h"
@@ -60,8 +61,14 @@ uint64_t counter(const render::RenderResult& r, const char* name) {
 
 // Out of video memory: where the scene asked for it, what it needs, and the option that fits it.
 std::string memory_advice(const scene::Scene& s, const driver::OutOfMemory& e, int memory_mib) {
+  // The framebuffer is the viewport's; a mesh is where the scene defines it.
   const bool framebuffer = e.buffer.rfind("the framebuffer", 0) == 0;
-  const std::string where = framebuffer ? scene::format_pos(s.viewport_at) : s.path;
+  const auto* mesh = dynamic_cast<const render::MeshOutOfMemory*>(&e);
+  std::string where;
+  if (mesh && !mesh->defined_at.file.empty())
+    where = scene::format_pos(mesh->defined_at) + ": error: " + mesh->defined_as + ": ";
+  else
+    where = (framebuffer ? scene::format_pos(s.viewport_at) : s.path) + ": error: ";
   const uint64_t mib = (e.needed_bytes + (1u << 20) - 1) >> 20;
   std::string advice;
   if (mib <= static_cast<uint64_t>(limits::kMaxMemoryMib)) {
@@ -70,7 +77,7 @@ std::string memory_advice(const scene::Scene& s, const driver::OutOfMemory& e, i
     advice = "that is more than the largest board (--memory-mib " + std::to_string(limits::kMaxMemoryMib) +
              ") holds; use a smaller viewport, fewer samples (state.aa), a 16-bit format or smaller meshes";
   }
-  return where + ": error: " + e.what() + "; " + advice;
+  return where + e.what() + "; " + advice;
 }
 
 }  // namespace

@@ -103,7 +103,15 @@ std::vector<float> interleave_vertices(const scene::Mesh& m) {
 void ScenePlayer::upload() {
   dev_.configure(framebuffer_config(s_));
   meshes_.clear();
-  for (const scene::Mesh& m : s_.meshes) meshes_.push_back(dev_.upload_mesh(interleave_vertices(m), m.indices));
+  for (const scene::Mesh& m : s_.meshes) {
+    try {
+      meshes_.push_back(dev_.upload_mesh(interleave_vertices(m), m.indices));
+    } catch (const driver::OutOfMemory& e) {
+      // The loader's limits (triangles, OBJ elements) keep every other refusal of upload_mesh
+      // (a CMD_DRAW's 24-bit COUNT) out of reach: memory is the one a loaded scene can meet.
+      throw MeshOutOfMemory(e, m);
+    }
+  }
 }
 
 void ScenePlayer::frame(int f) {

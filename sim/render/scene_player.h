@@ -3,6 +3,7 @@
 // double here and rounded to float32 once, as a real driver would hand them to the chip.
 #pragma once
 
+#include <string>
 #include <vector>
 
 #include "driver/device.h"
@@ -13,7 +14,8 @@ namespace rg1::render {
 class ScenePlayer {
  public:
   ScenePlayer(const scene::Scene& s, driver::Device& dev);
-  // Framebuffer layout and mesh upload; once per run.
+  // Framebuffer layout and mesh upload; once per run. A mesh that does not fit throws
+  // MeshOutOfMemory.
   void upload();
   // Clears, draws every object and swaps.
   void frame(int f);
@@ -22,6 +24,15 @@ class ScenePlayer {
   const scene::Scene& s_;
   driver::Device& dev_;
   std::vector<driver::MeshBuffer> meshes_;
+};
+
+// A mesh the board's memory cannot hold, with where the scene defines it: the driver knows
+// buffers, not scene files, so the player adds the place (rg1 render reports the error there).
+struct MeshOutOfMemory : driver::OutOfMemory {
+  MeshOutOfMemory(const driver::OutOfMemory& e, const scene::Mesh& m)
+      : driver::OutOfMemory(e), defined_at(m.defined_at), defined_as(m.defined_as) {}
+  scene::SourcePos defined_at;
+  std::string defined_as;
 };
 
 driver::FramebufferConfig framebuffer_config(const scene::Scene& s);

@@ -359,6 +359,8 @@ class Loader {
   // scene's budget too.
   Mesh mesh_def(const Node& n, const std::string& path, bool listed) {
     Mesh m = build_mesh(n, path, listed);
+    m.defined_at = SourcePos{file_, n.line, n.column};
+    m.defined_as = path;
     defined_triangles_ += m.indices.size() / 3;
     if (defined_triangles_ > limits::kMaxSceneTriangles)
       fail(n, path + ": the scene's meshes reach " + std::to_string(defined_triangles_) +

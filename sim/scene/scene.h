@@ -34,6 +34,10 @@ struct Mesh {
   std::vector<glm::dvec3> positions;
   std::vector<glm::dvec3> normals;
   std::vector<uint32_t> indices;  // 3 per triangle, each < positions.size()
+  // Where the scene file defines it (the object's "mesh" value or the "meshes" entry) and that
+  // place's path ("objects[2].mesh"): a mesh the board cannot hold is reported there.
+  SourcePos defined_at;
+  std::string defined_as;
 };
 
 struct Material {

@@ -30,8 +30,13 @@ rg1_error_test(Render_FramebufferTooBigForAnyBoard 1 "that is more than the larg
   render ${RG1_CLI_DIR}/too_big_for_memory.json --no-golden --memory-mib 16)
 rg1_error_test(Render_FramebufferNamesTheOption 1 "needs_more_memory.json:2:15: error: out of video memory: the framebuffer (2 colour buffers, depth) needs 10485760 bytes, which makes 10485760 bytes of video memory in all; the board has 4194304; --memory-mib 10 would fit it (now 4)"
   render ${RG1_CLI_DIR}/needs_more_memory.json --no-golden)
-rg1_error_test(Render_MeshTooBig 1 "mesh_too_big.json: error: out of video memory: a mesh of 130562 vertices and 783360 indices needs 6266932 bytes, which makes 6274628 bytes of video memory in all; the board has 4194304; --memory-mib 6 would fit it (now 4)"
-  render ${RG1_CLI_DIR}/mesh_too_big.json --no-golden)
+# A mesh that does not fit is reported where the scene defines it: in the object, or in "meshes".
+foreach(fid functional approx)
+  rg1_error_test(Render_${fid}_MeshTooBig 1 "mesh_too_big.json:3:24: error: objects[0].mesh: out of video memory: a mesh of 130562 vertices and 783360 indices needs 6266932 bytes, which makes 6274628 bytes of video memory in all; the board has 4194304; --memory-mib 6 would fit it (now 4)"
+    render ${RG1_CLI_DIR}/mesh_too_big.json --no-golden --fidelity ${fid})
+endforeach()
+rg1_error_test(Render_ListedMeshTooBig 1 "listed_mesh_too_big.json:5:5: error: meshes[1]: out of video memory: a mesh of 130562 vertices"
+  render ${RG1_CLI_DIR}/listed_mesh_too_big.json --no-golden)
 rg1_error_test(Render_BadOption 1 "pipes=3: out of range: expected one of 1, 2, 4" render ${tiny} --pipes 3)
 
 # golden, quality, compare, diff, sweep, sweep-merge.

@@ -200,6 +200,23 @@ TEST(SceneLimits, ViewportPositionIsKeptForLaterErrors) {
   EXPECT_EQ(format_pos(d.viewport_at), "t.json:1:1");
 }
 
+TEST(SceneLimits, MeshPositionIsKeptForLaterErrors) {
+  // Each mesh keeps where the file defines it, listed or inline, so a mesh the board cannot hold
+  // is reported at its own line (CliError.Render_MeshTooBig*).
+  const Scene s = parse_scene(R"({ "meshes": [ {"name": "a", "builtin": "cube"},
+    {"name": "b", "builtin": "plane"} ],
+  "objects": [ {"mesh": "b"},
+    {"mesh": {"positions": [[0, 0, 0], [1, 0, 0], [0, 1, 0]], "indices": [0, 1, 2]}} ] })",
+                              "t.json", "");
+  ASSERT_EQ(s.meshes.size(), 3u);
+  EXPECT_EQ(format_pos(s.meshes[0].defined_at), "t.json:1:15");
+  EXPECT_EQ(s.meshes[0].defined_as, "meshes[0]");
+  EXPECT_EQ(format_pos(s.meshes[1].defined_at), "t.json:2:5");
+  EXPECT_EQ(s.meshes[1].defined_as, "meshes[1]");
+  EXPECT_EQ(format_pos(s.meshes[2].defined_at), "t.json:4:14");
+  EXPECT_EQ(s.meshes[2].defined_as, "objects[1].mesh");
+}
+
 TEST(SceneLimits, LinearFogWithStartEqualToEndIsAStep) {
   // docs/arithmetic.md defines it (a step at d = start), so the loader takes it.
   const Scene s = parse_scene("{ \"fog\": { \"mode\": \"linear\", \"start\": 4, \"end\": 4 }, " + std::string(kCube) + " }", "t.json", "");
