@@ -1,6 +1,8 @@
 // rg1 calibrate: the cost tables of the RTL-twinned units fitted to the RTL on training scenes,
 // written as a chip file (rg1 render --chip FILE), with the error before and after on the
 // training and the held-out scenes (sim/calibrate/calibrate.h).
+#include <cerrno>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -18,6 +20,23 @@ struct CalibrateArgs {
   std::vector<std::string> train, hold_out;
   std::string out;
 };
+
+// The fit runs every training scene on the RTL and again in approx per parameter, minutes of
+// work: a chip file that cannot be written is refused before any of it, not after. Opening for
+// append changes nothing in a file that exists, and a file it had to create is removed again.
+void check_writable(const std::string& path) {
+  std::error_code ec;
+  const bool existed = std::filesystem::exists(path, ec);
+  errno = 0;
+  std::ofstream f(path, std::ios::app);
+  if (!f) {
+    const int err = errno;
+    throw std::runtime_error(path + ": cannot write the chip file" + (err ? std::string(" (") + std::strerror(err) + ")" : "") +
+                             "; nothing was run");
+  }
+  f.close();
+  if (!existed) std::filesystem::remove(path, ec);
+}
 }  // namespace
 
 Subcommand add_calibrate(CLI::App& app) {
@@ -31,6 +50,7 @@ Subcommand add_calibrate(CLI::App& app) {
   add_chip_options(c, chip);
   return {c, [a, chip] {
             const render::RenderOptions base = chip_options(*chip);
+            check_writable(a->out);
             const calibrate::Calibration cal = calibrate::calibrate(a->train, a->hold_out, base, std::cerr);
             const std::string name = std::filesystem::path(a->out).stem().string();
             std::ofstream f(a->out);

@@ -57,7 +57,15 @@ rg1_error_test(Trace_SummaryNotJson 1 "CMakeLists.txt: not JSON" trace summary $
 rg1_error_test(Trace_DiffMissingReport 1 "cannot read ${RG1_CLI_DIR}/no_such.json" trace diff ${RG1_CLI_DIR}/no_such.json ${RG1_CLI_DIR}/no_such.json)
 rg1_error_test(Chip_UnknownTunable 1 "no_such_parameter" chip --set no_such_parameter=1)
 rg1_error_test(Chip_MissingChipFile 1 "no_such_chip.json" chip --chip ${RG1_CLI_DIR}/no_such_chip.json)
-rg1_error_test(Calibrate_UnwritableOut 1 "cannot write" calibrate ${tiny} --out ${RG1_UNWRITABLE}/c.json)
+# The chip file is checked before the (long) fit: no training scene has run when it is refused.
+add_test(NAME CliError.Calibrate_UnwritableOut
+  COMMAND ${Python3_EXECUTABLE} ${RG1_CLI_DIR}/expect_exit.py 1 "c.json: cannot write the chip file (Not a directory); nothing was run"
+          --absent "calibrate: ${tiny} (training)" -- $<TARGET_FILE:rg1> calibrate ${tiny} --out ${RG1_UNWRITABLE}/c.json)
+add_test(NAME CliError.Calibrate_OutIsADirectory
+  COMMAND ${Python3_EXECUTABLE} ${RG1_CLI_DIR}/expect_exit.py 1 "cannot write the chip file (Is a directory); nothing was run"
+          --absent "(training)" -- $<TARGET_FILE:rg1> calibrate ${tiny} --out ${RG1_CLI_OUT})
+set_tests_properties(CliError.Calibrate_UnwritableOut CliError.Calibrate_OutIsADirectory PROPERTIES LABELS cli
+  ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
 
 # replay and dump: a capture made here, then errors after each fidelity's replay.
 add_test(NAME CliError.Setup_Capture
