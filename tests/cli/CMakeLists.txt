@@ -127,3 +127,18 @@ add_test(NAME CliCalibrate.FitsZAndColourToTheRtl
           ${PROJECT_SOURCE_DIR}/scenes/spin.json ${PROJECT_SOURCE_DIR}/scenes/aa_edges.json)
 set_tests_properties(CliCalibrate.FitsZAndColourToTheRtl PROPERTIES LABELS cli
   ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+
+# 600 frames of the spinning cube and sphere pass --check on every fidelity (docs/stability.md,
+# "Spinning scenes under the geometric judge"). rtl takes about 12 CPU seconds for the cube's 600,
+# so the suite runs its first 60 and docs/robustness.md the command for all 600. RG1_SPIN_FRAMES
+# caps every count under the sanitizers (scripts/test.sh --sanitize).
+foreach(sc cube sphere)
+  foreach(fid_frames "functional;600" "approx;600" "rtl;60")
+    list(GET fid_frames 0 fid)
+    list(GET fid_frames 1 frames)
+    add_test(NAME CliCheck.Spin600_${sc}_${fid}
+      COMMAND ${Python3_EXECUTABLE} ${RG1_CLI_DIR}/check_frames.py $<TARGET_FILE:rg1>
+              ${PROJECT_SOURCE_DIR}/tests/scenes/long/spin600_${sc}.json ${frames} --fidelity ${fid})
+    set_tests_properties(CliCheck.Spin600_${sc}_${fid} PROPERTIES LABELS cli ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+  endforeach()
+endforeach()
