@@ -14,7 +14,8 @@ target_link_libraries(rg1_bench PRIVATE rg1_gl_reference rg1_render rg1_function
 
 # A short run of every benchmark, so that a broken OSMesa setup, a prototype that no longer
 # matches the chip or a crash shows in the test suite; the figures themselves are not judged.
-add_test(NAME Bench.Smoke COMMAND rg1_bench --benchmark_min_time=0.01)
+# The memory benchmarks' few frames only show that they run (their figure needs more frames).
+add_test(NAME Bench.Smoke COMMAND rg1_bench --benchmark_min_time=0.01 --memory-frames=8)
 set_tests_properties(Bench.Smoke PROPERTIES TIMEOUT 120)
 
 # The scaling table's script (scripts/bench-scaling.py, docs/benchmarks.md) on its two smallest

@@ -3,6 +3,8 @@
 // What each benchmark measures and how to read it: docs/benchmarks.md.
 #include <benchmark/benchmark.h>
 
+#include <malloc.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -25,6 +27,7 @@
 #include "sim/compare/metrics.h"
 #include "sim/compare/png_io.h"
 #include "sim/golden/golden.h"
+#include "sim/render/accuracy.h"
 #include "sim/render/render.h"
 #include "sim/render/scene_player.h"
 #include "sim/scene/loader.h"
@@ -193,6 +196,74 @@ void chip_render_scene(benchmark::State& st, render::Fidelity f) {
     st.counters["chip_ms"] = benchmark::Counter(chip_s * 1e3, benchmark::Counter::kAvgIterations);
     st.counters["real_time_factor"] = benchmark::Counter(wall > 0 ? chip_s / wall : 0);
   }
+}
+
+// Frames of the memory benchmarks (--memory-frames): enough that a kept frame (1.2 MB at
+// 640x480) would stand out of the allocator's noise many times over.
+int g_memory_frames = 60;
+// The first frames fill the pools later frames reuse (the golden model's layers, the judge's
+// planes, the chip's FIFOs): the slope is taken after them.
+constexpr int kMemoryWarmFrames = 5;
+
+// Bytes malloc has handed out and not had back: small blocks and the ones it mapped alone.
+double heap_in_use() {
+  const struct mallinfo2 m = mallinfo2();
+  return static_cast<double>(m.uordblks) + static_cast<double>(m.hblkhd);
+}
+
+// Least-squares slope of y over its index, from `first` on.
+double slope(const std::vector<double>& y, size_t first) {
+  const size_t n = y.size() > first ? y.size() - first : 0;
+  if (n < 2) return 0;
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (size_t i = first; i < y.size(); ++i) {
+    const double x = static_cast<double>(i);
+    sx += x;
+    sy += y[i];
+    sxx += x * x;
+    sxy += x * y[i];
+  }
+  const double dn = static_cast<double>(n);
+  return (dn * sxy - sx * sy) / (dn * sxx - sx * sx);
+}
+
+// Memory over frames of an `rg1 render`-style run: render_scene with the options rg1 render
+// sets (only the last frame held, no flip or region history) and its default per-frame job in
+// the frame sink (the golden model and the judge), the scene's frames set to --memory-frames.
+// The sink samples the heap in use after each frame's job; bytes_per_frame is the slope of those
+// samples after the warm-up frames (docs/robustness.md, "Memory over frames").
+// With `keep_frames` (the control: RenderResult::frames holds every frame, as rg1 render did
+// before) the slope must come out at a frame's bytes, which shows the measure sees growth.
+void memory_render_frames(benchmark::State& st, render::Fidelity f, bool keep_frames) {
+  scene::Scene s = *g_scene;
+  s.frames = g_memory_frames;
+  render::RenderOptions o;
+  o.fidelity = f;
+  o.memory_bytes = g_memory_bytes;
+  o.swap_interval = 0;
+  o.keep_frames = keep_frames;
+  o.keep_history = false;
+  std::vector<double> heap;
+  o.on_frame = [&](int frame, const Image& img) {
+    const golden::Result g = golden::render(s, golden::Options{}, frame);
+    const render::Accuracy a = render::judge(img, g, s.state.color_format == scene::ColorFormat::RGB565);
+    benchmark::DoNotOptimize(a.within_bound);
+    heap.push_back(heap_in_use());
+  };
+  double per_frame = 0, start = 0, end = 0;
+  for (auto _ : st) {
+    heap.clear();
+    const render::RenderResult r = render::render_scene(s, o);
+    benchmark::DoNotOptimize(r.frames.data());
+    per_frame += slope(heap, kMemoryWarmFrames);
+    start += heap.size() > kMemoryWarmFrames ? heap[kMemoryWarmFrames] : 0;
+    end += heap.empty() ? 0 : heap.back();
+  }
+  st.counters["frames"] = g_memory_frames;
+  st.counters["bytes_per_frame"] = benchmark::Counter(per_frame, benchmark::Counter::kAvgIterations);
+  st.counters["heap_MiB_after_warm_up"] = benchmark::Counter(start / (1 << 20), benchmark::Counter::kAvgIterations);
+  st.counters["heap_MiB_at_end"] = benchmark::Counter(end / (1 << 20), benchmark::Counter::kAvgIterations);
+  st.counters["frame_bytes"] = 4.0 * s.viewport.width * s.viewport.height;
 }
 
 // The golden model alone, per mode: the yardstick's own cost beside the chip's.
@@ -496,6 +567,7 @@ int run(int argc, char** argv) {
                   "  --gl-driver   llvmpipe (default) or softpipe: the GL reference's Gallium driver\n"
                   "  --no-gl       chip benchmarks only, no OSMesa context (for profiling)\n"
                   "  --memory-mib  video memory of the chips in MiB (default 4)\n"
+                  "  --memory-frames  frames of the memory/render_frames runs (default 60)\n"
                   "Google Benchmark's flags (docs/benchmarks.md):\n");
       std::fflush(stdout);
       break;
@@ -530,6 +602,12 @@ int run(int argc, char** argv) {
         return 2;
       }
       g_memory_bytes = static_cast<uint32_t>(mib) << 20;
+    } else if (take(argv[i], "--memory-frames", v)) {
+      g_memory_frames = std::stoi(v);
+      if (g_memory_frames < kMemoryWarmFrames + 2) {
+        std::fprintf(stderr, "rg1_bench: --memory-frames takes at least %d (the warm-up and two more)\n", kMemoryWarmFrames + 2);
+        return 2;
+      }
     } else if (std::strcmp(argv[i], "--no-gl") == 0) {
       opt.gl = false;
     } else {
@@ -600,6 +678,11 @@ int run(int argc, char** argv) {
   benchmark::RegisterBenchmark("chip/render_scene", chip_render_scene, render::Fidelity::Functional)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
   benchmark::RegisterBenchmark("approx/render_scene", chip_render_scene, render::Fidelity::Approx)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
   benchmark::RegisterBenchmark("rtl/render_scene", chip_render_scene, render::Fidelity::Rtl)->Unit(benchmark::kMillisecond)->MeasureProcessCPUTime()->UseRealTime();
+  for (const auto f : {render::Fidelity::Functional, render::Fidelity::Approx, render::Fidelity::Rtl})
+    benchmark::RegisterBenchmark((std::string("memory/render_frames/") + render::fidelity_name(f)).c_str(), memory_render_frames, f, false)
+        ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
+  benchmark::RegisterBenchmark("memory/render_frames_kept/functional", memory_render_frames, render::Fidelity::Functional, true)
+      ->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
   benchmark::RegisterBenchmark("golden/spec_gouraud", golden_render, golden::Mode::Spec, scene::Shading::Gouraud, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
   benchmark::RegisterBenchmark("golden/spec_phong", golden_render, golden::Mode::Spec, scene::Shading::Phong, 1)->Unit(benchmark::kMillisecond)->UseRealTime();
   benchmark::RegisterBenchmark("golden/ideal_phong_8x8", golden_render, golden::Mode::Ideal, scene::Shading::Phong, 8)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(1);
