@@ -30,8 +30,13 @@ rg1_error_test(Render_FramebufferTooBigForAnyBoard 1 "that is more than the larg
   render ${RG1_CLI_DIR}/too_big_for_memory.json --no-golden --memory-mib 16)
 rg1_error_test(Render_FramebufferNamesTheOption 1 "needs_more_memory.json:2:15: error: out of video memory: the framebuffer (2 colour buffers, depth) needs 10485760 bytes, which makes 10485760 bytes of video memory in all; the board has 4194304; --memory-mib 10 would fit it (now 4)"
   render ${RG1_CLI_DIR}/needs_more_memory.json --no-golden)
-rg1_error_test(Render_MeshTooBig 1 "mesh_too_big.json: error: out of video memory: a mesh of 130562 vertices and 783360 indices needs 6266932 bytes, which makes 6274628 bytes of video memory in all; the board has 4194304; --memory-mib 6 would fit it (now 4)"
-  render ${RG1_CLI_DIR}/mesh_too_big.json --no-golden)
+# A mesh that does not fit is reported where the scene defines it: in the object, or in "meshes".
+foreach(fid functional approx)
+  rg1_error_test(Render_${fid}_MeshTooBig 1 "mesh_too_big.json:3:24: error: objects[0].mesh: out of video memory: a mesh of 130562 vertices and 783360 indices needs 6266932 bytes, which makes 6274628 bytes of video memory in all; the board has 4194304; --memory-mib 6 would fit it (now 4)"
+    render ${RG1_CLI_DIR}/mesh_too_big.json --no-golden --fidelity ${fid})
+endforeach()
+rg1_error_test(Render_ListedMeshTooBig 1 "listed_mesh_too_big.json:5:5: error: meshes[1]: out of video memory: a mesh of 130562 vertices"
+  render ${RG1_CLI_DIR}/listed_mesh_too_big.json --no-golden)
 rg1_error_test(Render_BadOption 1 "pipes=3: out of range: expected one of 1, 2, 4" render ${tiny} --pipes 3)
 
 # golden, quality, compare, diff, sweep, sweep-merge.
@@ -52,7 +57,15 @@ rg1_error_test(Trace_SummaryNotJson 1 "CMakeLists.txt: not JSON" trace summary $
 rg1_error_test(Trace_DiffMissingReport 1 "cannot read ${RG1_CLI_DIR}/no_such.json" trace diff ${RG1_CLI_DIR}/no_such.json ${RG1_CLI_DIR}/no_such.json)
 rg1_error_test(Chip_UnknownTunable 1 "no_such_parameter" chip --set no_such_parameter=1)
 rg1_error_test(Chip_MissingChipFile 1 "no_such_chip.json" chip --chip ${RG1_CLI_DIR}/no_such_chip.json)
-rg1_error_test(Calibrate_UnwritableOut 1 "cannot write" calibrate ${tiny} --out ${RG1_UNWRITABLE}/c.json)
+# The chip file is checked before the (long) fit: no training scene has run when it is refused.
+add_test(NAME CliError.Calibrate_UnwritableOut
+  COMMAND ${Python3_EXECUTABLE} ${RG1_CLI_DIR}/expect_exit.py 1 "c.json: cannot write the chip file (Not a directory); nothing was run"
+          --absent "calibrate: ${tiny} (training)" -- $<TARGET_FILE:rg1> calibrate ${tiny} --out ${RG1_UNWRITABLE}/c.json)
+add_test(NAME CliError.Calibrate_OutIsADirectory
+  COMMAND ${Python3_EXECUTABLE} ${RG1_CLI_DIR}/expect_exit.py 1 "cannot write the chip file (Is a directory); nothing was run"
+          --absent "(training)" -- $<TARGET_FILE:rg1> calibrate ${tiny} --out ${RG1_CLI_OUT})
+set_tests_properties(CliError.Calibrate_UnwritableOut CliError.Calibrate_OutIsADirectory PROPERTIES LABELS cli
+  ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
 
 # replay and dump: a capture made here, then errors after each fidelity's replay.
 add_test(NAME CliError.Setup_Capture
@@ -114,3 +127,18 @@ add_test(NAME CliCalibrate.FitsZAndColourToTheRtl
           ${PROJECT_SOURCE_DIR}/scenes/spin.json ${PROJECT_SOURCE_DIR}/scenes/aa_edges.json)
 set_tests_properties(CliCalibrate.FitsZAndColourToTheRtl PROPERTIES LABELS cli
   ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+
+# 600 frames of the spinning cube and sphere pass --check on every fidelity (docs/stability.md,
+# "Spinning scenes under the geometric judge"). rtl takes about 12 CPU seconds for the cube's 600,
+# so the suite runs its first 60 and docs/robustness.md the command for all 600. RG1_SPIN_FRAMES
+# caps every count under the sanitizers (scripts/test.sh --sanitize).
+foreach(sc cube sphere)
+  foreach(fid_frames "functional;600" "approx;600" "rtl;60")
+    list(GET fid_frames 0 fid)
+    list(GET fid_frames 1 frames)
+    add_test(NAME CliCheck.Spin600_${sc}_${fid}
+      COMMAND ${Python3_EXECUTABLE} ${RG1_CLI_DIR}/check_frames.py $<TARGET_FILE:rg1>
+              ${PROJECT_SOURCE_DIR}/tests/scenes/long/spin600_${sc}.json ${frames} --fidelity ${fid})
+    set_tests_properties(CliCheck.Spin600_${sc}_${fid} PROPERTIES LABELS cli ENVIRONMENT SYSTEMC_DISABLE_COPYRIGHT_MESSAGE=1)
+  endforeach()
+endforeach()
