@@ -59,27 +59,6 @@ uint64_t counter(const render::RenderResult& r, const char* name) {
   return it == r.counters.end() ? 0 : it->second;
 }
 
-// Out of video memory: where the scene asked for it, what it needs, and the option that fits it.
-std::string memory_advice(const scene::Scene& s, const driver::OutOfMemory& e, int memory_mib) {
-  // The framebuffer is the viewport's; a mesh is where the scene defines it.
-  const bool framebuffer = e.buffer.rfind("the framebuffer", 0) == 0;
-  const auto* mesh = dynamic_cast<const render::MeshOutOfMemory*>(&e);
-  std::string where;
-  if (mesh && !mesh->defined_at.file.empty())
-    where = scene::format_pos(mesh->defined_at) + ": error: " + mesh->defined_as + ": ";
-  else
-    where = (framebuffer ? scene::format_pos(s.viewport_at) : s.path) + ": error: ";
-  const uint64_t mib = (e.needed_bytes + (1u << 20) - 1) >> 20;
-  std::string advice;
-  if (mib <= static_cast<uint64_t>(limits::kMaxMemoryMib)) {
-    advice = "--memory-mib " + std::to_string(mib) + " would fit it (now " + std::to_string(memory_mib) + ")";
-  } else {
-    advice = "that is more than the largest board (--memory-mib " + std::to_string(limits::kMaxMemoryMib) +
-             ") holds; use a smaller viewport, fewer samples (state.aa), a 16-bit format or smaller meshes";
-  }
-  return where + e.what() + "; " + advice;
-}
-
 }  // namespace
 
 // Each frame allocates and frees tens of MB (the frame read back, the golden model's sample
@@ -163,12 +142,7 @@ int render_command(const RenderArgs& a, std::ostream& out) {
     }
     if (a.diff || a.html) last_golden = std::move(g.image);
   };
-  render::RenderResult r;
-  try {
-    r = render::render_scene(s, opt);
-  } catch (const driver::OutOfMemory& e) {
-    throw std::runtime_error(memory_advice(s, e, static_cast<int>(opt.memory_bytes >> 20)));
-  }
+  const render::RenderResult r = render::render_scene(s, opt);
 
   if (a.out && !a.all_frames) write_png(*a.out, r.frames.back());
 

@@ -11,6 +11,7 @@
 #include "sim/render/tunables.h"
 #include "sim/render/functional_bus.h"
 #include "sim/input/limits.h"
+#include "sim/scene/error.h"
 
 namespace rg1::render {
 
@@ -87,6 +88,35 @@ RenderResult render_rtl(const scene::Scene& s, const RenderOptions& opt) {
   return r;
 }
 
+SceneOutOfMemory explain(const scene::Scene& s, const driver::OutOfMemory& e, uint64_t board_bytes) {
+  // The framebuffer is the viewport's; a mesh is where the scene defines it.
+  const bool framebuffer = e.buffer.rfind("the framebuffer", 0) == 0;
+  const auto* mesh = dynamic_cast<const MeshOutOfMemory*>(&e);
+  std::string where;
+  if (mesh && !mesh->defined_at.file.empty())
+    where = scene::format_pos(mesh->defined_at) + ": error: " + mesh->defined_as + ": ";
+  else
+    where = (framebuffer ? scene::format_pos(s.viewport_at) : s.path) + ": error: ";
+  const uint64_t mib = (e.needed_bytes + (1u << 20) - 1) >> 20;
+  std::string advice;
+  if (mib <= static_cast<uint64_t>(limits::kMaxMemoryMib)) {
+    advice = "--memory-mib " + std::to_string(mib) + " would fit it (now " + std::to_string(board_bytes >> 20) + ")";
+  } else {
+    advice = "that is more than the largest board (--memory-mib " + std::to_string(limits::kMaxMemoryMib) +
+             ") holds; use a smaller viewport, fewer samples (state.aa), a 16-bit format or smaller meshes";
+  }
+  return SceneOutOfMemory(where + e.what() + "; " + advice, e.needed_bytes);
+}
+
+RenderResult render_fidelity(const scene::Scene& s, const RenderOptions& opt) {
+  switch (opt.fidelity) {
+    case Fidelity::Functional: return render_functional(s, opt);
+    case Fidelity::Approx: return render_approx(s, opt);
+    case Fidelity::Rtl: return render_rtl(s, opt);
+  }
+  throw std::invalid_argument("unknown fidelity");
+}
+
 }  // namespace
 
 RenderResult render_scene(const scene::Scene& scene_in, const RenderOptions& opt) {
@@ -99,12 +129,11 @@ RenderResult render_scene(const scene::Scene& scene_in, const RenderOptions& opt
     overridden.state.swap_interval = *opt.swap_interval;
     s = &overridden;
   }
-  switch (opt.fidelity) {
-    case Fidelity::Functional: return render_functional(*s, opt);
-    case Fidelity::Approx: return render_approx(*s, opt);
-    case Fidelity::Rtl: return render_rtl(*s, opt);
+  try {
+    return render_fidelity(*s, opt);
+  } catch (const driver::OutOfMemory& e) {
+    throw explain(*s, e, opt.memory_bytes);
   }
-  throw std::invalid_argument("unknown fidelity");
 }
 
 namespace {

@@ -102,7 +102,17 @@ struct RenderResult {
   std::optional<TimingResult> approx_reference;
 };
 
-// Throws std::runtime_error (driver errors, fidelities not built) with a message for the user.
+// Out of video memory, said the way the scene's author can act on it: at the scene's viewport
+// or the mesh's definition (file:line:column), with the bytes needed and the --memory-mib that
+// would fit them, or that no board does. Every caller (render, sweep, quality, calibrate) gets
+// it from render_scene, so none words it again.
+struct SceneOutOfMemory : std::runtime_error {
+  SceneOutOfMemory(const std::string& message, uint64_t needed) : std::runtime_error(message), needed_bytes(needed) {}
+  uint64_t needed_bytes;
+};
+
+// Throws std::runtime_error (driver errors, fidelities not built) with a message for the user,
+// SceneOutOfMemory where the driver ran out of video memory.
 RenderResult render_scene(const scene::Scene& s, const RenderOptions& opt);
 
 }  // namespace rg1::render

@@ -66,7 +66,7 @@ TEST(Sweep, PointsRunAndTheMergeFindsMissingOnes) {
 }
 
 // The board of the default configuration has 4 MiB; rotated-grid 4x supersampling at 320x240
-// does not fit in 1 MiB. Such a point is a result (failed, with the driver's message), counted
+// does not fit in 1 MiB. Such a point is a result (failed, with render_scene's message), counted
 // and listed; the sweep fails unless --keep-going and the merge marks the row.
 TEST(Sweep, AFailedPointFailsTheSweepAndIsMarkedInTheMerge) {
   const fs::path dir = fs::temp_directory_path() / "rg1_sweep_fail_test";
@@ -80,6 +80,10 @@ TEST(Sweep, AFailedPointFailsTheSweepAndIsMarkedInTheMerge) {
   EXPECT_EQ(cli::sweep_command(a, log), cli::kExitPointsFailed) << log.str();
   EXPECT_NE(log.str().find("2 points, 1 ok, 1 failed"), std::string::npos) << log.str();
   EXPECT_NE(log.str().find("out of video memory"), std::string::npos) << log.str();
+  // The same words as rg1 render: at the scene's viewport, with the option that fits the point.
+  EXPECT_NE(log.str().find("aa_edges.json:"), std::string::npos) << log.str();
+  EXPECT_NE(log.str().find(": error: out of video memory: the framebuffer"), std::string::npos) << log.str();
+  EXPECT_NE(log.str().find("would fit it (now 1)"), std::string::npos) << log.str();
   a.keep_going = true;
   EXPECT_EQ(cli::sweep_command(a, log), 0);
 
