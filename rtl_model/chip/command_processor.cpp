@@ -5,6 +5,7 @@
 #include <iterator>
 #include <stdexcept>
 
+#include "rtl_model/chip/walk_clock.h"
 #include "rtl_model/core/clip.h"
 #include "rtl_model/core/color.h"
 #include "rtl_model/core/features.h"
@@ -380,6 +381,7 @@ void CommandProcessor::raster_triangle(const DrawState& ds, const ClipVertex& a,
     for (const core::RasterSpan& s : raster_spans_) shade(s.span, core::SpanShader(t, ps[s.job], mem_), ps[s.job]);
     return;
   }
+  WalkClock clock(t.bbox);  // only an observer reads what it counts
   for (int si = 0; si < n; ++si) {
     const core::PixelState ps = sample_state(ds, si);
     const core::SpanShader shader(t, ps, mem_);
@@ -392,7 +394,12 @@ void CommandProcessor::raster_triangle(const DrawState& ds, const ClipVertex& a,
     }
     core::SpanWalker walker(t, ds.pattern.s[si].x, ds.pattern.s[si].y);
     core::Span span;
-    while (walker.next(span)) shade(span, shader, ps);
+    clock.begin();
+    while (walker.next(span)) {
+      clock.span(span);
+      shade(span, shader, ps);
+    }
+    clock.end(tw);
   }
 }
 

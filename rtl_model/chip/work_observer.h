@@ -20,7 +20,18 @@ struct TriangleWork {
   bool clipped = false;     // a clip plane cut it
   uint32_t pieces = 0;      // triangles entering setup (fan pieces of a clipped one)
   uint32_t rasterized = 0;  // pieces that survived culling and reached the interpolator
+  // The interpolator's walks of those pieces (one per sample offset), as chip::WalkClock
+  // follows rg1_raster's row walker; counted only for an observer (the approx fidelity).
+  uint32_t rows = 0;       // bounding-box rows walked, a clock each
+  uint32_t idle_rows = 0;  // of those, rows whose clock the sample stepper waits for
+  // Clocks of the walks' set-up that do not show: what runs under the last span of the walk
+  // before, and the hand-over to the stepper that a walk without a span never makes.
+  uint32_t hidden_setup = 0;
 };
+
+// rg1_raster's clocks from taking a walk to its first sample (rtl::kRasterLatency, the same
+// figure; test Rtl.RasterLatencyAndThroughputAreAsDocumented): the most a span can hide.
+constexpr uint32_t kRasterSetupClocks = 21;
 
 // The per-sample outcome of one span, as the Z unit and colour write saw it.
 struct SpanWork {

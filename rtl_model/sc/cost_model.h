@@ -37,6 +37,14 @@ inline uint64_t raster_span_cycles(const CostParams& p, uint32_t samples, uint32
   return p.raster_per_span + pipe_cycles(1, samples, pipes);
 }
 
+// The interpolator's cycles for one input triangle beyond its spans' samples: each walk's set-up
+// and the rows walked with the sample stepper idle, less the set-up that does not show
+// (chip::WalkClock; never more than all of it).
+inline uint64_t raster_walk_cycles(const CostParams& p, const chip::TriangleWork& t, uint32_t walks) {
+  const uint64_t all = uint64_t{p.raster_per_triangle} * t.rasterized * walks + uint64_t{p.raster_per_row} * t.idle_rows;
+  return all - (t.hidden_setup < all ? t.hidden_setup : all);
+}
+
 // Cycles (of the memory clock) the SDRAM is occupied by some traffic: its bus words (counted per
 // burst, or else its bytes at the bus width), rounded up to whole bursts, plus row openings.
 inline uint64_t memory_cycles(const MemoryParams& m, const MemTraffic& t) {

@@ -30,8 +30,11 @@ struct CostParams {
   uint32_t setup_per_survivor = 21;  // NUM stage and the 20-clock division of a piece that gets planes
   uint32_t setup_per_plane = 0;      // per attribute plane of a surviving piece (0: parallel dividers)
   // Interpolator.
-  uint32_t raster_per_triangle = 22;  // set-up per walk: bounding box, first-row edge values (rg1_raster)
+  uint32_t raster_per_triangle = 21;  // set-up per walk: to the first sample of a covered first row (rg1_raster)
   uint32_t raster_per_span = 0;      // edge walk to the row: pipelined with the samples in rg1_raster
+  // rg1_raster walks every row of the box, a clock each, a span ahead of its sample stepper:
+  // only rows walked while the stepper has nothing to emit show (chip::TriangleWork::idle_rows).
+  uint32_t raster_per_row = 1;       // per box row walked with the sample stepper idle
   // Z unit and colour write: one sample per cycle per pixel pipe, plus a fixed cost per span
   // each pipe sees (the pipeline filling and draining between runs of samples; fitted to the RTL
   // by rg1 calibrate). Colour write runs only spans with a sample written.

@@ -130,7 +130,7 @@ void WorkRecorder::triangle(const chip::TriangleWork& t) {
     cur_.cycles[kRaster] += now - clocks_seen_[kRaster];
     clocks_seen_[kRaster] = now;
   } else {
-    cur_.cycles[kRaster] += uint64_t{cfg_.cost.raster_per_triangle} * t.rasterized * walks_;
+    cur_.cycles[kRaster] += raster_walk_cycles(cfg_.cost, t, walks_);
   }
   cur_.mem[kVertex].bytes += uint64_t{t.indices} * index_bytes_ + uint64_t{t.shaded} * kVertexBytes;
   batch_index_bytes_ += uint64_t{t.indices} * index_bytes_;

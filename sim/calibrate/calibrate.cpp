@@ -207,7 +207,7 @@ double error_pct(uint64_t approx, uint64_t rtl) {
 const std::vector<FitGroup>& fit_groups() {
   static const std::vector<FitGroup> g = {
       {"setup", sc::kSetup, {"cost_setup_per_piece", "cost_setup_per_survivor", "cost_setup_per_plane"}},
-      {"raster", sc::kRaster, {"cost_raster_per_triangle", "cost_raster_per_span"}},
+      {"raster", sc::kRaster, {"cost_raster_per_triangle", "cost_raster_per_span", "cost_raster_per_row"}},
       // Per span first: with one fogged training scene only one of the two can be told apart,
       // and the unit takes a sample a clock by construction (the later one keeps its value).
       {"fog", kFogUnit, {"cost_fog_per_span", "cost_fog_per_sample"}},

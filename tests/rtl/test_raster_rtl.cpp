@@ -17,10 +17,12 @@
 #include <string>
 #include <vector>
 
+#include "rtl_model/chip/walk_clock.h"
 #include "rtl_model/core/raster_if.h"
 #include "rtl_model/core/samples.h"
 #include "rtl_model/core/setup.h"
 #include "rtl_model/rtl/raster_rtl.h"
+#include "rtl_model/sc/cost_model.h"
 #include "tests/rtl/fst_check.h"
 
 namespace {
@@ -391,6 +393,55 @@ TEST(Rtl, RasterRandomTrianglesAgreeWithTheWalker) {
   }
   g_triangles += done;
   print_counts("random");
+}
+
+// The approx model's interpolator cost (chip::WalkClock's counts priced by sc::raster_walk_cycles
+// with the default board's costs) against the RTL's clocks, triangle by triangle, each taken alone
+// with every offset of its pattern back to back, as the chip gives them (raster_triangle()).
+TEST(Rtl, RasterWalkClockCountsTheRtlClocks) {
+  static_assert(rg1::chip::kRasterSetupClocks == rg1::rtl::kRasterLatency, "one set-up figure");
+  const uint64_t want = env_count("RG1_RTL_RASTER_TRIANGLES", 1000);
+  std::mt19937_64 rng(17);
+  RasterRtl rtl;
+  const rg1::sc::CostParams cost;
+  uint64_t done = 0, walks = 0, rtl_clocks = 0, model_clocks = 0;
+  while (done < want && !HasFailure()) {
+    Triangle t;
+    int W = 0, H = 0;
+    if (!random_triangle(rng, t, W, H)) continue;
+    AaMode m = kModes[rng() % 6];
+    if (W == 640) m = rng() % 2 ? AaMode::None : AaMode::Quincunx;  // CI time
+    const std::vector<Triangle> tris = {t};  // the jobs point into it
+    const std::vector<RasterJob> jobs = jobs_for(tris, pattern(m, rng));
+    const RasterRtlStats st = expect_same(rtl, jobs, "walk clock");
+    // The model's counts from the C++ walker's spans, walk by walk.
+    rg1::chip::TriangleWork tw;
+    tw.rasterized = 1;
+    rg1::chip::WalkClock clock(t.bbox);
+    uint64_t samples = 0;
+    for (const RasterJob& j : jobs) {
+      SpanWalker walker(t, j.ox, j.oy);
+      Span span;
+      clock.begin();
+      while (walker.next(span)) {
+        clock.span(span);
+        samples += static_cast<uint64_t>(span.x1 - span.x0);
+      }
+      clock.end(tw);
+    }
+    const uint64_t model = rg1::sc::raster_walk_cycles(cost, tw, static_cast<uint32_t>(jobs.size())) + samples;
+    EXPECT_EQ(model, st.cycles) << "triangle " << done << ": box " << t.bbox.x0 << "," << t.bbox.y0 << " - "
+                                << t.bbox.x1 << "," << t.bbox.y1 << ", " << jobs.size() << " walks, " << samples
+                                << " samples";
+    ++done;
+    walks += jobs.size();
+    rtl_clocks += st.cycles;
+    model_clocks += model;
+  }
+  g_triangles += done;
+  std::printf("[ walk clock ] %llu triangles, %llu walks: rtl %llu clocks, model %llu\n",
+              static_cast<unsigned long long>(done), static_cast<unsigned long long>(walks),
+              static_cast<unsigned long long>(rtl_clocks), static_cast<unsigned long long>(model_clocks));
 }
 
 TEST(Rtl, RasterStallsChangeTimeOnly) {
