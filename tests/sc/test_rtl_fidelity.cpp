@@ -128,8 +128,21 @@ TEST(Rtl, FidelityWithTheRtlInterpolatorRendersEverySceneIdentically) {
     // The interpolator's cycles are its RTL's, whichever other units run as RTL.
     EXPECT_GT(r.timing->end.unit[sc::kRaster].busy, 0u) << file;
     EXPECT_EQ(r.timing->end.unit[sc::kRaster].busy, all.timing->end.unit[sc::kRaster].busy) << file;
-    EXPECT_NE(r.timing->end.unit[sc::kRaster].busy, r.approx_reference->end.unit[sc::kRaster].busy) << file;
+    // The cost model counts the RTL's clocks exactly (docs/timing.md, Interpolator).
+    EXPECT_EQ(r.timing->end.unit[sc::kRaster].busy, r.approx_reference->end.unit[sc::kRaster].busy) << file;
   }
+  // So a cost table that is off shows the rtl run's time is the RTL's, not the table's.
+  scene::Scene s = scene_file(files.front());
+  s.viewport = {std::min(s.viewport.width, 160), std::min(s.viewport.height, 120)};
+  render::RenderOptions o;
+  o.swap_interval = 0;
+  o.rtl_units = {"raster"};
+  const render::RenderResult r = render_as(s, render::Fidelity::Rtl, o);
+  o.timing.cost.raster_per_triangle += 100;
+  const render::RenderResult off = render_as(s, render::Fidelity::Rtl, o);
+  ASSERT_TRUE(r.timing && off.timing && r.approx_reference && off.approx_reference);
+  EXPECT_EQ(off.timing->end.unit[sc::kRaster].busy, r.timing->end.unit[sc::kRaster].busy);
+  EXPECT_GT(off.approx_reference->end.unit[sc::kRaster].busy, r.approx_reference->end.unit[sc::kRaster].busy);
 }
 
 // The fog unit as RTL (--rtl fog), every fog function per pixel and per vertex: the image and

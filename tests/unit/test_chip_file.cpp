@@ -129,8 +129,8 @@ TEST(Tunables, EveryTimingParameterIsInTheRegistry) {
   }
   // TimingConfig's fields, counted by hand against the struct (rtl_model/sc/timing_config.h):
   // 6 chip-level (all but memory_clock_hz and trace_interval_cycles, which is instrumentation),
-  // 22 cost, 7 memory plus its clock, 4 bus, 4 scanout; plus memory size and the vertex cache.
-  EXPECT_EQ(render::tunables().size(), 6u + 22u + 8u + 4u + 4u + 2u);
+  // 23 cost, 7 memory plus its clock, 4 bus, 4 scanout; plus memory size and the vertex cache.
+  EXPECT_EQ(render::tunables().size(), 6u + 23u + 8u + 4u + 4u + 2u);
 }
 
 TEST(Tunables, SetTextChecksTypeAndRange) {
