@@ -2,7 +2,8 @@
 // the unit's cycles per span and per sample on triangles of a few sizes, and how many times the
 // C++ walker's CPU time the model takes ("C++ x"; the walker gives spans, the RTL steps samples).
 // "model" is the approx cost model's interpolator cycles for the same work (docs/timing.md, one
-// pixel pipe) and "err" its error against the RTL's cycles.
+// pixel pipe, each triangle's walk clocked as the approx fidelity does) and "err" its error
+// against the RTL's cycles.
 //   rg1_rtl_raster_bench [triangles]   (default 20000 per size)
 #include <chrono>
 #include <cstdint>
@@ -12,6 +13,7 @@
 #include <random>
 #include <vector>
 
+#include "rtl_model/chip/walk_clock.h"
 #include "rtl_model/core/raster_if.h"
 #include "rtl_model/core/setup.h"
 #include "rtl_model/rtl/raster_rtl.h"
@@ -78,11 +80,24 @@ int main(int argc, char** argv) {
     RasterResult r;
     rtl.walk(jobs.data(), jobs.size(), spans, r);
     const double s = seconds_since(t0), cs = cpu_seconds() - c0;
-    uint64_t samples = 0, model = uint64_t{cost.raster_per_triangle} * n;
-    for (const RasterSpan& sp : spans) {
-      const auto len = static_cast<uint32_t>(sp.span.x1 - sp.span.x0);
-      samples += len;
-      model += rg1::sc::raster_span_cycles(cost, len, 1);
+    // The model as the approx fidelity charges each triangle (its walk clocked by
+    // chip::WalkClock). It starts every triangle afresh, where this loop streams them back to
+    // back and the RTL hides some of one walk's set-up under the span before: "err" shows that.
+    uint64_t samples = 0, model = 0;
+    size_t next = 0;
+    for (uint32_t j = 0; j < tris.size(); ++j) {
+      rg1::chip::TriangleWork tw;
+      tw.rasterized = 1;
+      rg1::chip::WalkClock clock(tris[j].bbox);
+      clock.begin();
+      for (; next < spans.size() && spans[next].job == j; ++next) {
+        const auto len = static_cast<uint32_t>(spans[next].span.x1 - spans[next].span.x0);
+        samples += len;
+        model += rg1::sc::raster_span_cycles(cost, len, 1);
+        clock.span(spans[next].span);
+      }
+      clock.end(tw);
+      model += rg1::sc::raster_walk_cycles(cost, tw, 1);
     }
 
     // The C++ walker on the same jobs, for the slowdown factor.
