@@ -68,17 +68,16 @@ class BoundedFifo {
   }
   // Waits for the next push (pop) from the calling thread. The FIFO counts its waiters: an
   // immediate notification nobody waits for changes nothing (these events are never notified
-  // late), so push and pop notify only when someone waits, which most of the command FIFO's
-  // entries (a host write each) find.
+  // late), so push and pop notify only when someone waits. One notification wakes every thread
+  // waiting then, so the count restarts there: the pushes after it, before the woken thread
+  // runs (the host posts a quantum's writes in a row), find nobody waiting and notify nothing.
   void wait_written() {
     ++written_waiters_;
     sc_core::wait(written_);
-    --written_waiters_;
   }
   void wait_read() {
     ++read_waiters_;
     sc_core::wait(read_);
-    --read_waiters_;
   }
 
   // Non-blocking ends, for callers that checked first.
@@ -87,14 +86,20 @@ class BoundedFifo {
     buf_[at >= capacity() ? at - capacity() : at] = std::move(v);
     ++count_;
     occ_.change(count_);
-    if (written_waiters_) written_.notify();
+    if (written_waiters_) {
+      written_waiters_ = 0;
+      written_.notify();
+    }
   }
   T pop() {
     T v = std::move(buf_[head_]);
     head_ = head_ + 1 == capacity() ? 0 : head_ + 1;
     --count_;
     occ_.change(count_);
-    if (read_waiters_) read_.notify();
+    if (read_waiters_) {
+      read_waiters_ = 0;
+      read_.notify();
+    }
     return v;
   }
   const T& front() const { return buf_[head_]; }

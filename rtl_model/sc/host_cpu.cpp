@@ -1,5 +1,7 @@
 #include "rtl_model/sc/host_cpu.h"
 
+#include "rtl_model/sc/unit_stats.h"
+
 #include <algorithm>
 #include <cmath>
 #include <utility>
@@ -25,7 +27,7 @@ HostBus::HostBus(tlm_utils::simple_initiator_socket<HostCpu>& socket, const BusP
   trans_.set_dmi_allowed(false);
 }
 
-uint64_t HostBus::now_ps() const { return (sc_core::sc_time_stamp() + qk_.get_local_time()).value(); }
+uint64_t HostBus::now_ps() const { return sc::now_ps() + qk_.get_local_time().value(); }
 
 tlm::tlm_response_status HostBus::access(tlm::tlm_command cmd, uint32_t addr, uint32_t& data) {
   trans_.set_command(cmd);
@@ -34,7 +36,7 @@ tlm::tlm_response_status HostBus::access(tlm::tlm_command cmd, uint32_t addr, ui
   trans_.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
   sc_time delay = qk_.get_local_time();
   socket_->b_transport(trans_, delay);
-  if (cmd == tlm::TLM_READ_COMMAND) read_at_ps_ = sc_core::sc_time_stamp().value();
+  if (cmd == tlm::TLM_READ_COMMAND) read_at_ps_ = sc::now_ps();
   const sc_time cost = cmd == tlm::TLM_WRITE_COMMAND ? write_cost_ : read_cost_;
   delay += cost;
   bus_ps_ += cost.value();
@@ -57,7 +59,7 @@ tlm::tlm_response_status HostBus::read(uint32_t addr, uint32_t& data) {
 }
 
 uint64_t HostBus::skip_unchanged_reads(uint64_t deadline_ps, uint64_t& quiet_until_ps) {
-  const uint64_t kernel = sc_core::sc_time_stamp().value();
+  const uint64_t kernel = sc::now_ps();
   if (kernel == read_at_ps_) {
     const uint64_t gap = sc_core::sc_time_to_pending_activity(sc_core::sc_get_curr_simcontext()).value();
     quiet_until_ps = gap > UINT64_MAX - kernel ? UINT64_MAX : kernel + gap;
@@ -98,10 +100,10 @@ void HostBus::wait_until(const sc_core::sc_event& e, const std::function<bool()>
 
 bool HostBus::wait_until(const sc_core::sc_event& e, const std::function<bool()>& ready, uint64_t timeout_ps) {
   qk_.sync();
-  const uint64_t deadline = sc_core::sc_time_stamp().value() + timeout_ps;
+  const uint64_t deadline = sc::now_ps() + timeout_ps;
   for (;;) {
     if (ready()) return true;
-    const uint64_t now = sc_core::sc_time_stamp().value();
+    const uint64_t now = sc::now_ps();
     if (now >= deadline) return false;
     sc_core::wait(sc_time::from_value(deadline - now), e);
   }

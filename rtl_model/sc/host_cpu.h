@@ -30,6 +30,10 @@ class HostQuantumKeeper : public tlm_utils::tlm_quantumkeeper {
     m_local_time = sc_core::sc_time::from_value(local_ps);
     m_next_sync_point = sc_core::sc_time::from_value(next_sync_ps);
   }
+  // tlm_quantumkeeper's test, with the kernel's time read inline (asked after every access).
+  bool need_sync() const override {
+    return sc_core::sc_get_curr_simcontext()->time_stamp() + m_local_time >= m_next_sync_point;
+  }
 };
 
 // The host's bus port: single 32-bit accesses with their TLM response (TLM_OK_RESPONSE,

@@ -12,7 +12,9 @@ namespace rg1::sc {
 
 enum UnitState : uint8_t { kStarved, kBusy, kBlocked, kMemWait, kStateCount };
 
-inline uint64_t now_ps() { return sc_core::sc_time_stamp().value(); }
+// The kernel's time, read inline: sc_time_stamp() is the same read behind a call into the
+// library, and the timing model asks for the time several times per span and per host write.
+inline uint64_t now_ps() { return sc_core::sc_get_curr_simcontext()->time_stamp().value(); }
 
 class UnitStats {
  public:
