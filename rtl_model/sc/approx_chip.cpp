@@ -66,6 +66,14 @@ void ApproxChip::record_vcd(const std::string& path) {
   });
 }
 
+// Observers and history are settled now: the recorder keeps its draw-order page model only for
+// a run whose regions somebody reads (or whose memory controller needs it).
+void ApproxChip::start_of_simulation() {
+  bool regions_read = st_.regions.keeps_all();
+  for (const TimingObserver* o : st_.observers) regions_read = regions_read || o->wants_regions();
+  cp_.recorder().count_region_memory(regions_read);
+}
+
 void ApproxChip::batch_done(const WorkBatch& b) {
   if (b.last) {
     const RegionRecord& r = st_.regions.close(b.region, now_ps(), st_.cycle_ps);

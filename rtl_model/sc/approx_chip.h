@@ -97,6 +97,7 @@ class ApproxChip : public sc_core::sc_module, private chip::ImmediateSource, pri
   void reset_counters() override;
   bool read_memory(uint32_t offset, uint32_t& value) override { return st_.cp.memory().read32(offset, value); }
   void batch_done(const WorkBatch& b) override;
+  void start_of_simulation() override;
 
   ChipState st_;
   HostTarget target_;

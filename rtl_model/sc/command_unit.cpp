@@ -110,7 +110,7 @@ void CommandUnit::add_work(uint32_t region, const core::Counters& before) {
 void CommandUnit::issue(WorkBatch b, uint32_t region) {
   flush();
   b.region = region;
-  st_.regions.charge(b, memory_cycles_of(st_.cfg.memory, b));
+  st_.regions.charge(b, recorder_.counts_region_memory() ? memory_cycles_of(st_.cfg.memory, b) : 0);
   ++st_.in_flight;
   BatchFifo& f = *st_.into[0];
   if (f.full()) stats_.enter(kBlocked);

@@ -33,8 +33,10 @@ struct RegionRecord {
   bool done = false;
   UnitTimes unit[kUnitCount];  // cycles
   uint64_t mem_bytes[kClientCount] = {};
+  // Row misses of the region's own traffic in draw order and the memory cycles it takes: counted
+  // in a run whose regions somebody reads (ApproxChip::start_of_simulation), else 0.
   uint64_t mem_row_misses[kClientCount] = {};
-  uint64_t mem_busy_cycles = 0;  // the memory cycles the region's own traffic takes
+  uint64_t mem_busy_cycles = 0;
   std::array<uint32_t, regs::COUNTER_COUNT> work{};  // the command processor's work counters it added
 
   std::string label() const { return std::string(region_kind_name(kind)) + " " + std::to_string(index); }
@@ -48,6 +50,7 @@ class RegionLedger {
  public:
   // Before the first region.
   void keep_all(bool on) { keep_all_ = on; }
+  bool keeps_all() const { return keep_all_; }
 
   uint32_t open(RegionKind k, uint32_t frame, uint64_t begin_ps) {
     // Pruned here rather than in close(): the record close() returns stays valid for the

@@ -77,6 +77,10 @@ class TimingObserver {
   virtual bool wants_samples() const { return true; }
   // A draw, clear, resolve or swap ended (region_stats.h).
   virtual void on_region(const RegionRecord&) {}
+  // False for an observer that ignores on_region (a frame grabber): with no observer that wants
+  // them and no kept history, nobody reads a region's memory figures, and the run leaves out
+  // the draw-order page model behind them (WorkRecorder::count_region_memory).
+  virtual bool wants_regions() const { return true; }
   virtual void on_flip(const FlipRecord&) {}
 };
 

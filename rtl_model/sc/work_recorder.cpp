@@ -93,21 +93,21 @@ void WorkRecorder::span(const core::Span& s, const core::PixelState& ps, const c
   const bool ranges = m.request_order != 0;
   if (depth_read_) {
     cur_.mem[kZRead].bytes += uint64_t{n} * zb_;
-    cur_.mem[kZRead].row_misses += pages_.touch(zaddr, n * zb_);
+    cur_.mem[kZRead].row_misses += touch(zaddr, n * zb_);
     if (m.span_words) cur_.mem[kZRead].words += bus_words(m, zaddr, n * zb_);
     if (bursts_) bursts(kZRead, false, zaddr, n * zb_);
     range(cur_, kZRead, zaddr, n * zb_, ranges);
   }
   if (w.z_writes) {
     cur_.mem[kZWrite].bytes += uint64_t{w.z_writes} * zb_;
-    cur_.mem[kZWrite].row_misses += pages_.touch(zaddr, n * zb_);
+    cur_.mem[kZWrite].row_misses += touch(zaddr, n * zb_);
     if (m.span_words) cur_.mem[kZWrite].words += bus_words(m, zaddr, n * zb_);
     if (bursts_) bursts(kZWrite, true, zaddr, n * zb_);
     range(cur_, kZWrite, zaddr, n * zb_, ranges);
   }
   if (w.written) {
     cur_.mem[kColorWrite].bytes += uint64_t{w.written} * cb_;
-    cur_.mem[kColorWrite].row_misses += pages_.touch(caddr, n * cb_);
+    cur_.mem[kColorWrite].row_misses += touch(caddr, n * cb_);
     if (m.span_words) cur_.mem[kColorWrite].words += bus_words(m, caddr, n * cb_);
     if (bursts_) bursts(kColorWrite, true, caddr, n * cb_);
     range(cur_, kColorWrite, caddr, n * cb_, ranges);
@@ -180,14 +180,14 @@ WorkBatch WorkRecorder::clear_batch(uint32_t what) {
   // A clear fills whole memory words, one per cycle: the fill rate is the memory's.
   if (cmd_clear::COLOR.get(what)) {
     const uint32_t bytes = w * core::color_bytes(ds.pixel.rgb565) * (ds.aa ? h * planes : h);
-    b.mem[kColorWrite] = {bytes, pages_.touch(ds.pixel.color_base, bytes), words_of(ds.pixel.color_base, bytes)};
+    b.mem[kColorWrite] = {bytes, touch(ds.pixel.color_base, bytes), words_of(ds.pixel.color_base, bytes)};
     b.cycles[kColor] = ceil_div(bytes, cfg_.memory.bus_bytes);
     if (bursts_) mem::split_bursts(mem::kPortColorWrite, true, ds.pixel.color_base, bytes, mc_, b.bursts);
     range(b, kColorWrite, ds.pixel.color_base, bytes, cfg_.memory.request_order != 0);
   }
   if (cmd_clear::DEPTH.get(what)) {
     const uint32_t bytes = w * core::depth_bytes(ds.pixel.z24) * h * planes;
-    b.mem[kZWrite] = {bytes, pages_.touch(ds.pixel.depth_base, bytes), words_of(ds.pixel.depth_base, bytes)};
+    b.mem[kZWrite] = {bytes, touch(ds.pixel.depth_base, bytes), words_of(ds.pixel.depth_base, bytes)};
     b.cycles[kZunit] = ceil_div(bytes, cfg_.memory.bus_bytes);
     if (bursts_) mem::split_bursts(mem::kPortZWrite, true, ds.pixel.depth_base, bytes, mc_, b.bursts);
     range(b, kZWrite, ds.pixel.depth_base, bytes, cfg_.memory.request_order != 0);
@@ -244,7 +244,7 @@ bool WorkRecorder::resolve_batch(const chip::WorkItem& w, WorkBatch& b) {
 }
 
 MemTraffic WorkRecorder::host_write(uint32_t offset, uint32_t bytes) {
-  return {bytes, pages_.touch(offset, bytes), words_of(offset, bytes)};
+  return {bytes, touch(offset, bytes), words_of(offset, bytes)};
 }
 
 }  // namespace rg1::sc

@@ -50,6 +50,13 @@ class WorkRecorder final : public chip::WorkObserver {
   // With a pin-level memory model: every batch also carries its bursts (WorkBatch::bursts), cut
   // for `mc` (copied; nullptr: none, the arithmetic path's default).
   void record_bursts(const mem::MemCtlConfig* mc);
+  // Whether batches carry row misses from the recorder's own page model, which sees the accesses
+  // in draw order. The memory controller times requests with them only without
+  // MemoryParams::request_order (with it, it replays WorkBatch::ranges on its own open rows), and
+  // otherwise only the regions' memory figures come from them. Off: every row-miss count the
+  // recorder hands out is 0, and the page model is not kept. Before the run (the default: on).
+  void count_region_memory(bool on) { draw_order_pages_ = on || cfg_.memory.request_order == 0; }
+  bool counts_region_memory() const { return draw_order_pages_; }
 
   void draw_begin(const chip::DrawState& ds) override;
   void span(const core::Span& s, const core::PixelState& ps, const chip::SpanWork& w) override;
@@ -59,6 +66,8 @@ class WorkRecorder final : public chip::WorkObserver {
  private:
   void close_batch(bool last);
   void bursts(Client c, bool write, uint32_t addr, uint64_t bytes);
+  // Row misses of an access in the draw-order page model, when it is kept.
+  uint32_t touch(uint32_t addr, uint32_t bytes) { return draw_order_pages_ ? pages_.touch(addr, bytes) : 0; }
   // Bus words an access covers when they are counted (MemoryParams::span_words), else 0.
   uint64_t words_of(uint32_t addr, uint32_t bytes) const {
     return cfg_.memory.span_words ? bus_words(cfg_.memory, addr, bytes) : 0;
@@ -71,6 +80,7 @@ class WorkRecorder final : public chip::WorkObserver {
   const TimingConfig& cfg_;
   const chip::CommandProcessor& cp_;
   DramPages pages_;
+  bool draw_order_pages_ = true;
   std::vector<WorkBatch> out_;
   WorkBatch cur_;
   uint32_t draw_ = 0;

@@ -85,6 +85,7 @@ class FrameGrabber final : public sc::TimingObserver {
  public:
   FrameGrabber(const sc::ApproxChip& chip, const RenderOptions& opt, RenderResult& r) : chip_(chip), opt_(opt), r_(r) {}
   bool wants_samples() const override { return false; }
+  bool wants_regions() const override { return false; }
   void on_flip(const sc::FlipRecord&) override {
     if (!opt_.on_frame && !opt_.keep_frames && chip_.processor().reg(regs::BUFFER_COUNT) > 1) {
       ++r_.frame_count;

@@ -216,3 +216,56 @@ TEST(History, RenderSummaryMatchesTheFullFlipList) {
   EXPECT_TRUE(b.flip_snapshots.empty());
   EXPECT_TRUE(b.regions.empty());
 }
+
+namespace {
+// Every counter of a run's end that the cycles depend on, compared field by field.
+void expect_same_end(const sc::TimingSnapshot& a, const sc::TimingSnapshot& b, const std::string& what) {
+  EXPECT_EQ(a.time_ps, b.time_ps) << what;
+  EXPECT_EQ(a.cycles, b.cycles) << what;
+  for (int u = 0; u < sc::kUnitCount; ++u) {
+    EXPECT_EQ(a.unit[u].busy, b.unit[u].busy) << what << " " << sc::unit_name(u);
+    EXPECT_EQ(a.unit[u].blocked, b.unit[u].blocked) << what << " " << sc::unit_name(u);
+    EXPECT_EQ(a.unit[u].mem_wait, b.unit[u].mem_wait) << what << " " << sc::unit_name(u);
+  }
+  EXPECT_EQ(a.mem_busy_cycles, b.mem_busy_cycles) << what;
+  EXPECT_EQ(a.row_misses, b.row_misses) << what;
+  for (int c = 0; c < sc::kClientCount; ++c) {
+    EXPECT_EQ(a.mem_bytes[c], b.mem_bytes[c]) << what << " " << sc::client_name(c);
+    EXPECT_EQ(a.mem_row_misses[c], b.mem_row_misses[c]) << what << " " << sc::client_name(c);
+  }
+  EXPECT_EQ(a.fifo_stalls, b.fifo_stalls) << what;
+  EXPECT_EQ(a.host_stall_cycles, b.host_stall_cycles) << what;
+}
+}  // namespace
+
+// A run nobody reads the regions of leaves out the recorder's draw-order page model (only the
+// regions' memory figures come from it when the controller replays requests in its own order):
+// every counter is the same as in a run that keeps them, and with request_order off, where the
+// controller times requests with those row misses, the model stays on.
+TEST(History, RegionMemoryFiguresCostNothingUnlessRead) {
+  for (uint32_t request_order : {1u, 0u}) {
+    const std::string what = "request_order " + std::to_string(request_order);
+    scene::Scene s = test::scene_file("scenes/lights.json");
+    s.frames = 2;
+    s.state.swap_interval = 0;
+    render::RenderOptions keep, lean;
+    keep.timing.memory.request_order = lean.timing.memory.request_order = request_order;
+    keep.keep_history = true;
+    lean.keep_history = false;
+    const render::RenderResult a = test::render_as(s, render::Fidelity::Approx, keep);
+    const render::RenderResult b = test::render_as(s, render::Fidelity::Approx, lean);
+    ASSERT_TRUE(a.timing && b.timing);
+    EXPECT_EQ(a.timing->total_cycles, b.timing->total_cycles) << what;
+    expect_same_end(a.timing->end, b.timing->end, what);
+    EXPECT_EQ(a.frames.back().rgba, b.frames.back().rgba) << what;
+    // The kept regions do carry their figures: the draws open rows and take memory cycles.
+    uint64_t misses = 0, busy = 0;
+    for (const sc::RegionRecord& r : a.timing->regions) {
+      if (r.kind != RegionKind::Draw) continue;
+      for (int c = 0; c < sc::kClientCount; ++c) misses += r.mem_row_misses[c];
+      busy += r.mem_busy_cycles;
+    }
+    EXPECT_GT(misses, 0u) << what;
+    EXPECT_GT(busy, 0u) << what;
+  }
+}
