@@ -19,8 +19,14 @@ class DramPages {
   // not have open.
   uint32_t touch(uint32_t addr, uint32_t len) {
     if (len == 0) return 0;
-    uint32_t misses = 0;
     const uint32_t first = row_of(addr), last = row_of(addr + len - 1);
+    if (first == last) {  // most spans stay in one row
+      uint32_t& open = open_[bank_of(first)];
+      if (open == first) return 0;
+      open = first;
+      return 1;
+    }
+    uint32_t misses = 0;
     for (uint32_t row = first; row <= last; ++row) {
       uint32_t& open = open_[bank_of(row)];
       if (open != row) {

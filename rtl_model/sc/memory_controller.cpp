@@ -56,12 +56,11 @@ void MemoryController::batch_shares(const std::vector<Client>& clients, const Wo
   }
   // A unit without memory traffic (setup, the interpolator) has nothing to replay.
   if (!m_.request_order || mine == 0) return;
-  for (const MemRange& r : b.ranges) {
-    if (!(mine >> r.client & 1u)) continue;
-    const uint32_t misses = pages_.touch(r.addr, r.bytes);
-    for (Share& s : shares_)
-      if (s.client == r.client) s.t.row_misses += misses;
-  }
+  // Summed per client over the replay and handed to the shares once.
+  uint64_t misses[kClientCount] = {};
+  for (const MemRange& r : b.ranges)
+    if (mine >> r.client & 1u) misses[r.client] += pages_.touch(r.addr, r.bytes);
+  for (Share& s : shares_) s.t.row_misses += misses[s.client];
 }
 
 uint64_t MemoryController::request_batch(const std::vector<Client>& clients, const WorkBatch& b) {
