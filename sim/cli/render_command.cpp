@@ -241,8 +241,9 @@ int render_command(const RenderArgs& a, std::ostream& out) {
   if (r.timing) {
     // Start-up is the kernel context, the modules and the chip's video memory; the run is the
     // simulation, whose time the real-time factor divides by.
-    std::snprintf(line, sizeof line, "  wall       %.4f s (driver + chip, %s): start-up %.4f s, run %.4f s\n", r.wall_seconds,
-                  render::fidelity_name(opt.fidelity), r.wall_seconds - r.timing->wall_seconds, r.timing->wall_seconds);
+    std::snprintf(line, sizeof line, "  wall       %.4f s (driver + chip, %s): start-up %.4f s, run %.4f s (cpu %.4f s)\n",
+                  r.wall_seconds, render::fidelity_name(opt.fidelity), r.wall_seconds - r.timing->wall_seconds,
+                  r.timing->wall_seconds, r.timing->cpu_seconds);
   } else {
     std::snprintf(line, sizeof line, "  wall       %.4f s (driver + chip, %s)\n", r.wall_seconds, render::fidelity_name(opt.fidelity));
   }

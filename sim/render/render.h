@@ -81,6 +81,10 @@ struct TimingResult {
   // start-up (kernel context, modules, video memory) and without the tool's frame reads and
   // sink; RenderResult::wall_seconds adds start-up.
   double wall_seconds = 0;
+  // The same stretch's CPU time (the kernel runs every thread of the model on the caller's):
+  // what speed ratios compare on a loaded machine, where a few milliseconds of wall time are
+  // mostly waiting for a core. Printed, not reported.
+  double cpu_seconds = 0;
   uint64_t fog_busy_cycles = 0;  // the fog unit's, which works beside the Z unit (no stage of its own)
   uint64_t resolve_busy_cycles = 0;  // the AA resolves', part of colour write's busy cycles
 };

@@ -1,6 +1,7 @@
 #include "sim/render/render_approx.h"
 
 #include <pthread.h>
+#include <time.h>
 
 #include <algorithm>
 #include <chrono>
@@ -67,6 +68,13 @@ void tell_asan_we_are_on_the_main_stack() {
   __sanitizer_finish_switch_fiber(fake_stack, nullptr, nullptr);
 }
 
+// CPU time of the calling thread, which runs every SystemC process.
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
 // sc_start on the caller's (main) stack, with ASan's view of that stack restored afterwards.
 void run_kernel() {
   sc_core::sc_start();
@@ -94,6 +102,7 @@ class FrameGrabber final : public sc::TimingObserver {
     }
     last_unread_ = false;
     const auto s0 = std::chrono::steady_clock::now();
+    const double c0 = thread_cpu_seconds();
     Image img = read_front();
     if (opt_.on_frame) {
       pending.push_back(std::move(img));
@@ -103,6 +112,7 @@ class FrameGrabber final : public sc::TimingObserver {
       ++r_.frame_count;
     }
     tool_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+    tool_cpu_seconds += thread_cpu_seconds() - c0;
   }
 
   // Hands the waiting frames to the sink, in order; true if there were any.
@@ -112,10 +122,12 @@ class FrameGrabber final : public sc::TimingObserver {
       Image img = std::move(pending.front());
       pending.pop_front();
       const auto s0 = std::chrono::steady_clock::now();
+      const double c0 = thread_cpu_seconds();
       opt_.on_frame(static_cast<int>(r_.frame_count), img);
       keep(std::move(img));
       ++r_.frame_count;
       tool_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
+      tool_cpu_seconds += thread_cpu_seconds() - c0;
     }
     return any;
   }
@@ -128,8 +140,9 @@ class FrameGrabber final : public sc::TimingObserver {
     tool_seconds += std::chrono::duration<double>(std::chrono::steady_clock::now() - s0).count();
   }
 
-  // The sink's time (a golden comparison, a PNG) and the frame reads: not the render's.
-  double tool_seconds = 0;
+  // The sink's time (a golden comparison, a PNG) and the frame reads, wall and CPU: not the
+  // render's.
+  double tool_seconds = 0, tool_cpu_seconds = 0;
 
  private:
   Image read_front() const {
@@ -223,6 +236,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   sc_core::sc_get_curr_simcontext()->initialize(true);
   chip.map_video_memory();
   const auto t_run = std::chrono::steady_clock::now();
+  const double cpu_run = thread_cpu_seconds();
   RG1_RUN_MARK();
   // The kernel returns for a frame the sink should see (a pause) or at the end of the run (the
   // host's sc_stop, or nothing left to do). A sink that throws ends the run.
@@ -238,6 +252,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
     if (sc_core::sc_get_status() != sc_core::SC_PAUSED) break;
   }
   RG1_RUN_MARK();
+  const double cpu_end = thread_cpu_seconds();
   const auto t_end = std::chrono::steady_clock::now();
   const double run_seconds = std::chrono::duration<double>(t_end - t_run).count() - grabber.tool_seconds;
   r.wall_seconds = std::chrono::duration<double>(t_end - t0).count() - grabber.tool_seconds;
@@ -263,6 +278,7 @@ RenderResult run_approx(const RenderOptions& opt, const std::string& title, uint
   r.bus_errors = chip.host().bus_errors();
   t.clock_hz = opt.timing.core_clock_hz;
   t.wall_seconds = run_seconds;
+  t.cpu_seconds = cpu_end - cpu_run - grabber.tool_cpu_seconds;
   t.total_cycles = t.end.cycles;
   t.chip_seconds = static_cast<double>(t.end.time_ps) * 1e-12;
   t.real_time_factor = run_seconds > 0 ? t.chip_seconds / run_seconds : 0;

@@ -154,6 +154,8 @@ RtlComparison compare_rtl(const RenderResult& r) {
   c.total = row("frame", t.total_cycles, a.total_cycles);
   c.rtl_wall_seconds = t.wall_seconds;
   c.approx_wall_seconds = a.wall_seconds;
+  c.rtl_cpu_seconds = t.cpu_seconds;
+  c.approx_cpu_seconds = a.cpu_seconds;
   c.rtl_cycles_per_second = per_second(t.total_cycles, t.wall_seconds);
   c.approx_cycles_per_second = per_second(a.total_cycles, a.wall_seconds);
   return c;
@@ -191,6 +193,10 @@ void print_rtl_comparison(std::ostream& out, const RtlComparison& c) {
                 "             wall %.4f s rtl, %.4f s approx (approx %.1fx faster); %.3f M vs %.3f M cycles/s\n",
                 c.rtl_wall_seconds, c.approx_wall_seconds, speedup, c.rtl_cycles_per_second * 1e-6,
                 c.approx_cycles_per_second * 1e-6);
+  out << line;
+  const double cpu_ratio = c.approx_cpu_seconds > 0 ? c.rtl_cpu_seconds / c.approx_cpu_seconds : 0.0;
+  std::snprintf(line, sizeof line, "             cpu  %.4f s rtl, %.4f s approx (approx %.1fx less CPU)\n",
+                c.rtl_cpu_seconds, c.approx_cpu_seconds, cpu_ratio);
   out << line;
 }
 

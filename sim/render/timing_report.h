@@ -38,6 +38,7 @@ struct RtlComparison {
   std::vector<Row> units;  // the RTL units that ran, in pipeline order
   Row total;               // "frame": total cycles
   double rtl_wall_seconds = 0, approx_wall_seconds = 0;
+  double rtl_cpu_seconds = 0, approx_cpu_seconds = 0;  // printed, not in the report (render.h)
   double rtl_cycles_per_second = 0, approx_cycles_per_second = 0;
 };
 
