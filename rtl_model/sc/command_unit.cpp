@@ -64,7 +64,7 @@ void CommandUnit::execute(const chip::Command& c) {
       const uint32_t region = st_.regions.open(RegionKind::Draw, st_.swaps_executed, now_ps());
       const Mark m = mark();
       const core::Counters before = st_.cp.counters();
-      recorder_.start_draw(++draws_);
+      recorder_.start_draw(++draws_, cmd_draw::COUNT.get(c.data));
       st_.cp.execute(r, c);
       add_work(region, before);
       for (WorkBatch& b : recorder_.batches()) issue(std::move(b), region);

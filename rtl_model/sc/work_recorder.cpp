@@ -1,5 +1,6 @@
 #include "rtl_model/sc/work_recorder.h"
 
+#include <algorithm>
 #include <utility>
 
 #include "rtl_model/sc/cost_model.h"
@@ -25,9 +26,14 @@ void WorkRecorder::bursts(Client c, bool write, uint32_t addr, uint64_t bytes) {
   mem::split_bursts(port_of(c), write, addr, static_cast<uint32_t>(bytes), mc_, cur_.bursts);
 }
 
-void WorkRecorder::start_draw(uint32_t draw_number) {
+void WorkRecorder::start_draw(uint32_t draw_number, uint32_t indices) {
   draw_ = draw_number;
   out_.clear();
+  // A batch closes every batch_triangles input triangles and at the draw's end; a draw larger
+  // than the cap grows the list from there as before.
+  constexpr size_t kMaxReserved = 4096;
+  const size_t batches = indices / 3 / (cfg_.batch_triangles ? cfg_.batch_triangles : 1) + 1;
+  out_.reserve(std::min(batches, kMaxReserved));
   cur_ = WorkBatch{};
   cur_.draw = draw_;
 }

@@ -23,7 +23,9 @@ class WorkRecorder final : public chip::WorkObserver {
 
   // Batches of the draw the processor just executed, in order; the last one has `last` set.
   std::vector<WorkBatch>& batches() { return out_; }
-  void start_draw(uint32_t draw_number);
+  // `indices`: the draw's index count (CMD_DRAW.COUNT), which bounds its batches, so the list
+  // of them is allocated once instead of growing (and moving every batch) as the draw runs.
+  void start_draw(uint32_t draw_number, uint32_t indices = 0);
 
   // One batch for CMD_CLEAR, from the framebuffer state it clears.
   WorkBatch clear_batch(uint32_t what);
