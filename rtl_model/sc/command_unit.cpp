@@ -64,7 +64,7 @@ void CommandUnit::execute(const chip::Command& c) {
       const uint32_t region = st_.regions.open(RegionKind::Draw, st_.swaps_executed, now_ps());
       const Mark m = mark();
       const core::Counters before = st_.cp.counters();
-      recorder_.start_draw(++draws_);
+      recorder_.start_draw(++draws_, cmd_draw::COUNT.get(c.data));
       st_.cp.execute(r, c);
       add_work(region, before);
       for (WorkBatch& b : recorder_.batches()) issue(std::move(b), region);
@@ -110,7 +110,7 @@ void CommandUnit::add_work(uint32_t region, const core::Counters& before) {
 void CommandUnit::issue(WorkBatch b, uint32_t region) {
   flush();
   b.region = region;
-  st_.regions.charge(b, memory_cycles_of(st_.cfg.memory, b));
+  st_.regions.charge(b, recorder_.counts_region_memory() ? memory_cycles_of(st_.cfg.memory, b) : 0);
   ++st_.in_flight;
   BatchFifo& f = *st_.into[0];
   if (f.full()) stats_.enter(kBlocked);
