@@ -42,6 +42,12 @@ float log2_core(float x);
 float exp2_core(float x);
 // x^y with the contract's special cases: y == 0 -> 1 (0^0 = 1, NaN^0 = 1); x <= 0 or NaN -> 0.
 float pow_core(float x, float y);
+// pow_core of four independent pairs, lane i = pow_core(x[i], y[i]) bit for bit: the same binary32
+// operations in SSE2 lanes (the x86-64 baseline), and pow_core itself for a lane that meets a
+// special case (y 0 or NaN, x not a positive normal finite number or 1, an exp2 argument whose
+// scale leaves the normal range). Lights' pows are independent, and one lane step costs about
+// one scalar pow (FMath.Pow4MatchesPowCore).
+void pow_core4(const float x[4], const float y[4], float out[4]);
 // e^x via exp2_core (fog).
 float exp_core(float x);
 

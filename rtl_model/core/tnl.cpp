@@ -133,44 +133,78 @@ TnlLighting prepare_lighting(const TnlState& s) {
 
 namespace {
 
-// light_term() with the per-draw constants of TnlLighting: the same operations in the same order.
-V3 light_term_prepared(const TnlLighting& s, const TnlLighting::Light& l, V3 p, V3 n, V3 v) {
-  V3 L, h;
-  float scale = 1.0f;
-  if (l.kind == LightKind::Directional) {
-    L = l.l_dir;
-  } else {
+// light_term() with the per-draw constants of TnlLighting, split at its pows so that one vertex's
+// pows (specular, spot falloff) run side by side in pow_core4's lanes: the same operations in the
+// same order, with each pow's argument and exponent recorded instead of evaluated on the spot.
+struct PendingLight {
+  V3 L;
+  float scale = 1.0f, diff = 0.0f;
+  bool none = false;  // light_term() returned zero
+  int spot_pow = -1, spec_pow = -1;  // index into the pow batch, -1 for none
+};
+
+struct PowBatch {
+  float x[16], y[16], r[16];
+  int count = 0;
+  int add(float xv, float yv) {
+    x[count] = xv;
+    y[count] = yv;
+    return count++;
+  }
+  void run() {
+    if (count == 1) {  // one pow (a single specular light): a lane step would cost more
+      r[0] = pow_core(x[0], y[0]);
+      return;
+    }
+    for (int i = count; i % 4 != 0; ++i) x[i] = y[i] = 1.0f;  // padding, results unused
+    for (int i = 0; i < count; i += 4) pow_core4(&x[i], &y[i], &r[i]);
+  }
+};
+
+void light_pending(const TnlLighting& s, const TnlLighting::Light& l, V3 p, V3 n, V3 v, PendingLight& o,
+                   PowBatch& pows) {
+  if (l.kind != LightKind::Directional) {
     const V3 to_light = l.position - p;
     const float d2 = dot(to_light, to_light);
     const float d = __builtin_sqrtf(d2);
-    if (!(d <= l.range)) return {};
     const float atten = (l.att0 + l.att1 * d) + l.att2 * d2;
-    if (!(atten > 0.0f) || !is_finite(atten)) return {};
-    L = normalize(to_light);
-    scale = rcp(atten);
-    if (l.kind == LightKind::Spot) {
-      if (dot(l.axis, l.axis) == 0.0f) return {};
-      const float cos_a = max_nan_lo(0.0f - dot(L, l.axis), 0.0f);
-      scale = pow_core(cos_a, l.falloff) * scale;
+    if (!(d <= l.range) || !(atten > 0.0f) || !is_finite(atten) ||
+        (l.kind == LightKind::Spot && dot(l.axis, l.axis) == 0.0f)) {
+      o.none = true;
+      return;
     }
+    o.L = normalize(to_light);
+    o.scale = rcp(atten);
+    if (l.kind == LightKind::Spot) o.spot_pow = pows.add(max_nan_lo(0.0f - dot(o.L, l.axis), 0.0f), l.falloff);
+  } else {
+    o.L = l.l_dir;
   }
-  const float n_dot_l = dot(n, L);
-  const float diff = max_nan_lo(n_dot_l, 0.0f);
-  if (!kBuildSpecular || !l.specular_on) return (l.diffuse * diff) * scale;
-  float spec = 0.0f;
-  if (n_dot_l > 0.0f || !s.spec_needs_ndotl) {
-    h = (l.kind == LightKind::Directional && !s.local_viewer) ? l.h_dir : normalize(L + v);
-    spec = pow_core(max_nan_lo(dot(n, h), 0.0f), s.shininess);
+  const float n_dot_l = dot(n, o.L);
+  o.diff = max_nan_lo(n_dot_l, 0.0f);
+  if (kBuildSpecular && l.specular_on && (n_dot_l > 0.0f || !s.spec_needs_ndotl)) {
+    const V3 h = (l.kind == LightKind::Directional && !s.local_viewer) ? l.h_dir : normalize(o.L + v);
+    o.spec_pow = pows.add(max_nan_lo(dot(n, h), 0.0f), s.shininess);
   }
-  return (l.diffuse * diff + l.specular * spec) * scale;
+}
+
+V3 light_finish(const TnlLighting::Light& l, const PendingLight& o, const PowBatch& pows) {
+  if (o.none) return {};
+  const float scale = o.spot_pow >= 0 ? pows.r[o.spot_pow] * o.scale : o.scale;
+  if (!kBuildSpecular || !l.specular_on) return (l.diffuse * o.diff) * scale;
+  const float spec = o.spec_pow >= 0 ? pows.r[o.spec_pow] : 0.0f;
+  return (l.diffuse * o.diff + l.specular * spec) * scale;
 }
 
 }  // namespace
 
 V3 light_vertex(const TnlLighting& s, V3 p, V3 n) {
   const V3 v = s.local_viewer ? normalize(V3{} - p) : V3{0.0f, 0.0f, 1.0f};
+  PendingLight pending[8];
+  PowBatch pows;
+  for (int i = 0; i < s.count; ++i) light_pending(s, s.lights[static_cast<size_t>(i)], p, n, v, pending[i], pows);
+  pows.run();
   V3 c = s.base;
-  for (int i = 0; i < s.count; ++i) c = c + light_term_prepared(s, s.lights[static_cast<size_t>(i)], p, n, v);
+  for (int i = 0; i < s.count; ++i) c = c + light_finish(s.lights[static_cast<size_t>(i)], pending[i], pows);
   return clamp01(c);
 }
 

@@ -108,3 +108,42 @@ TEST(FMath, InlineFloorMatchesFloorf) {
     if (HasFatalFailure()) return;
   }
 }
+
+// pow_core4's lanes against pow_core, bit for bit: every lane mixes lighting's operands (x in
+// [0, 1], y in [0, 256]) with random bit patterns, the special cases, the edges of exp2's
+// straight range (results near 2^-126 and 2^127) and x next to 1 and to sqrt(2).
+TEST(FMath, Pow4MatchesPowCore) {
+  std::mt19937 rng(0x90f4);
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f), expo(0.0f, 256.0f);
+  const float directed_x[] = {0.0f, -0.0f, 1.0f, -1.0f, NAN, INFINITY, -INFINITY, 1e-45f, 1e-40f, 1.17549435e-38f,
+                              0.5f, 2.0f, 1.41421356f, std::nextafter(1.41421356f, 2.0f),
+                              std::nextafter(1.41421356f, 0.0f), std::nextafter(1.0f, 0.0f),
+                              std::nextafter(1.0f, 2.0f), 3.4e38f, 0.999f, 1e-3f};
+  const float directed_y[] = {0.0f, -0.0f, NAN, 1.0f, 0.5f, 128.0f, 1e4f, -1.0f, -1e4f, INFINITY, -INFINITY,
+                              126.0f, 126.5f, 127.0f, 127.5f, 1e-30f};
+  auto pick = [&](int kind, bool is_x) -> float {
+    switch (kind) {
+      case 0: return is_x ? unit(rng) : expo(rng);
+      case 1: return u2f(static_cast<uint32_t>(rng()));
+      default: return is_x ? directed_x[rng() % std::size(directed_x)] : directed_y[rng() % std::size(directed_y)];
+    }
+  };
+  for (int i = 0; i < 1000000; ++i) {
+    float x[4], y[4], got[4];
+    for (int j = 0; j < 4; ++j) {
+      const int kind = static_cast<int>(rng() % 4);
+      if (kind == 3) {  // x = 2^(t / y), so that y * log2 x lands near t, an end of the straight range
+        y[j] = 1.0f + expo(rng);
+        const float t = (rng() % 2 ? -126.5f : 127.5f) + (unit(rng) - 0.5f) * 0.01f;
+        x[j] = static_cast<float>(std::exp2(static_cast<double>(t) / y[j]));
+      } else {
+        x[j] = pick(kind, true);
+        y[j] = pick(kind, false);
+      }
+    }
+    pow_core4(x, y, got);
+    for (int j = 0; j < 4; ++j) {
+      ASSERT_EQ(f2u(got[j]), f2u(pow_core(x[j], y[j]))) << "x " << x[j] << " y " << y[j] << " lane " << j;
+    }
+  }
+}
