@@ -4,7 +4,11 @@
 
 namespace rg1::core {
 
-float log2_core(float x) {
+namespace {
+
+// The bodies, inlined into pow_core: once pow_core4 called pow_core for its special lanes, the
+// compiler stopped inlining exp2_core into pow_core (a call per scalar pow, 1.7 % of the bunny).
+[[gnu::always_inline]] inline float log2_body(float x) {
   if (!(x > 0.0f)) return x == 0.0f ? -u2f(0x7F800000u) : u2f(0x7FC00000u);
   if (!is_finite(x)) return x;
   uint32_t bits = f2u(x);
@@ -33,7 +37,7 @@ float log2_core(float x) {
   return static_cast<float>(e) + log2m;
 }
 
-float exp2_core(float x) {
+[[gnu::always_inline]] inline float exp2_body(float x) {
   if (x != x) return x;
   if (x >= 128.0f) return u2f(0x7F800000u);
   if (x < -150.0f) return 0.0f;
@@ -58,12 +62,17 @@ float exp2_core(float x) {
   return p * u2f(static_cast<uint32_t>(n + 127) << 23);
 }
 
+}  // namespace
+
+float log2_core(float x) { return log2_body(x); }
+float exp2_core(float x) { return exp2_body(x); }
+
 float pow_core(float x, float y) {
   if (y == 0.0f) return 1.0f;
   if (!(x > 0.0f)) return 0.0f;
   if (y != y) return 0.0f;
   if (x == 1.0f) return 1.0f;
-  return exp2_core(y * log2_core(x));
+  return exp2_body(y * log2_body(x));
 }
 
 void pow_core4(const float x[4], const float y[4], float out[4]) {
