@@ -26,15 +26,17 @@ void span_extent(const Triangle& t, int py, int ox, int oy, int& x0, int& x1) {
 namespace {
 
 // n = q * d + r with 0 <= r < d (d > 0).
-void divmod_floor(int64_t n, const FloorDivider& d, int64_t& q, int64_t& r) { q = d.div(n, r); }
+void divmod_floor(int64_t n, int64_t d, int64_t& q, int64_t& r) {
+  q = floor_div<int64_t>(n, d);
+  r = n - q * d;
+}
 
 }  // namespace
 
 SpanWalker::SpanWalker(const Triangle& t, int ox, int oy) : t_(t), y_(t.bbox.y0) {
   // A flat triangle's colour has no plane: its value is every span's start and is never stepped.
   for (int p = 0; p < t.plane_first; ++p) row_[p] = t.flat_rgb[p];
-  const RoundDivider by_area(t.area2);
-  for (int p = t.plane_first; p < t.plane_count; ++p) row_[p] = plane_at(t, by_area, p, t.bbox.x0, t.bbox.y0, ox, oy);
+  for (int p = t.plane_first; p < t.plane_count; ++p) row_[p] = plane_at(t, p, t.bbox.x0, t.bbox.y0, ox, oy);
   const int64_t sy = static_cast<int64_t>(t.bbox.y0) * 16 + oy;
   for (int k = 0; k < 3; ++k) {
     // As in span_extent: inside where A*(16*px + ox) + B*sy + C - bias >= 0.
@@ -43,15 +45,13 @@ SpanWalker::SpanWalker(const Triangle& t, int ox, int oy) : t_(t), y_(t.bbox.y0)
     if (t.A[k] > 0) {  // px >= ceil(-kk / 16A)
       EdgeStep& e = lower_[nlower_++];
       e.d = 16 * t.A[k];
-      const FloorDivider by_d(e.d);
-      divmod_floor(-kk, by_d, e.q, e.r);
-      divmod_floor(-step, by_d, e.dq, e.dr);
+      divmod_floor(-kk, e.d, e.q, e.r);
+      divmod_floor(-step, e.d, e.dq, e.dr);
     } else if (t.A[k] < 0) {  // px <= floor(kk / -16A)
       EdgeStep& e = upper_[nupper_++];
       e.d = -16 * t.A[k];
-      const FloorDivider by_d(e.d);
-      divmod_floor(kk, by_d, e.q, e.r);
-      divmod_floor(step, by_d, e.dq, e.dr);
+      divmod_floor(kk, e.d, e.q, e.r);
+      divmod_floor(step, e.d, e.dq, e.dr);
     } else {
       flat_[nflat_++] = {kk, step};
     }

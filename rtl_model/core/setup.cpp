@@ -130,7 +130,6 @@ void setup_planes(const SetupState& s, const SetupInput& in, const int order[3],
   // that value everywhere: the A and B of the edges sum to 0, so nx = ny = 0 and nc = v * sum(C),
   // exactly what the general sums give, without their products and divisions.
   const int64_t sum_c = t.C[0] + t.C[1] + t.C[2];
-  const RoundDivider by_area(t.area2);
   for (int p = first; p < t.plane_count; ++p) {
     Plane& pl = t.plane[p];
     if (in.val[p][0] == in.val[p][1] && in.val[p][1] == in.val[p][2]) {
@@ -146,8 +145,8 @@ void setup_planes(const SetupState& s, const SetupInput& in, const int order[3],
       pl.ny += static_cast<i128>(v) * t.B[opp[i]];
       pl.nc += static_cast<i128>(v) * t.C[opp[i]];
     }
-    pl.dx = static_cast<int64_t>(by_area(pl.nx * 16 * scale));
-    pl.dy = static_cast<int64_t>(by_area(pl.ny * 16 * scale));
+    pl.dx = static_cast<int64_t>(round_div_i128(pl.nx * 16 * scale, t.area2));
+    pl.dy = static_cast<int64_t>(round_div_i128(pl.ny * 16 * scale, t.area2));
   }
 }
 
@@ -217,19 +216,11 @@ SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const Cli
   return SetupOutcome::Ok;
 }
 
-namespace {
-i128 plane_numerator(const Plane& pl, int px, int py, int ox, int oy) {
-  const i128 sx = static_cast<i128>(px) * 16 + ox, sy = static_cast<i128>(py) * 16 + oy;
-  return (pl.nx * sx + pl.ny * sy + pl.nc) * (static_cast<i128>(1) << kPlaneExtraBits);
-}
-}  // namespace
-
 int64_t plane_at(const Triangle& t, int attr, int px, int py, int ox, int oy) {
-  return static_cast<int64_t>(round_div_i128(plane_numerator(t.plane[attr], px, py, ox, oy), t.area2));
-}
-
-int64_t plane_at(const Triangle& t, const RoundDivider& by_area, int attr, int px, int py, int ox, int oy) {
-  return static_cast<int64_t>(by_area(plane_numerator(t.plane[attr], px, py, ox, oy)));
+  const Plane& pl = t.plane[attr];
+  const i128 sx = static_cast<i128>(px) * 16 + ox, sy = static_cast<i128>(py) * 16 + oy;
+  const i128 n = (pl.nx * sx + pl.ny * sy + pl.nc) * (static_cast<i128>(1) << kPlaneExtraBits);
+  return static_cast<int64_t>(round_div_i128(n, t.area2));
 }
 
 }  // namespace rg1::core

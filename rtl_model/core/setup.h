@@ -102,7 +102,5 @@ SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const Cli
 
 // The plane's value (with kPlaneExtraBits fraction bits) at the sample (16*px + ox, 16*py + oy).
 int64_t plane_at(const Triangle& t, int attr, int px, int py, int ox, int oy);
-// The same with `by_area` a RoundDivider of t.area2, for several planes of one triangle.
-int64_t plane_at(const Triangle& t, const RoundDivider& by_area, int attr, int px, int py, int ox, int oy);
 
 }  // namespace rg1::core

@@ -61,58 +61,6 @@ TEST(Setup, RoundDivFastPathMatches128Bit) {
   }
 }
 
-// FloorDivider (binary64 estimate, exact correction) against floor_div, and RoundDivider against
-// round_div<i128>: directed operands at the fast paths' limits (|n| near 2^60 and 2^62, quotients
-// near 2^50, divisors near 2^59 and 2^61, exact multiples and their neighbours), then random
-// ones of every width.
-TEST(Setup, DividersMatchTheDivision) {
-  auto check_floor = [](int64_t n, int64_t d) {
-    int64_t r = -1;
-    const int64_t q = FloorDivider(d).div(n, r);
-    const int64_t want = floor_div<int64_t>(n, d);
-    ASSERT_EQ(q, want) << "n = " << n << " d = " << d;
-    ASSERT_EQ(r, n - want * d) << "n = " << n << " d = " << d;
-  };
-  auto check_round = [](i128 n, int64_t d) {
-    ASSERT_TRUE(RoundDivider(d)(n) == round_div<i128>(n, d)) << "n = " << static_cast<double>(n) << " d = " << d;
-  };
-  const int64_t p50 = int64_t{1} << 50, p59 = int64_t{1} << 59, p60 = int64_t{1} << 60, p61 = int64_t{1} << 61,
-                p62 = int64_t{1} << 62;
-  const int64_t ds[] = {1, 2, 3, 7, 16, 48, 1000, 123457, p50 - 1, p50 + 3, p59 - 1, p59, p59 + 1,
-                        p61 - 1, p61, p61 + 1, INT64_MAX / 2, INT64_MAX};
-  const int64_t ns[] = {0, 1, -1, 2, -2, p50, -p50, p50 + 1, -p50 - 1, 3 * (p50 / 2), p60 - 1, -(p60 - 1), p60, -p60,
-                        p62 - 1, -(p62 - 1), p62, -p62, INT64_MAX / 2, INT64_MIN / 2, INT64_MAX - 1, INT64_MIN + 1};
-  for (int64_t d : ds) {
-    for (int64_t n : ns) {
-      check_floor(n, d);
-      check_round(n, d);
-      if (HasFatalFailure()) return;
-    }
-    // Exact multiples and their neighbours, with quotients up to and past 2^50.
-    for (int64_t q : {int64_t{0}, int64_t{1}, int64_t{-1}, int64_t{12345}, p50 - 1, p50, p50 + 1, -p50, -p50 - 1}) {
-      const i128 base = i128{q} * d;
-      for (int64_t off : {int64_t{-1}, int64_t{0}, int64_t{1}, d / 2, d / 2 - 1, -(d / 2), d - 1, -(d - 1)}) {
-        const i128 n = base + off;
-        if (n > INT64_MIN / 2 && n < INT64_MAX / 2) check_floor(static_cast<int64_t>(n), d);
-        check_round(n, d);
-        if (HasFatalFailure()) return;
-      }
-    }
-  }
-  std::mt19937_64 rng(0xd1f2);
-  const int cases = cases_from_env(200000) * 5;
-  for (int c = 0; c < cases; ++c) {
-    const int nbits = static_cast<int>(rng() % 63), dbits = 1 + static_cast<int>(rng() % 62);
-    int64_t n = static_cast<int64_t>(rng() & ((uint64_t{1} << nbits) - 1));
-    if (rng() & 1) n = -n;
-    int64_t d = static_cast<int64_t>(rng() & ((uint64_t{1} << dbits) - 1));
-    if (d <= 0) d = 1;
-    check_floor(n, d);
-    check_round(n, d);
-    if (HasFatalFailure()) return;
-  }
-}
-
 TEST(Setup, ConstantPlanesEqualTheGeneralSums) {
   // Flat-shaded triangles through setup_fixed(): the colour planes are built from one value. Their nx, ny, nc must be
   // the sums a general plane gets, and the plane must hold the value at every sample.
