@@ -136,11 +136,11 @@ namespace {
 // light_term() with the per-draw constants of TnlLighting, split at its pows so that one vertex's
 // pows (specular, spot falloff) run side by side in pow_core4's lanes: the same operations in the
 // same order, with each pow's argument and exponent recorded instead of evaluated on the spot.
-struct PendingLight {
+struct PendingLight {  // every field written by light_pending(): no per-vertex zeroing of eight
   V3 L;
-  float scale = 1.0f, diff = 0.0f;
-  bool none = false;  // light_term() returned zero
-  int spot_pow = -1, spec_pow = -1;  // index into the pow batch, -1 for none
+  float scale, diff;
+  bool none;  // light_term() returned zero
+  int spot_pow, spec_pow;  // index into the pow batch, -1 for none
 };
 
 struct PowBatch {
@@ -163,6 +163,10 @@ struct PowBatch {
 
 void light_pending(const TnlLighting& s, const TnlLighting::Light& l, V3 p, V3 n, V3 v, PendingLight& o,
                    PowBatch& pows) {
+  o.scale = 1.0f;
+  o.diff = 0.0f;
+  o.none = false;
+  o.spot_pow = o.spec_pow = -1;
   if (l.kind != LightKind::Directional) {
     const V3 to_light = l.position - p;
     const float d2 = dot(to_light, to_light);
@@ -199,7 +203,7 @@ V3 light_finish(const TnlLighting::Light& l, const PendingLight& o, const PowBat
 
 V3 light_vertex(const TnlLighting& s, V3 p, V3 n) {
   const V3 v = s.local_viewer ? normalize(V3{} - p) : V3{0.0f, 0.0f, 1.0f};
-  PendingLight pending[8];
+  PendingLight pending[8];  // no initialiser: light_pending() writes each one it uses
   PowBatch pows;
   for (int i = 0; i < s.count; ++i) light_pending(s, s.lights[static_cast<size_t>(i)], p, n, v, pending[i], pows);
   pows.run();
