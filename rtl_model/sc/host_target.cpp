@@ -8,7 +8,8 @@ using namespace rg1::regs;
 using sc_core::sc_time;
 using sc_core::wait;
 
-HostTarget::HostTarget(sc_core::sc_module_name name, ChipState& st) : sc_core::sc_module(name), socket("socket"), st_(st) {
+HostTarget::HostTarget(sc_core::sc_module_name name, ChipState& st)
+    : sc_core::sc_module(name), socket("socket"), st_(st), push_([this](const chip::Command& c) { push(c, *delay_); }) {
   socket.register_b_transport(this, &HostTarget::b_transport);
 }
 
@@ -41,7 +42,8 @@ void HostTarget::b_transport(tlm::tlm_generic_payload& t, sc_time& delay) {
   chip::BusStatus s;
   if (t.is_write()) {
     std::memcpy(&data, t.get_data_ptr(), 4);
-    s = st_.host.write(addr, data, [&](const chip::Command& c) { push(c, delay); });
+    delay_ = &delay;
+    s = st_.host.write(addr, data, push_);
   } else {
     wait(delay);
     delay = sc_core::SC_ZERO_TIME;

@@ -4,6 +4,8 @@
 // how the access ended: OK, ADDRESS_ERROR (a bus error) or GENERIC_ERROR (a bad value, dropped).
 #pragma once
 
+#include <functional>
+
 #include <systemc>
 #include <tlm>
 #include <tlm_utils/simple_target_socket.h>
@@ -24,6 +26,10 @@ class HostTarget : public sc_core::sc_module {
   void wait_quiet();
 
   ChipState& st_;
+  // HostInterface::write's sink, made once: a std::function built per write cost more than the
+  // push. It reaches the delay of the write under way through delay_.
+  sc_core::sc_time* delay_ = nullptr;
+  std::function<void(const chip::Command&)> push_;
 };
 
 }  // namespace rg1::sc

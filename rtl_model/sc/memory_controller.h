@@ -16,7 +16,6 @@
 #pragma once
 
 #include <cstdint>
-#include <deque>
 #include <vector>
 
 #include <systemc>
@@ -25,6 +24,7 @@
 #include "rtl_model/mem/traffic.h"
 #include "rtl_model/sc/cost_model.h"
 #include "rtl_model/sc/dram_pages.h"
+#include "rtl_model/sc/ring_deque.h"
 #include "rtl_model/sc/timing_config.h"
 #include "rtl_model/sc/unit_stats.h"
 #include "rtl_model/sc/work_batch.h"
@@ -176,7 +176,7 @@ class MemoryController {
   uint64_t cycle_ps_;
   DramPages pages_;  // the banks' open rows in request order (MemoryParams::request_order)
   uint64_t free_at_ = 0, busy_ps_ = 0;
-  std::deque<Segment> queue_;  // reservations not yet over, contiguous from head_start_
+  RingDeque<Segment> queue_;  // reservations not yet over, contiguous from head_start_
   uint64_t head_start_ = 0;
   uint64_t done_bytes_[kClientCount] = {}, done_misses_[kClientCount] = {};
   uint64_t bytes_at_reset_[kClientCount] = {}, misses_at_reset_[kClientCount] = {};
