@@ -10,7 +10,25 @@ using sc_core::wait;
 
 HostTarget::HostTarget(sc_core::sc_module_name name, ChipState& st)
     : sc_core::sc_module(name), socket("socket"), st_(st), push_([this](const chip::Command& c) { push(c, *delay_); }) {
-  socket.register_b_transport(this, &HostTarget::b_transport);
+  socket.bind(*this);
+}
+
+tlm::tlm_sync_enum HostTarget::nb_transport_fw(tlm::tlm_generic_payload& t, tlm::tlm_phase& phase, sc_time& delay) {
+  (void)phase;
+  (void)delay;
+  t.set_response_status(tlm::TLM_COMMAND_ERROR_RESPONSE);
+  return tlm::TLM_COMPLETED;
+}
+
+bool HostTarget::get_direct_mem_ptr(tlm::tlm_generic_payload& t, tlm::tlm_dmi& dmi) {
+  (void)t;
+  dmi.allow_none();
+  return false;
+}
+
+unsigned int HostTarget::transport_dbg(tlm::tlm_generic_payload& t) {
+  (void)t;
+  return 0;
 }
 
 void HostTarget::push(const chip::Command& c, sc_time& delay) {

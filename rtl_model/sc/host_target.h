@@ -8,20 +8,30 @@
 
 #include <systemc>
 #include <tlm>
-#include <tlm_utils/simple_target_socket.h>
 
 #include "rtl_model/sc/chip_state.h"
 
 namespace rg1::sc {
 
-class HostTarget : public sc_core::sc_module {
+// The socket's forward interface is the target's own: a host access reaches b_transport through
+// one virtual call, not through simple_target_socket's forwarding process and member pointer
+// (a mesh upload is tens of thousands of single writes). The host is a loosely timed initiator:
+// the target is blocking only, with no DMI (every access has side effects or must be counted)
+// and no debug transport.
+class HostTarget : public sc_core::sc_module, public tlm::tlm_fw_transport_if<> {
  public:
-  tlm_utils::simple_target_socket<HostTarget> socket;
+  tlm::tlm_target_socket<> socket;
 
   HostTarget(sc_core::sc_module_name name, ChipState& st);
 
+  void b_transport(tlm::tlm_generic_payload& t, sc_core::sc_time& delay) override;
+  // An approximately timed access is refused as a command error (TLM_COMPLETED), not converted.
+  tlm::tlm_sync_enum nb_transport_fw(tlm::tlm_generic_payload& t, tlm::tlm_phase& phase,
+                                     sc_core::sc_time& delay) override;
+  bool get_direct_mem_ptr(tlm::tlm_generic_payload& t, tlm::tlm_dmi& dmi) override;
+  unsigned int transport_dbg(tlm::tlm_generic_payload& t) override;
+
  private:
-  void b_transport(tlm::tlm_generic_payload& t, sc_core::sc_time& delay);
   void push(const chip::Command& c, sc_core::sc_time& delay);
   void wait_quiet();
 

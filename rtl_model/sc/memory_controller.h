@@ -35,7 +35,10 @@ class MemoryController {
   __extension__ typedef unsigned __int128 Wide;  // bytes x ps of a long clear can pass 2^64
 
  public:
-  MemoryController(const MemoryParams& m, uint64_t cycle_ps) : m_(m), cycle_ps_(cycle_ps), pages_(m) {}
+  MemoryController(const MemoryParams& m, uint64_t cycle_ps) : m_(m), cycle_ps_(cycle_ps), pages_(m) {
+    for (uint64_t w = 1; w < kSmall; ++w)
+      for (uint64_t r = 0; r < kSmall; ++r) small_ps_[w][r] = memory_cycles(m_, {0, r, w}) * cycle_ps_;
+  }
 
   // The controller configuration that matches `m` (the pin models' parameters).
   static mem::MemCtlConfig controller_config(const MemoryParams& m);
@@ -157,7 +160,10 @@ class MemoryController {
     return v;
   }
   uint64_t charge(const MemTraffic& t) {
-    const uint64_t d = memory_cycles(m_, t) * cycle_ps_;
+    // With its bus words counted, a request's time does not depend on its bytes: a host word's
+    // (one word, at most a row miss or two) is looked up.
+    const uint64_t d = t.words - 1 < kSmall - 1 && t.row_misses < kSmall ? small_ps_[t.words][t.row_misses]
+                                                                          : memory_cycles(m_, t) * cycle_ps_;
     busy_ps_ += d;
     return d;
   }
@@ -174,6 +180,8 @@ class MemoryController {
 
   MemoryParams m_;
   uint64_t cycle_ps_;
+  static constexpr uint64_t kSmall = 4;
+  uint64_t small_ps_[kSmall][kSmall] = {};  // [words][row misses]: memory_cycles() x cycle_ps_, words >= 1
   DramPages pages_;  // the banks' open rows in request order (MemoryParams::request_order)
   uint64_t free_at_ = 0, busy_ps_ = 0;
   RingDeque<Segment> queue_;  // reservations not yet over, contiguous from head_start_
