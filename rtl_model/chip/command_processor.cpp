@@ -77,16 +77,23 @@ void ShadedVertexMemo::begin_draw(bool enabled) {
   }
 }
 
-const ClipVertex& ShadedVertexMemo::insert(uint32_t index, const ClipVertex& v, uint32_t cache_slot,
-                                           const core::WindowVertex& w) {
-  if (!on_ || index >= kMaxIndex) return v;
+void VertexCache::insert_tag(uint32_t index) {
+  tag_[next_] = index;
+  next_ = (next_ + 1) % tag_.size();
+  if (used_ < tag_.size()) ++used_;
+}
+
+const ClipVertex* ShadedVertexMemo::insert(uint32_t index, const ClipVertex& v, uint32_t cache_slot,
+                                           const core::WindowVertex& w, uint32_t code) {
+  if (!on_ || index >= kMaxIndex) return nullptr;
   if (index >= e_.size()) e_.resize(std::min<size_t>(std::max<size_t>(size_t{index} + 1, e_.size() * 2), kMaxIndex));
   Entry& e = e_[index];
   e.v = v;
   e.w = w;
   e.draw = draw_;
   e.slot = cache_slot;
-  return e.v;
+  e.code = code;
+  return &e.v;
 }
 
 float CommandProcessor::reg_f(uint32_t addr) const { return core::u2f(state_[addr / 4]); }
@@ -238,12 +245,17 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
     shaded_.begin_draw(planes >= 1 && h >= 1 && color_end <= vb && depth_end <= vb);
   }
   if (observer_) observer_->draw_begin(ds);
-  ClipVertex tri[3];  // out of the loop: a fresh array would zero 216 bytes per triangle
-  core::WindowVertex win[3];  // the corners' window transforms, kept by the cache
+  // A corner the memo keeps is read there (a pointer, resolved once the three are in, since an
+  // insert may move the memo); any other is copied here. Out of the loop: a fresh array would
+  // zero 216 bytes per triangle.
+  ClipVertex copy[3];
+  core::WindowVertex win[3];  // the corners' window transforms, kept by the cache or the memo
   for (uint32_t first = 0; first + 3 <= count; first += 3) {
     TriangleWork tw;
     const TriangleReport report(observer_, tw);
     bool ok = true;
+    uint32_t idx[3] = {};
+    bool in_memo[3] = {};
     for (uint32_t k = 0; k < 3 && ok; ++k) {
       uint32_t index = 0;
       const uint32_t at = ib + (first + k) * isize;
@@ -257,28 +269,39 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
       cnt_.add(Counter::VERTICES_IN);
       ++tw.indices;
       if (!ok) break;
+      idx[k] = index;
       // A vertex the memo holds was fetched and shaded by an earlier miss of this draw; the
-      // memo also knows its cache slot, which spares the search of the FIFO's tags.
-      const ClipVertex* done = shaded_.find(index);
-      if (const ClipVertex* hit = done ? cache.find_at(shaded_.cache_slot(index), index) : cache.find(index)) {
-        tri[k] = *hit;
+      // memo also knows its cache slot, which spares the search of the FIFO's tags. The cache
+      // then keeps only its tag.
+      if (shaded_.find(index)) {
+        in_memo[k] = true;
+        win[k] = shaded_.window(index);
+        if (cache.holds_at(shaded_.cache_slot(index), index)) {
+          cnt_.add(Counter::VERTEX_CACHE_HITS);
+          ++w.cache_hits;
+          continue;
+        }
+        shaded_.set_cache_slot(index, cache.next_slot());
+        cache.insert_tag(index);
+      } else if (const ClipVertex* hit = cache.find(index)) {  // the memo is off or the index beyond it
+        copy[k] = *hit;
         win[k] = cache.window(hit);
         cnt_.add(Counter::VERTEX_CACHE_HITS);
         ++w.cache_hits;
         continue;
-      }
-      const uint32_t slot = cache.next_slot();
-      if (done) {
-        shaded_.set_cache_slot(index, slot);
-        win[k] = shaded_.window(index);
-        tri[k] = cache.insert(index, *done, win[k]);
       } else {
         core::VertexIn vin;
         ok = fetch_vertex(index, vin);
         if (!ok) break;
         const ClipVertex v = core::transform_and_light(ds.tnl, lighting, vin);
         win[k] = core::to_window(v, ds.setup.width, ds.setup.height);
-        tri[k] = cache.insert(index, shaded_.insert(index, v, slot, win[k]), win[k]);
+        const uint32_t slot = cache.next_slot();
+        if (shaded_.insert(index, v, slot, win[k], clipper.outcode(v))) {
+          in_memo[k] = true;
+          cache.insert_tag(index);
+        } else {
+          copy[k] = cache.insert(index, v, win[k]);
+        }
       }
       cnt_.add(Counter::VERTICES_SHADED);
       ++w.vertices_shaded;
@@ -288,18 +311,24 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
       ++memory_faults_;
       continue;
     }
+    const ClipVertex* tri[3];
+    uint32_t code[3];
+    for (int k = 0; k < 3; ++k) {
+      tri[k] = in_memo[k] ? &shaded_.vertex(idx[k]) : &copy[k];
+      code[k] = in_memo[k] ? shaded_.clip_code(idx[k]) : clipper.outcode(copy[k]);
+    }
     cnt_.add(Counter::TRIANGLES_IN);
     ++w.triangles;
     tw.assembled = true;
-    const float* flat = &tri[0].a[core::kR];
+    const float* flat = &tri[0]->a[core::kR];
     // An accepted triangle (most of them) is its own polygon: no copy into one.
-    core::ClipOutcome outcome = clipper.classify(tri[0], tri[1], tri[2]);
+    core::ClipOutcome outcome = core::Clipper::classify_codes(code[0], code[1], code[2]);
     if (outcome == core::ClipOutcome::Accepted) {
-      raster_triangle(ds, tri[0], tri[1], tri[2], flat, w, tw, win);
+      raster_triangle(ds, *tri[0], *tri[1], *tri[2], flat, w, tw, win);
       continue;
     }
     core::ClipPolygon& poly = clip_poly_;  // kept: a fresh one would zero 720 bytes per triangle
-    if (outcome == core::ClipOutcome::Clipped) outcome = clipper.clip(tri[0], tri[1], tri[2], poly);
+    if (outcome == core::ClipOutcome::Clipped) outcome = clipper.clip(*tri[0], *tri[1], *tri[2], poly);
     switch (outcome) {
       case core::ClipOutcome::NonFinite: cnt_.add(Counter::TRI_NONFINITE); continue;
       case core::ClipOutcome::Rejected: cnt_.add(Counter::TRI_CLIP_REJECTED); continue;

@@ -57,6 +57,10 @@ class VertexCache {
   // returns for a vertex find() or insert() gave: setup then transforms a shared vertex once, not
   // once per triangle corner.
   const core::ClipVertex& insert(uint32_t index, const core::ClipVertex& v, const core::WindowVertex& w);
+  // insert() of a vertex someone else keeps (the ShadedVertexMemo): only its tag moves, so the
+  // hits and the evictions are insert()'s, and find_at() or find() must not be asked for its data.
+  void insert_tag(uint32_t index);
+  bool holds_at(uint32_t slot, uint32_t index) const { return slot < used_ && tag_[slot] == index; }
   void clear() { used_ = next_ = 0; }
   const core::WindowVertex& window(const core::ClipVertex* held) const { return win_[static_cast<size_t>(held - data_.data())]; }
 
@@ -79,11 +83,16 @@ class ShadedVertexMemo {
   const core::ClipVertex* find(uint32_t index) const {
     return on_ && index < e_.size() && e_[index].draw == draw_ ? &e_[index].v : nullptr;
   }
-  // The vertex (a reference to the memo's copy, or `v` itself when the memo does not keep it);
-  // `cache_slot` is where the FIFO cache put it.
-  // `w` is its window transform, which window() returns (the caller's business, kept alongside).
-  const core::ClipVertex& insert(uint32_t index, const core::ClipVertex& v, uint32_t cache_slot,
-                                 const core::WindowVertex& w = {});
+  // `cache_slot` is where the FIFO cache put it; `w` is its window transform, which window()
+  // returns (the caller's business, kept alongside).
+  // Keeps `v` and returns the memo's copy, or nullptr when the memo does not keep it (memo off,
+  // index too large). The copy stays where it is until the next insert(), which may move it.
+  // `code` is its clip outcode (core::Clipper::outcode), which clip_code() returns.
+  const core::ClipVertex* insert(uint32_t index, const core::ClipVertex& v, uint32_t cache_slot,
+                                 const core::WindowVertex& w = {}, uint32_t code = 0);
+  uint32_t clip_code(uint32_t index) const { return e_[index].code; }
+  // The vertex find() returned, again (after an insert() that may have moved it).
+  const core::ClipVertex& vertex(uint32_t index) const { return e_[index].v; }
   const core::WindowVertex& window(uint32_t index) const { return e_[index].w; }
   // The cache slot of a vertex find() returned.
   uint32_t cache_slot(uint32_t index) const { return e_[index].slot; }
@@ -95,6 +104,7 @@ class ShadedVertexMemo {
     core::WindowVertex w;
     uint32_t draw = 0;  // the draw that shaded v
     uint32_t slot = 0;  // the FIFO cache's slot it was last inserted at
+    uint32_t code = 0;  // its clip outcode
   };
   std::vector<Entry> e_;
   uint32_t draw_ = 0;

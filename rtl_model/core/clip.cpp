@@ -23,6 +23,14 @@ double Clipper::distance(int p, const ClipVertex& v) const {
   }
 }
 
+uint32_t Clipper::outcode(const ClipVertex& v) const {
+  for (double q : v.clip)
+    if (!(q - q == 0.0)) return kNonFiniteCode;
+  uint32_t code = 0;
+  for (int p = 0; p < kClipPlanes; ++p) code |= (distance(p, v) < 0.0 ? 1u : 0u) << p;
+  return code;
+}
+
 ClipVertex intersect_edge(const ClipVertex& a, const ClipVertex& b, double da, double db) {
   // A weighted mean of the two ends with weights |db| and |da| (da and db have opposite signs,
   // so den does not cancel): unlike a + t*(b - a) no term is rounded at the scale of the ends,

@@ -45,6 +45,15 @@ struct Clipper {
     uint32_t out_any = 0;
     return test(a, b, c, out_any);
   }
+  // classify() from the corners' outcodes, which a caller can compute once per shared vertex:
+  // the same outcome (test()'s trivial tests read each vertex on its own).
+  static constexpr uint32_t kNonFiniteCode = 1u << kClipPlanes;
+  uint32_t outcode(const ClipVertex& v) const;  // bit p: outside plane p; kNonFiniteCode: NaN or Inf
+  static ClipOutcome classify_codes(uint32_t a, uint32_t b, uint32_t c) {
+    if ((a | b | c) & kNonFiniteCode) return ClipOutcome::NonFinite;
+    if (a & b & c) return ClipOutcome::Rejected;
+    return (a | b | c) ? ClipOutcome::Clipped : ClipOutcome::Accepted;
+  }
   // Signed distance to plane `p` (inside when >= 0), binary64 from the 53-bit position.
   double distance(int p, const ClipVertex& v) const;
 

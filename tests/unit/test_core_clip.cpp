@@ -166,3 +166,39 @@ TEST(Clip, ClassifyAgreesWithClip) {
   }
   for (int o = 0; o < 4; ++o) EXPECT_GT(seen[o], 20) << o;
 }
+
+TEST(Clip, OutcodesClassifyAsTheTriangleDoes) {
+  // The chip classifies from per-vertex outcodes computed once per shared vertex: the outcome
+  // must be classify()'s on random triangles near every plane and on directed corners (each
+  // plane's boundary, w at kMinW, ±0, NaN, ±Inf, huge values).
+  std::mt19937 rng(0x0c0de5);
+  std::uniform_real_distribution<float> u(-1.0f, 1.0f);
+  const Clipper clippers[] = {kClip, Clipper(1, 1), Clipper(2048, 2048), Clipper(7, 3000)};
+  const double special[] = {0.0, -0.0, 1.0, -1.0, kMinW, -kMinW, 1e300, -1e300, NAN, INFINITY, -INFINITY, 4096.0, 8192.0};
+  int seen[4] = {};
+  for (int c = 0; c < 200000; ++c) {
+    const Clipper& clip = clippers[c % 4];
+    ClipVertex v[3];
+    const float spread = (c % 4 == 0) ? 40.0f : (c % 4 == 1 ? 14.0f : 1.0f);
+    for (ClipVertex& x : v) {
+      const float w = (c % 7 == 0) ? u(rng) : 0.5f + 2.0f * std::fabs(u(rng));
+      x = cv(u(rng) * spread * w, u(rng) * spread * w, (0.5f + 0.8f * u(rng)) * w, w);
+      if (c % 5 == 0) x.clip[rng() % 4] = special[rng() % std::size(special)];
+      // On a plane: the guard band's edges, far and near, exactly.
+      if (c % 11 == 0) {
+        x.clip[3] = 1.0;
+        switch (rng() % 5) {
+          case 0: x.clip[0] = -static_cast<double>(clip.kx_lo); break;
+          case 1: x.clip[0] = static_cast<double>(clip.kx_hi); break;
+          case 2: x.clip[1] = -static_cast<double>(clip.ky_hi); break;
+          case 3: x.clip[1] = static_cast<double>(clip.ky_lo); break;
+          default: x.clip[2] = (rng() % 2) ? 1.0 : 0.0; break;
+        }
+      }
+    }
+    const ClipOutcome whole = clip.classify(v[0], v[1], v[2]);
+    ASSERT_EQ(Clipper::classify_codes(clip.outcode(v[0]), clip.outcode(v[1]), clip.outcode(v[2])), whole) << c;
+    ++seen[static_cast<int>(whole)];
+  }
+  for (int o = 0; o < 4; ++o) EXPECT_GT(seen[o], 100) << o;
+}
