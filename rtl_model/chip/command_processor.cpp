@@ -283,7 +283,7 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
         }
         shaded_.set_cache_slot(index, cache.next_slot());
         cache.insert_tag(index);
-      } else if (const ClipVertex* hit = cache.find(index)) {  // the memo is off or the index beyond it
+      } else if (const ClipVertex* hit = shaded_.keeps(index) ? nullptr : cache.find(index)) {
         copy[k] = *hit;
         win[k] = cache.window(hit);
         cnt_.add(Counter::VERTEX_CACHE_HITS);

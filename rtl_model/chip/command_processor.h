@@ -83,6 +83,9 @@ class ShadedVertexMemo {
   const core::ClipVertex* find(uint32_t index) const {
     return on_ && index < e_.size() && e_[index].draw == draw_ ? &e_[index].v : nullptr;
   }
+  // Whether insert() keeps this index: then a vertex find() does not know is not in the FIFO
+  // cache either (the cache starts each draw empty, and every vertex it takes the memo keeps).
+  bool keeps(uint32_t index) const { return on_ && index < kMaxIndex; }
   // `cache_slot` is where the FIFO cache put it; `w` is its window transform, which window()
   // returns (the caller's business, kept alongside).
   // Keeps `v` and returns the memo's copy, or nullptr when the memo does not keep it (memo off,

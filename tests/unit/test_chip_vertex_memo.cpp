@@ -47,9 +47,12 @@ TEST(ShadedVertexMemo, FindsOnlyWhatThisDrawShaded) {
 TEST(ShadedVertexMemo, OffAndBeyondTheLimitRemembersNothing) {
   ShadedVertexMemo m;
   m.begin_draw(false);
+  EXPECT_FALSE(m.keeps(3));
   EXPECT_EQ(m.insert(3, vertex(4.0f), 0), nullptr);
   EXPECT_EQ(m.find(3), nullptr);
   m.begin_draw(true);
+  EXPECT_TRUE(m.keeps(ShadedVertexMemo::kMaxIndex - 1));
+  EXPECT_FALSE(m.keeps(ShadedVertexMemo::kMaxIndex));
   EXPECT_EQ(m.insert(ShadedVertexMemo::kMaxIndex, vertex(5.0f), 0), nullptr);
   EXPECT_EQ(m.find(ShadedVertexMemo::kMaxIndex), nullptr);
 }
