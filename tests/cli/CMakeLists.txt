@@ -109,7 +109,13 @@ rg1_error_test(Dump_NotACapture 1 "not an RG-1 capture (bad magic)" dump ${tiny}
 
 # Memory flat over frames: the peak RSS of two renders that differ only in their frame count
 # (tests/cli/memory_per_frame.py prints bytes per frame). Before, every frame was kept: 1.2 MB each.
-foreach(fid functional approx rtl)
+# rtl only in the plain build: its 125 frames took 234 s under ASan, and the sanitizer run's
+# smaller counts would drown in its start-up noise (below); it runs the same frame loop.
+set(memory_fids functional approx)
+if(NOT RG1_SANITIZE)
+  list(APPEND memory_fids rtl)
+endif()
+foreach(fid ${memory_fids})
   # 120 frames apart in each: start-up RSS varies by about a megabyte between runs (allocator
   # arenas, the SystemC kernel), and by up to 4 MiB under ASan (its quarantine and shadow), which
   # over 60 frames came to 74 kB a frame in one sanitizer run; a kept frame is 1.2 MB.
