@@ -105,7 +105,7 @@ SceneOutOfMemory explain(const scene::Scene& s, const driver::OutOfMemory& e, ui
     advice = "that is more than the largest board (--memory-mib " + std::to_string(limits::kMaxMemoryMib) +
              ") holds; use a smaller viewport, fewer samples (state.aa), a 16-bit format or smaller meshes";
   }
-  return SceneOutOfMemory(where + e.what() + "; " + advice, e.needed_bytes);
+  return SceneOutOfMemory(where + e.what() + "; " + advice);
 }
 
 RenderResult render_fidelity(const scene::Scene& s, const RenderOptions& opt) {

@@ -111,8 +111,7 @@ struct RenderResult {
 // would fit them, or that no board does. Every caller (render, sweep, quality, calibrate) gets
 // it from render_scene, so none words it again.
 struct SceneOutOfMemory : std::runtime_error {
-  SceneOutOfMemory(const std::string& message, uint64_t needed) : std::runtime_error(message), needed_bytes(needed) {}
-  uint64_t needed_bytes;
+  using std::runtime_error::runtime_error;
 };
 
 // Throws std::runtime_error (driver errors, fidelities not built) with a message for the user,
