@@ -102,10 +102,16 @@ std::vector<float> interleave_vertices(const scene::Mesh& m) {
 
 void ScenePlayer::upload() {
   dev_.configure(framebuffer_config(s_));
-  meshes_.clear();
-  for (const scene::Mesh& m : s_.meshes) {
+  meshes_.assign(s_.meshes.size(), std::nullopt);
+  // A mesh no object draws is dead work: uploading it would cost host-bus and memory time and
+  // board memory, and change nothing on screen (ScenePlayer.UnusedMeshCostsNothing).
+  std::vector<bool> drawn(s_.meshes.size(), false);
+  for (const scene::Object& o : s_.objects) drawn[o.mesh] = true;
+  for (size_t i = 0; i < s_.meshes.size(); ++i) {
+    if (!drawn[i]) continue;
+    const scene::Mesh& m = s_.meshes[i];
     try {
-      meshes_.push_back(dev_.upload_mesh(interleave_vertices(m), m.indices));
+      meshes_[i] = dev_.upload_mesh(interleave_vertices(m), m.indices);
     } catch (const driver::OutOfMemory& e) {
       // The loader's limits (triangles, OBJ elements) keep every other refusal of upload_mesh
       // (a CMD_DRAW's 24-bit COUNT) out of reach: memory is the one a loaded scene can meet.
@@ -164,7 +170,7 @@ void ScenePlayer::frame(int f) {
     driver::to_row_major(glm::value_ptr(nm), 3, n);
     dev_.set_matrices(m, p, n);
     dev_.set_material(material(o.material));
-    dev_.draw(meshes_[o.mesh]);
+    dev_.draw(*meshes_[o.mesh]);
   }
   dev_.swap(st.swap_interval);
 }

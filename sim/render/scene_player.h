@@ -3,6 +3,7 @@
 // double here and rounded to float32 once, as a real driver would hand them to the chip.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -14,8 +15,8 @@ namespace rg1::render {
 class ScenePlayer {
  public:
   ScenePlayer(const scene::Scene& s, driver::Device& dev);
-  // Framebuffer layout and mesh upload; once per run. A mesh that does not fit throws
-  // MeshOutOfMemory.
+  // Framebuffer layout and the upload of every mesh an object draws; once per run. A mesh that
+  // does not fit throws MeshOutOfMemory.
   void upload();
   // Clears, draws every object and swaps.
   void frame(int f);
@@ -23,7 +24,7 @@ class ScenePlayer {
  private:
   const scene::Scene& s_;
   driver::Device& dev_;
-  std::vector<driver::MeshBuffer> meshes_;
+  std::vector<std::optional<driver::MeshBuffer>> meshes_;  // by Scene::meshes index; empty: drawn by no object
 };
 
 // A mesh the board's memory cannot hold, with where the scene defines it: the driver knows
