@@ -47,8 +47,15 @@ class ResolveUnit {
   virtual bool resolve(const ResolveJob& j, VideoMemory& mem, ResolveResult& r) = 0;
 };
 
-// The functional core: pixel by pixel in raster order, untimed.
+// The functional core, untimed: a row at a time through planar channels (the loops vectorise).
 class ResolveUnitCore final : public ResolveUnit {
+ public:
+  bool resolve(const ResolveJob& j, VideoMemory& mem, ResolveResult& r) override;
+};
+
+// The reference the core is held to (Resolve.CoreMatchesTheReference): pixel by pixel in raster
+// order, the filter written as docs/arithmetic.md states it.
+class ResolveUnitReference final : public ResolveUnit {
  public:
   bool resolve(const ResolveJob& j, VideoMemory& mem, ResolveResult& r) override;
 };
