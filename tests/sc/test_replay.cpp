@@ -9,6 +9,7 @@
 #include "tests/common/driver_programs.h"
 #include "sim/render/render_approx.h"
 #include "tests/sc/approx_test_util.h"
+#include "tests/common/temp_path.h"
 
 namespace rg1::test {
 
@@ -31,7 +32,7 @@ TEST(Replay, EverySceneReproducesImageAndCycles) {
     render::RenderOptions o;
     o.fidelity = render::Fidelity::Approx;
     o.swap_interval = 0;  // keeps the test short; vsync pacing has its own tests
-    o.capture_path = (fs::temp_directory_path() / "rg1_replay_test.rg1cap").string();
+    o.capture_path = rg1::test::temp_path("replay_test.rg1cap").string();
     const render::RenderResult r = render::render_scene(s, o);
     const capture::Capture cap = capture::read_capture(o.capture_path);
     ASSERT_GT(cap.records.back().time_ps, 0u);
@@ -53,7 +54,7 @@ TEST(Replay, ATimingChangeIsReportedAtTheFirstAccessItMoves) {
   const scene::Scene s = quad_scene(1, 1);
   render::RenderOptions o;
   o.fidelity = render::Fidelity::Approx;
-  o.capture_path = (fs::temp_directory_path() / "rg1_replay_slow.rg1cap").string();
+  o.capture_path = rg1::test::temp_path("replay_slow.rg1cap").string();
   render::render_scene(s, o);
   const capture::Capture cap = capture::read_capture(o.capture_path);
   render::RenderOptions slow;

@@ -12,6 +12,7 @@
 #include "sim/cli/commands.h"
 #include "sim/render/sweep.h"
 #include "tests/sc/approx_test_util.h"
+#include "tests/common/temp_path.h"
 
 namespace rg1::test {
 
@@ -34,7 +35,7 @@ TEST(Sweep, PointsAreTheCartesianProductAndShardsPartitionThem) {
 
 TEST(Sweep, PointsRunAndTheMergeFindsMissingOnes) {
   const scene::Scene s = quad_scene(0.5, 0.5);
-  const fs::path dir = fs::temp_directory_path() / "rg1_sweep_test";
+  const fs::path dir = rg1::test::temp_path("sweep_test");
   fs::remove_all(dir);
   fs::create_directories(dir);
   const std::vector<render::SweepAxis> axes = {render::parse_axis("clock_mhz=50,100")};
@@ -69,7 +70,7 @@ TEST(Sweep, PointsRunAndTheMergeFindsMissingOnes) {
 // does not fit in 1 MiB. Such a point is a result (failed, with render_scene's message), counted
 // and listed; the sweep fails unless --keep-going and the merge marks the row.
 TEST(Sweep, AFailedPointFailsTheSweepAndIsMarkedInTheMerge) {
-  const fs::path dir = fs::temp_directory_path() / "rg1_sweep_fail_test";
+  const fs::path dir = rg1::test::temp_path("sweep_fail_test");
   fs::remove_all(dir);
   cli::SweepArgs a;
   a.scene = std::string(RG1_SOURCE_DIR) + "/scenes/aa_edges.json";
@@ -105,7 +106,7 @@ TEST(Sweep, AFailedPointFailsTheSweepAndIsMarkedInTheMerge) {
 // rotated-grid 4x is closer to the ideal than no AA, and slower; both are on the front, while a
 // slower clock with the same image is dominated.
 TEST(Sweep, IdealErrorRanksAaModesAndTheParetoFrontKeepsTheTradeOff) {
-  const fs::path dir = fs::temp_directory_path() / "rg1_sweep_pareto_test";
+  const fs::path dir = rg1::test::temp_path("sweep_pareto_test");
   fs::remove_all(dir);
   cli::SweepArgs a;
   a.scene = std::string(RG1_SOURCE_DIR) + "/scenes/aa_edges.json";

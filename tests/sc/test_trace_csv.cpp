@@ -10,6 +10,7 @@
 
 #include "tests/sc/approx_test_util.h"
 #include "traces/csv_trace.h"
+#include "tests/common/temp_path.h"
 
 namespace rg1::test {
 
@@ -26,7 +27,7 @@ std::vector<std::string> split(const std::string& line) {
 TEST(Trace, CsvRowsAreCumulativeAndEndAtTheTotals) {
   scene::Scene s = quad_scene(1.0, 1.0, /*frames=*/2, /*swap_interval=*/1);
   render::RenderOptions o;
-  o.csv_path = (std::filesystem::temp_directory_path() / "rg1_trace_test.csv").string();
+  o.csv_path = rg1::test::temp_path("trace_test.csv").string();
   o.timing.trace_interval_cycles = 5000;
   const render::RenderResult r = render_as(s, render::Fidelity::Approx, o);
   std::ifstream f(o.csv_path);

@@ -15,13 +15,14 @@
 #include "sim/render/tunables.h"
 #include "sim/scene/loader.h"
 #include "sim/render/functional_bus.h"
+#include "tests/common/temp_path.h"
 
 using namespace rg1;
 namespace fs = std::filesystem;
 
 namespace {
 
-std::string tmp(const std::string& name) { return (fs::temp_directory_path() / ("rg1_test_" + name)).string(); }
+std::string tmp(const std::string& name) { return rg1::test::temp_path("test_" + name).string(); }
 
 std::string slurp(const std::string& p) {
   std::ifstream f(p, std::ios::binary);

@@ -18,6 +18,7 @@
 #include "platform/functional_board.h"
 #include "sim/golden/golden.h"
 #include "sim/render/accuracy.h"
+#include "tests/common/temp_path.h"
 
 using namespace rg1;
 namespace fs = std::filesystem;
@@ -100,7 +101,7 @@ void expect_within_bound(const Image& chip, const std::string& what) {
 }  // namespace
 
 TEST(Examples, SpinningCubeLastFrameIsWithinTheBoundOfTheGoldenModel) {
-  const std::string ppm = (fs::temp_directory_path() / "rg1_test_example_cube.ppm").string();
+  const std::string ppm = rg1::test::temp_path("test_example_cube.ppm").string();
   platform::FunctionalBoard board;
   testing::internal::CaptureStdout();
   board.run([&](driver::Mmio& bus) { example::spin_cube(bus, board.memory_bytes(), kFrames, ppm); });

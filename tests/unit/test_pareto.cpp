@@ -10,6 +10,7 @@
 
 #include "sim/render/pareto.h"
 #include "sim/render/pareto_plot.h"
+#include "tests/common/temp_path.h"
 
 namespace rg1::test {
 
@@ -43,7 +44,7 @@ size_t elements_with(const std::string& svg, const std::string& tag, const std::
 TEST(Pareto, PlotShowsEveryPointWithTheDominatedFaded) {
   const std::vector<render::ParetoPoint> p = {{0, 1, 3, "a<b #1"}, {1, 2, 1, "c"}, {2, 3, 3, "d"}, {3, 2.5, 2.5, "e"}};
   const std::vector<bool> f = render::pareto_front(p);
-  const std::string path = (std::filesystem::temp_directory_path() / "rg1_pareto_plot_test.svg").string();
+  const std::string path = rg1::test::temp_path("pareto_plot_test.svg").string();
   render::write_pareto_plot(path, p, f, {"title & more", "x", "y"});
   std::ifstream in(path);
   const std::string svg((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
