@@ -179,14 +179,20 @@ MeshBuffer Device::upload_mesh(const std::vector<float>& vertices, const std::ve
   m.vertex_count = static_cast<uint32_t>(vcount);
   m.layout = layout_;
   next_free_ = static_cast<uint32_t>(ib + ib_bytes);
-  for (size_t i = 0; i < vertices.size(); ++i) regs_.write_memory(m.vb + 4 * static_cast<uint32_t>(i), bits(vertices[i]));
+  // The words go to the bus in runs (Registers::write_memory of an array): the same writes.
+  std::vector<uint32_t>& w = upload_words_;
+  w.resize(vertices.size());
+  if (!w.empty()) std::memcpy(w.data(), vertices.data(), 4 * w.size());
+  regs_.write_memory(m.vb, w.data(), w.size());
   if (m.u32) {
-    for (size_t i = 0; i < indices.size(); ++i) regs_.write_memory(m.ib + 4 * static_cast<uint32_t>(i), indices[i]);
+    regs_.write_memory(m.ib, indices.data(), indices.size());
   } else {
+    w.clear();
     for (size_t i = 0; i < indices.size(); i += 2) {
       const uint32_t lo = indices[i], hi = i + 1 < indices.size() ? indices[i + 1] : 0;
-      regs_.write_memory(m.ib + 2 * static_cast<uint32_t>(i), lo | (hi << 16));
+      w.push_back(lo | (hi << 16));
     }
+    regs_.write_memory(m.ib, w.data(), w.size());
   }
   return m;
 }

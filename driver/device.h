@@ -189,6 +189,7 @@ class Device {
   uint32_t draws_ = 0, swaps_ = 0;
   uint32_t layout_ = 0;  // successful configure() calls: MeshBuffer::layout  // the numbers of the debug marks (Mmio::mark)
   uint64_t skipped_ = 0, state_writes_ = 0;
+  std::vector<uint32_t> upload_words_;  // upload_mesh()'s words, kept between uploads
 
 };
 

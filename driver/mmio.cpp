@@ -36,6 +36,18 @@ void Mmio::write32(uint32_t addr, uint32_t data) {
   if (r != BusResult::kOk) throw BusFault(r, true, addr, data);
 }
 
+size_t Mmio::write_words(uint32_t addr, const uint32_t* data, size_t n, BusResult& failed) {
+  for (size_t i = 0; i < n; ++i) {
+    const BusResult r = write(addr + 4 * static_cast<uint32_t>(i), data[i]);
+    if (r != BusResult::kOk) {
+      failed = r;
+      return i;
+    }
+  }
+  failed = BusResult::kOk;
+  return n;
+}
+
 uint32_t Mmio::read32(uint32_t addr) {
   uint32_t v = 0xFFFFFFFFu;
   const BusResult r = read(addr, v);

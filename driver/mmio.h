@@ -4,6 +4,7 @@
 // in the capture library (the recorder, which wraps another bus); none of them is the driver's.
 #pragma once
 
+#include <cstddef>
 #include <cstdint>
 #include <functional>
 #include <stdexcept>
@@ -52,6 +53,12 @@ class Mmio {
     (void)kind;
     (void)number;
   }
+
+  // Writes data[i] to addr + 4 i, in order, as n single writes, and stops at the first that does
+  // not end kOk: returns the writes that ended kOk, and sets `failed` to how the next one ended
+  // (kOk when all did). The default calls write(); a backend may issue the same accesses without
+  // a virtual call each (a mesh upload is tens of thousands of them).
+  virtual size_t write_words(uint32_t addr, const uint32_t* data, size_t n, BusResult& failed);
 
   // The same accesses, throwing BusFault unless they end kOk.
   void write32(uint32_t addr, uint32_t data);

@@ -108,6 +108,37 @@ void Registers::write_memory(uint32_t offset, uint32_t word) {
   fifo_write(MEMORY_BASE + offset, word);
 }
 
+void Registers::write_memory(uint32_t offset, const uint32_t* words, size_t n) {
+  if (offset >= MEMORY_SIZE || offset % 4 != 0 || n > (MEMORY_SIZE - offset) / 4) {
+    // Word by word, so the words before the first bad offset are written and it throws there.
+    for (size_t i = 0; i < n; ++i) write_memory(offset + 4 * static_cast<uint32_t>(i), words[i]);
+    return;
+  }
+  uint32_t addr = MEMORY_BASE + offset;
+  while (n > 0) {
+    // Each word takes one credit before its write, as fifo_write() does; a run the credits in
+    // hand cover has no poll in it, so it goes to the bus in one call.
+    if (credits_ == 0) {
+      fifo_write(addr, *words);
+      addr += 4;
+      ++words;
+      --n;
+      continue;
+    }
+    const size_t run = std::min<size_t>(n, credits_);
+    BusResult failed = BusResult::kOk;
+    const size_t done = bus_.write_words(addr, words, run, failed);
+    // The failed word took its credit and counts as a write, as in fifo_write().
+    const size_t issued = done < run ? done + 1 : done;
+    credits_ -= static_cast<uint32_t>(issued);
+    stats_.writes += issued;
+    if (done < run) throw BusFault(failed, true, addr + 4 * static_cast<uint32_t>(done), words[done]);
+    addr += 4 * static_cast<uint32_t>(run);
+    words += run;
+    n -= run;
+  }
+}
+
 uint32_t Registers::read_memory(uint32_t offset) {
   if (offset >= MEMORY_SIZE || offset % 4 != 0)
     throw DriverError("video memory read at offset " + hex(offset) + ": outside the aperture or not 4-byte aligned");

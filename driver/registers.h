@@ -53,6 +53,9 @@ class Registers {
   // Video memory through the aperture: writes take a FIFO credit; reads wait for the FIFO to
   // drain (the chip holds them). Offsets past the board are a bus error (BusFault).
   void write_memory(uint32_t offset, uint32_t word);
+  // write_memory() of words[i] at offset + 4 i, in order: the same accesses, credits and polls,
+  // with the range checked once and the words the credits in hand cover issued in one call.
+  void write_memory(uint32_t offset, const uint32_t* words, size_t n);
   uint32_t read_memory(uint32_t offset);
 
   // FIFO entries known to be free without a bus read.

@@ -19,6 +19,13 @@ driver::BusResult from_tlm(tlm::tlm_response_status s) {
 
 driver::BusResult ApproxMmio::write(uint32_t addr, uint32_t data) { return from_tlm(bus_.write(addr, data)); }
 
+size_t ApproxMmio::write_words(uint32_t addr, const uint32_t* data, size_t n, driver::BusResult& failed) {
+  tlm::tlm_response_status s = tlm::TLM_OK_RESPONSE;
+  const size_t done = bus_.write_words(addr, data, n, s);
+  failed = from_tlm(s);
+  return done;
+}
+
 driver::BusResult ApproxMmio::read(uint32_t addr, uint32_t& data) { return from_tlm(bus_.read(addr, data)); }
 
 uint32_t ApproxMmio::poll(uint32_t addr, const std::function<bool(uint32_t)>& done, uint64_t deadline_ps,

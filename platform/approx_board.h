@@ -23,6 +23,7 @@ class ApproxMmio final : public driver::Mmio {
   ApproxMmio(sc::HostBus& bus, sc::ApproxChip& chip) : bus_(bus), chip_(chip) {}
   driver::BusResult write(uint32_t addr, uint32_t data) override;
   driver::BusResult read(uint32_t addr, uint32_t& data) override;
+  size_t write_words(uint32_t addr, const uint32_t* data, size_t n, driver::BusResult& failed) override;
   uint64_t now_ps() override { return bus_.now_ps(); }
   bool wait_interrupt(uint64_t timeout_ps) override;
   // Reads of a register the chip cannot change between its events (a STATUS poll for FIFO

@@ -102,7 +102,7 @@ WorkItem CommandProcessor::execute(const RegInfo* r, const Command& c) {
   WorkItem w;
   if (c.addr >= MEMORY_BASE) {
     w.kind = WorkItem::kMemWrite;
-    if (!mem_.write32(c.addr - MEMORY_BASE, c.data)) ++memory_faults_;
+    write_memory(c.addr - MEMORY_BASE, c.data);
     return w;
   }
   (void)r;

@@ -121,6 +121,11 @@ class CommandProcessor {
                             uint32_t vertex_cache_entries = kDefaultVertexCacheEntries);
 
   WorkItem execute(const regs::RegInfo* reg, const Command& c);
+  // execute() of a memory-aperture command (c.addr = MEMORY_BASE + offset), whose WorkItem is
+  // always kMemWrite.
+  void write_memory(uint32_t offset, uint32_t data) {
+    if (!mem_.write32(offset, data)) ++memory_faults_;
+  }
 
   uint32_t reg(uint32_t addr) const { return state_[addr / 4]; }
   float reg_f(uint32_t addr) const;

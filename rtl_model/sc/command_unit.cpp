@@ -52,12 +52,12 @@ void CommandUnit::run() {
 
 void CommandUnit::execute(const chip::Command& c) {
   pending_cycles_ += st_.cfg.cost.cp_per_command;
-  const regs::RegInfo* r = st_.host.decode(c.addr);
   if (c.addr >= MEMORY_BASE) {
-    st_.cp.execute(r, c);
+    st_.cp.write_memory(c.addr - MEMORY_BASE, c.data);
     st_.mem.request_range(kHost, recorder_.host_write(c.addr - MEMORY_BASE, 4), c.addr - MEMORY_BASE, true);
     return;
   }
+  const regs::RegInfo* r = st_.host.decode(c.addr);
   switch (c.addr) {
     case CMD_DRAW: {
       flush();

@@ -50,6 +50,32 @@ tlm::tlm_response_status HostBus::write(uint32_t addr, uint32_t data) {
   return access(tlm::TLM_WRITE_COMMAND, addr, data);
 }
 
+size_t HostBus::write_words(uint32_t addr, const uint32_t* data, size_t n, tlm::tlm_response_status& failed) {
+  // access() of a write, n times. The target reads the word and leaves the buffer alone, so
+  // the payload points into the caller's array.
+  trans_.set_command(tlm::TLM_WRITE_COMMAND);
+  const sc_time cost = write_cost_;
+  for (size_t i = 0; i < n; ++i) {
+    ++writes_;
+    trans_.set_address(addr + 4 * static_cast<uint32_t>(i));
+    trans_.set_data_ptr(reinterpret_cast<unsigned char*>(const_cast<uint32_t*>(data + i)));
+    trans_.set_response_status(tlm::TLM_INCOMPLETE_RESPONSE);
+    sc_time delay = qk_.get_local_time();
+    socket_->b_transport(trans_, delay);
+    delay += cost;
+    bus_ps_ += cost.value();
+    qk_.set(delay);
+    if (qk_.need_sync()) qk_.sync();
+    const tlm::tlm_response_status s = trans_.get_response_status();
+    if (s != tlm::TLM_OK_RESPONSE) {
+      failed = s;
+      return i;
+    }
+  }
+  failed = tlm::TLM_OK_RESPONSE;
+  return n;
+}
+
 tlm::tlm_response_status HostBus::read(uint32_t addr, uint32_t& data) {
   ++reads_;
   data = 0;

@@ -45,6 +45,10 @@ class HostBus {
 
   tlm::tlm_response_status write(uint32_t addr, uint32_t data);
   tlm::tlm_response_status read(uint32_t addr, uint32_t& data);  // data is 0xFFFFFFFF unless OK
+  // write(addr + 4 i, data[i]) for i < n, stopping after the first that is not OK: returns the
+  // writes that were, and that one's response in `failed` (TLM_OK_RESPONSE when all were). The
+  // same transactions, times and keeper as n write() calls, with the payload set up once.
+  size_t write_words(uint32_t addr, const uint32_t* data, size_t n, tlm::tlm_response_status& failed);
   // The same, ignoring the response (a read that failed returns 0xFFFFFFFF, a master abort).
   void write32(uint32_t addr, uint32_t data) { write(addr, data); }
   uint32_t read32(uint32_t addr) {

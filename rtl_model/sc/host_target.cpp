@@ -60,6 +60,13 @@ void HostTarget::b_transport(tlm::tlm_generic_payload& t, sc_time& delay) {
   chip::BusStatus s;
   if (t.is_write()) {
     std::memcpy(&data, t.get_data_ptr(), 4);
+    if (addr % 4 == 0 && addr >= MEMORY_BASE && addr - MEMORY_BASE < MEMORY_SIZE) {
+      // A word of video memory, the upload's case: HostInterface::write would push it as it
+      // is, through the sink.
+      push({addr, data}, delay);
+      t.set_response_status(tlm::TLM_OK_RESPONSE);
+      return;
+    }
     delay_ = &delay;
     s = st_.host.write(addr, data, push_);
   } else {

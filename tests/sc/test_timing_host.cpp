@@ -272,3 +272,60 @@ TEST(HostPoll, APollThatCannotEndStopsAtItsDeadlineWithTheReadsItWouldHaveMade) 
     EXPECT_EQ(skipped, skipping ? reads - 2 : 0u);
   }
 }
+
+// An upload issued as runs of words (Mmio::write_words, HostBus::write_words) is the upload of
+// single writes: the same host time, bus time, writes, FIFO stalls and video memory, with
+// clears between the runs keeping the FIFO full enough that the driver polls and the chip stalls.
+TEST(Timing, WordRunsAreSingleWritesToTheChip) {
+  struct Outcome {
+    uint64_t host_ps = 0, bus_ps = 0, writes = 0, reads = 0;
+    uint32_t stalls = 0, errors = 0;
+    std::vector<uint32_t> mem;
+  };
+  auto run = [](bool runs) {
+    Outcome o;
+    test::BareChip b;
+    b.run([&](sc::HostBus& bus) {
+      platform::ApproxMmio mmio(bus, b.chip());
+      driver::Registers regs(mmio);
+      std::vector<uint32_t> words(3000);
+      for (size_t i = 0; i < words.size(); ++i) words[i] = static_cast<uint32_t>(i * 2654435761u);
+      for (int k = 0; k < 3; ++k) {
+        const uint32_t at = 0x200000 + 0x4000 * static_cast<uint32_t>(k);
+        if (runs) {
+          regs.write_memory(at, words.data(), words.size());
+        } else {
+          for (size_t i = 0; i < words.size(); ++i) regs.write_memory(at + 4 * static_cast<uint32_t>(i), words[i]);
+        }
+        for (int c = 0; c < 3; ++c) regs.write(CMD_CLEAR, kClearAll);
+      }
+      // Straight through HostBus, with a failing word (past the aperture) in the run: it stops there.
+      uint32_t tail[4] = {1, 2, 3, 4};
+      const uint32_t end = MEMORY_BASE + MEMORY_SIZE - 8;
+      if (runs) {
+        tlm::tlm_response_status s = tlm::TLM_OK_RESPONSE;
+        EXPECT_EQ(bus.write_words(end, tail, 4, s), 2u);
+        EXPECT_EQ(s, tlm::TLM_ADDRESS_ERROR_RESPONSE);
+      } else {
+        for (uint32_t i = 0; i < 3; ++i) bus.write(end + 4 * i, tail[i]);
+      }
+      regs.wait_idle();
+      o.stalls = bus.read32(FIFO_STALLS);
+      o.errors = bus.read32(BUS_ERROR_COUNT);
+      for (uint32_t a = 0x200000; a < 0x20C000 + 12000; a += 4) o.mem.push_back(bus.read32(MEMORY_BASE + a));
+      o.host_ps = bus.now_ps();
+      o.bus_ps = bus.bus_ps();
+      o.writes = bus.writes();
+      o.reads = bus.reads();
+    });
+    return o;
+  };
+  const Outcome single = run(false), runs = run(true);
+  EXPECT_EQ(single.host_ps, runs.host_ps);
+  EXPECT_EQ(single.bus_ps, runs.bus_ps);
+  EXPECT_EQ(single.writes, runs.writes);
+  EXPECT_EQ(single.reads, runs.reads);
+  EXPECT_EQ(single.stalls, runs.stalls);
+  EXPECT_EQ(single.errors, runs.errors);
+  EXPECT_TRUE(single.mem == runs.mem);
+}

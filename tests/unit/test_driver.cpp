@@ -1,5 +1,6 @@
 // Driver: shadowed state, FIFO flow control, memory layout and its refusals, readback.
 #include <map>
+#include <random>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -161,4 +162,88 @@ TEST(Driver, ReadFrontBufferThroughTheAperture) {
   EXPECT_EQ(px[0], 0x40);
   EXPECT_EQ(px[1], 0x30);
   EXPECT_EQ(px[2], 0x20);
+}
+
+namespace {
+// Every access in order (reads too), with a scripted FIFO and a word that fails.
+class TraceBus final : public driver::Mmio {
+ public:
+  struct Access {
+    bool write;
+    uint32_t addr, data;
+    bool operator==(const Access& o) const { return write == o.write && addr == o.addr && data == o.data; }
+  };
+  std::vector<Access> log;
+  std::vector<uint32_t> free_answers;
+  size_t status_reads = 0;
+  uint32_t fail_addr = 0;  // a write there ends kBusError
+  driver::BusResult write(uint32_t a, uint32_t d) override {
+    log.push_back({true, a, d});
+    return a == fail_addr ? driver::BusResult::kBusError : driver::BusResult::kOk;
+  }
+  driver::BusResult read(uint32_t a, uint32_t& v) override {
+    log.push_back({false, a, 0});
+    v = a == ID ? ID_RESET : 0;
+    if (a == STATUS) {
+      const uint32_t f = status_reads < free_answers.size() ? free_answers[status_reads] : 512;
+      ++status_reads;
+      v = status::FIFO_FREE.put(f);
+    }
+    return driver::BusResult::kOk;
+  }
+  bool wait_interrupt(uint64_t) override { return false; }
+};
+}  // namespace
+
+// Registers::write_memory of an array is write_memory of each word: the same accesses, polls,
+// credits and counts, on random lengths, offsets and FIFO answers, and at a failing word.
+TEST(Driver, MemoryWordRunsAreSingleWrites) {
+  std::mt19937 rng(7);
+  for (int round = 0; round < 300; ++round) {
+    const size_t n = rng() % 1500;
+    const uint32_t offset = 4 * (rng() % 4096);
+    std::vector<uint32_t> words(n);
+    for (uint32_t& w : words) w = static_cast<uint32_t>(rng());
+    std::vector<uint32_t> answers(rng() % 8);
+    for (uint32_t& a : answers) a = rng() % 3 == 0 ? 0 : 1 + rng() % 600 % 512;
+    const uint32_t fail = round % 5 == 4 && n > 0 ? MEMORY_BASE + offset + 4 * static_cast<uint32_t>(rng() % n) : 0;
+    TraceBus a, b;
+    a.free_answers = b.free_answers = answers;
+    a.fail_addr = b.fail_addr = fail;
+    driver::Registers ra(a, 1'000'000), rb(b, 1'000'000);
+    bool threw_a = false, threw_b = false;
+    try {
+      for (size_t i = 0; i < n; ++i) ra.write_memory(offset + 4 * static_cast<uint32_t>(i), words[i]);
+    } catch (const driver::BusFault&) {
+      threw_a = true;
+    } catch (const driver::DriverError&) {
+      threw_a = true;  // a watchdog after FIFO answers of 0 (no time: the poll gives up)
+    }
+    try {
+      rb.write_memory(offset, words.data(), words.size());
+    } catch (const driver::BusFault&) {
+      threw_b = true;
+    } catch (const driver::DriverError&) {
+      threw_b = true;
+    }
+    ASSERT_EQ(threw_a, threw_b) << round;
+    ASSERT_EQ(a.log, b.log) << round;
+    EXPECT_EQ(ra.fifo_credits(), rb.fifo_credits()) << round;
+    EXPECT_EQ(ra.stats().writes, rb.stats().writes) << round;
+    EXPECT_EQ(ra.stats().reads, rb.stats().reads) << round;
+    EXPECT_EQ(ra.stats().fifo_polls, rb.stats().fifo_polls) << round;
+  }
+  // Past the aperture: the words before it are written, then it throws, as word by word.
+  TraceBus a, b;
+  driver::Registers ra(a), rb(b);
+  const std::vector<uint32_t> words = {1, 2, 3, 4};
+  for (size_t i = 0; i < words.size(); ++i) {
+    try {
+      ra.write_memory(MEMORY_SIZE - 8 + 4 * static_cast<uint32_t>(i), words[i]);
+    } catch (const driver::DriverError&) {
+      break;
+    }
+  }
+  EXPECT_THROW(rb.write_memory(MEMORY_SIZE - 8, words.data(), words.size()), driver::DriverError);
+  EXPECT_EQ(a.log, b.log);
 }
