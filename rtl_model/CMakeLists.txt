@@ -3,7 +3,7 @@
 add_subdirectory(regs)
 
 add_library(rg1_core STATIC
-  core/fmath.cpp core/tnl.cpp core/clip.cpp core/setup.cpp core/raster.cpp
+  core/fmath.cpp core/tnl.cpp core/tnl_lanes.cpp core/clip.cpp core/setup.cpp core/raster.cpp
   core/pixel_pipe.cpp core/span_kernel.cpp core/samples.cpp core/fog.cpp core/resolve_unit.cpp core/color_tables.cpp
   chip/host_if.cpp chip/command_processor.cpp chip/functional_chip.cpp)
 target_link_libraries(rg1_core PUBLIC rg1_regs PRIVATE rg1_options)

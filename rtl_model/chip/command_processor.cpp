@@ -72,7 +72,7 @@ const ClipVertex& VertexCache::insert(uint32_t index, const ClipVertex& v, const
 void ShadedVertexMemo::begin_draw(bool enabled) {
   on_ = enabled;
   if (++draw_ == 0) {  // the stamps wrapped: forget them all
-    for (Entry& e : e_) e.draw = 0;
+    for (Entry& e : e_) e.draw = e.ahead = 0;
     draw_ = 1;
   }
 }
@@ -89,6 +89,21 @@ const ClipVertex* ShadedVertexMemo::insert(uint32_t index, const ClipVertex& v, 
   if (index >= e_.size()) e_.resize(std::min<size_t>(std::max<size_t>(size_t{index} + 1, e_.size() * 2), kMaxIndex));
   Entry& e = e_[index];
   e.v = v;
+  e.w = w;
+  e.draw = draw_;
+  e.slot = cache_slot;
+  e.code = code;
+  return &e.v;
+}
+
+void ShadedVertexMemo::mark_ahead(uint32_t index) {
+  if (index >= e_.size()) e_.resize(std::min<size_t>(std::max<size_t>(size_t{index} + 1, e_.size() * 2), kMaxIndex));
+  e_[index].ahead = draw_;
+}
+
+const ClipVertex* ShadedVertexMemo::commit(uint32_t index, uint32_t cache_slot, const core::WindowVertex& w,
+                                           uint32_t code) {
+  Entry& e = e_[index];
   e.w = w;
   e.draw = draw_;
   e.slot = cache_slot;
@@ -221,6 +236,47 @@ bool CommandProcessor::fetch_vertex(uint32_t index, core::VertexIn& v) {
   return true;
 }
 
+uint32_t CommandProcessor::shade_ahead(const DrawState& ds, const core::TnlLighting& lit, uint32_t from, uint32_t end) {
+  // A window of vertices, not the whole draw: their memo entries are still in the cache when the
+  // triangle loop reaches them.
+  constexpr int kWindow = 64;
+  const bool u32 = ib_format::WIDTH.get(reg(IB_FORMAT)) == static_cast<uint32_t>(ib_format::Width::U32);
+  const uint32_t ib = reg(IB_BASE), isize = u32 ? 4 : 2;
+  core::VertexIn vin[4];
+  uint32_t idx[4] = {};
+  core::ClipVertex out[4];
+  int n = 0, done = 0;
+  auto flush = [&] {
+    for (int i = n; i < 4; ++i) vin[i] = vin[0];  // padding: results unused
+    core::transform_and_light4(ds.tnl, lit, vin, out);
+    for (int i = 0; i < n; ++i) shaded_.ahead_vertex(idx[i]) = out[i];
+    done += n;
+    n = 0;
+  };
+  uint32_t pos = from;
+  for (; pos < end && done + n < kWindow; ++pos) {
+    // The loop reads this very address; an index that fails to read, lies past the memo, or
+    // whose vertex does not fetch is left to the loop, which faults or shades it as before.
+    const uint32_t at = ib + pos * isize;
+    uint32_t index = 0;
+    bool ok;
+    if (u32) {
+      ok = mem_.read32(at, index);
+    } else {
+      uint16_t i16 = 0;
+      ok = mem_.read16(at, i16);
+      index = i16;
+    }
+    if (!ok || !shaded_.keeps(index) || shaded_.find(index) || shaded_.ahead(index)) continue;
+    if (!fetch_vertex(index, vin[n])) continue;
+    shaded_.mark_ahead(index);
+    idx[n++] = index;
+    if (n == 4) flush();
+  }
+  if (n > 0) flush();
+  return pos;
+}
+
 void CommandProcessor::draw(uint32_t count, WorkItem& w) {
   const DrawState ds = decode_draw_state();
   const core::Clipper clipper(ds.setup.width, ds.setup.height);
@@ -250,6 +306,10 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
   // zero 216 bytes per triangle.
   ClipVertex copy[3];
   core::WindowVertex win[3];  // the corners' window transforms, kept by the cache or the memo
+  // Index positions below `ahead` have been read by shade_ahead(); at a miss from there on, the
+  // next window of vertices is shaded in lanes.
+  const uint32_t end = count - count % 3;
+  uint32_t ahead = 0;
   for (uint32_t first = 0; first + 3 <= count; first += 3) {
     TriangleWork tw;
     const TriangleReport report(observer_, tw);
@@ -290,17 +350,27 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
         ++w.cache_hits;
         continue;
       } else {
-        core::VertexIn vin;
-        ok = fetch_vertex(index, vin);
-        if (!ok) break;
-        const ClipVertex v = core::transform_and_light(ds.tnl, lighting, vin);
-        win[k] = core::to_window(v, ds.setup.width, ds.setup.height);
-        const uint32_t slot = cache.next_slot();
-        if (shaded_.insert(index, v, slot, win[k], clipper.outcode(v))) {
+        if (shaded_.keeps(index) && first + k >= ahead && !shaded_.ahead(index))
+          ahead = shade_ahead(ds, lighting, first + k, end);
+        if (shaded_.ahead(index)) {  // what the scalar T&L below would give, shaded in lanes
+          const ClipVertex& v = shaded_.vertex(index);
+          win[k] = core::to_window(v, ds.setup.width, ds.setup.height);
+          shaded_.commit(index, cache.next_slot(), win[k], clipper.outcode(v));
           in_memo[k] = true;
           cache.insert_tag(index);
         } else {
-          copy[k] = cache.insert(index, v, win[k]);
+          core::VertexIn vin;
+          ok = fetch_vertex(index, vin);
+          if (!ok) break;
+          const ClipVertex v = core::transform_and_light(ds.tnl, lighting, vin);
+          win[k] = core::to_window(v, ds.setup.width, ds.setup.height);
+          const uint32_t slot = cache.next_slot();
+          if (shaded_.insert(index, v, slot, win[k], clipper.outcode(v))) {
+            in_memo[k] = true;
+            cache.insert_tag(index);
+          } else {
+            copy[k] = cache.insert(index, v, win[k]);
+          }
         }
       }
       cnt_.add(Counter::VERTICES_SHADED);

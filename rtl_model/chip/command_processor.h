@@ -94,6 +94,19 @@ class ShadedVertexMemo {
   const core::ClipVertex* insert(uint32_t index, const core::ClipVertex& v, uint32_t cache_slot,
                                  const core::WindowVertex& w = {}, uint32_t code = 0);
   uint32_t clip_code(uint32_t index) const { return e_[index].code; }
+
+  // Shading ahead of the triangle loop (CommandProcessor::shade_ahead): a vertex T&L'd in lanes
+  // before the loop's first miss of its index, held apart from what find() knows until the miss
+  // commits it, so find(), the cache's tags and every counter move as without it. T&L is a
+  // pure function of the draw's state and the vertex, so a vertex shaded ahead and never
+  // committed (its triangle faulted first) changes nothing either.
+  bool ahead(uint32_t index) const { return on_ && index < e_.size() && e_[index].ahead == draw_; }
+  // Marks `index` as shaded ahead (keeps(index) must hold); its vertex is written through
+  // ahead_vertex(), which, like vertex(), a later mark_ahead() or insert() may move.
+  void mark_ahead(uint32_t index);
+  core::ClipVertex& ahead_vertex(uint32_t index) { return e_[index].v; }
+  // insert() of the vertex shaded ahead.
+  const core::ClipVertex* commit(uint32_t index, uint32_t cache_slot, const core::WindowVertex& w, uint32_t code);
   // The vertex find() returned, again (after an insert() that may have moved it).
   const core::ClipVertex& vertex(uint32_t index) const { return e_[index].v; }
   const core::WindowVertex& window(uint32_t index) const { return e_[index].w; }
@@ -108,6 +121,7 @@ class ShadedVertexMemo {
     uint32_t draw = 0;  // the draw that shaded v
     uint32_t slot = 0;  // the FIFO cache's slot it was last inserted at
     uint32_t code = 0;  // its clip outcode
+    uint32_t ahead = 0;  // the draw that shaded v ahead of its first miss
   };
   std::vector<Entry> e_;
   uint32_t draw_ = 0;
@@ -152,6 +166,10 @@ class CommandProcessor {
                        const core::WindowVertex* win = nullptr);  // win: to_window() of a, b, c, if known
   SpanWork span_counts() const;
   bool fetch_vertex(uint32_t index, core::VertexIn& v);
+  // Reads the draw's indices from position `from` (below `end`) on and T&Ls, four to a lane
+  // group, the next vertices the memo keeps but has neither shaded nor shaded ahead; returns the
+  // position after the last index read.
+  uint32_t shade_ahead(const DrawState& ds, const core::TnlLighting& lit, uint32_t from, uint32_t end);
 
   std::vector<uint32_t> state_;  // FIFO register words, indexed by address / 4
   core::VideoMemory mem_;

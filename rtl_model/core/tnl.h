@@ -102,4 +102,10 @@ V3 light_vertex(const TnlLighting& l, V3 p_eye, V3 n_eye);
 ClipVertex transform_and_light(const TnlState& s, const VertexIn& v);
 ClipVertex transform_and_light(const TnlState& s, const TnlLighting& l, const VertexIn& v);
 
+// The prepared transform_and_light() of four vertices at once, out[i] the same bits as
+// transform_and_light(s, l, in[i]): the same binary32 (and binary64 position) operations in the
+// same order, each lane a vertex, in SSE2 (tnl_lanes.cpp, Tnl.LanesMatchTheDefinition). `l` is
+// prepare_lighting(s).
+void transform_and_light4(const TnlState& s, const TnlLighting& l, const VertexIn in[4], ClipVertex out[4]);
+
 }  // namespace rg1::core
