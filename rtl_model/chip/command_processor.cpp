@@ -350,7 +350,7 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
         ++w.cache_hits;
         continue;
       } else {
-        if (shaded_.keeps(index) && first + k >= ahead && !shaded_.ahead(index))
+        if (shade_ahead_on_ && shaded_.keeps(index) && first + k >= ahead && !shaded_.ahead(index))
           ahead = shade_ahead(ds, lighting, first + k, end);
         if (shaded_.ahead(index)) {  // what the scalar T&L below would give, shaded in lanes
           const ClipVertex& v = shaded_.vertex(index);

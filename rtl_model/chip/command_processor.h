@@ -149,6 +149,9 @@ class CommandProcessor {
   // Replaces C++ cores with other implementations (the verilated RTL); a null slot is the core.
   // Not owned.
   void set_units(const core::PixelUnits& u) { units_ = u; }
+  // Off: every vertex is shaded at its miss by the scalar transform_and_light(), the reference
+  // the lanes of shade_ahead() are held to (ChipShadeAhead.*).
+  void set_shade_ahead(bool on) { shade_ahead_on_ = on; }
   // Receives the per-triangle and per-span work of every later draw; nullptr to stop.
   void set_observer(WorkObserver* o) { observer_ = o; }
 
@@ -183,6 +186,7 @@ class CommandProcessor {
   WorkObserver* observer_ = nullptr;
   VertexCache vertex_cache_;
   ShadedVertexMemo shaded_;
+  bool shade_ahead_on_ = true;
   // Scratch kept across triangles, since a fresh one is zeroed: the clipper's output (720
   // bytes) and the set-up triangle (about 600).
   core::ClipPolygon clip_poly_;

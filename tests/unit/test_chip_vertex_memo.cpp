@@ -44,6 +44,33 @@ TEST(ShadedVertexMemo, FindsOnlyWhatThisDrawShaded) {
   EXPECT_EQ(m.find(100000), nullptr);
 }
 
+// A vertex shaded ahead is held apart: find() does not know it until commit(), and the next draw
+// forgets it.
+TEST(ShadedVertexMemo, ShadedAheadIsFoundOnlyOnceCommitted) {
+  ShadedVertexMemo m;
+  m.begin_draw(true);
+  EXPECT_FALSE(m.ahead(9));
+  m.mark_ahead(9);
+  m.ahead_vertex(9) = vertex(3.0f);
+  EXPECT_TRUE(m.ahead(9));
+  EXPECT_EQ(m.find(9), nullptr);
+  m.mark_ahead(200000);  // grows: the vertex moves with the memo
+  EXPECT_EQ(m.vertex(9).a[rg1::core::kX], 3.0f);
+  const ClipVertex* kept = m.commit(9, 4, {}, 7);
+  ASSERT_NE(m.find(9), nullptr);
+  EXPECT_EQ(kept, m.find(9));
+  EXPECT_EQ(m.find(9)->clip[0], 3.0);
+  EXPECT_EQ(m.cache_slot(9), 4u);
+  EXPECT_EQ(m.clip_code(9), 7u);
+  m.begin_draw(true);
+  EXPECT_FALSE(m.ahead(9));
+  EXPECT_FALSE(m.ahead(200000));
+  EXPECT_EQ(m.find(9), nullptr);
+  m.begin_draw(false);
+  m.mark_ahead(5);
+  EXPECT_FALSE(m.ahead(5));  // off: nothing is held
+}
+
 TEST(ShadedVertexMemo, OffAndBeyondTheLimitRemembersNothing) {
   ShadedVertexMemo m;
   m.begin_draw(false);
