@@ -242,6 +242,12 @@ uint32_t CommandProcessor::shade_ahead(const DrawState& ds, const core::TnlLight
   constexpr int kWindow = 64;
   const bool u32 = ib_format::WIDTH.get(reg(IB_FORMAT)) == static_cast<uint32_t>(ib_format::Width::U32);
   const uint32_t ib = reg(IB_BASE), isize = u32 ? 4 : 2;
+  // The loop reads index i at the 32-bit address ib + i * isize; where the positions from..end
+  // lie in memory without that sum wrapping, they are read in place, else one by one as the
+  // loop does. An index that fails to read, lies past the memo, or whose vertex does not fetch
+  // is left to the loop, which faults or shades it as before.
+  const uint64_t lo = uint64_t{ib} + uint64_t{from} * isize, bytes = uint64_t{end - from} * isize;
+  const uint8_t* in_place = lo + bytes <= mem_.size() ? mem_.raw(static_cast<uint32_t>(lo)) : nullptr;  // position `from`
   core::VertexIn vin[4];
   uint32_t idx[4] = {};
   core::ClipVertex out[4];
@@ -255,20 +261,28 @@ uint32_t CommandProcessor::shade_ahead(const DrawState& ds, const core::TnlLight
   };
   uint32_t pos = from;
   for (; pos < end && done + n < kWindow; ++pos) {
-    // The loop reads this very address; an index that fails to read, lies past the memo, or
-    // whose vertex does not fetch is left to the loop, which faults or shades it as before.
-    const uint32_t at = ib + pos * isize;
     uint32_t index = 0;
-    bool ok;
-    if (u32) {
-      ok = mem_.read32(at, index);
+    if (in_place) {
+      if (u32) {
+        std::memcpy(&index, in_place + size_t{pos - from} * 4, 4);
+      } else {
+        uint16_t i16;
+        std::memcpy(&i16, in_place + size_t{pos - from} * 2, 2);
+        index = i16;
+      }
     } else {
-      uint16_t i16 = 0;
-      ok = mem_.read16(at, i16);
-      index = i16;
+      const uint32_t at = ib + pos * isize;
+      bool ok;
+      if (u32) {
+        ok = mem_.read32(at, index);
+      } else {
+        uint16_t i16 = 0;
+        ok = mem_.read16(at, i16);
+        index = i16;
+      }
+      if (!ok) continue;
     }
-    if (!ok || !shaded_.keeps(index) || shaded_.find(index) || shaded_.ahead(index)) continue;
-    if (!fetch_vertex(index, vin[n])) continue;
+    if (!shaded_.keeps(index) || !shaded_.unseen(index) || !fetch_vertex(index, vin[n])) continue;
     shaded_.mark_ahead(index);
     idx[n++] = index;
     if (n == 4) flush();
@@ -350,8 +364,8 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
         ++w.cache_hits;
         continue;
       } else {
-        if (shade_ahead_on_ && shaded_.keeps(index) && first + k >= ahead && !shaded_.ahead(index))
-          ahead = shade_ahead(ds, lighting, first + k, end);
+        // From `ahead` on, no position has been read ahead: shade the next window from here.
+        if (first + k >= ahead && shade_ahead_on_ && shaded_.keeps(index)) ahead = shade_ahead(ds, lighting, first + k, end);
         if (shaded_.ahead(index)) {  // what the scalar T&L below would give, shaded in lanes
           const ClipVertex& v = shaded_.vertex(index);
           win[k] = core::to_window(v, ds.setup.width, ds.setup.height);

@@ -101,6 +101,10 @@ class ShadedVertexMemo {
   // pure function of the draw's state and the vertex, so a vertex shaded ahead and never
   // committed (its triangle faulted first) changes nothing either.
   bool ahead(uint32_t index) const { return on_ && index < e_.size() && e_[index].ahead == draw_; }
+  // Neither find() nor ahead() knows it (for an index keeps() takes).
+  bool unseen(uint32_t index) const {
+    return index >= e_.size() || (e_[index].draw != draw_ && e_[index].ahead != draw_);
+  }
   // Marks `index` as shaded ahead (keeps(index) must hold); its vertex is written through
   // ahead_vertex(), which, like vertex(), a later mark_ahead() or insert() may move.
   void mark_ahead(uint32_t index);
