@@ -73,6 +73,7 @@ void ShadedVertexMemo::begin_draw(bool enabled) {
   on_ = enabled;
   if (++draw_ == 0) {  // the stamps wrapped: forget them all
     for (Entry& e : e_) e.draw = e.ahead = 0;
+    std::fill(seen_.begin(), seen_.end(), 0u);
     draw_ = 1;
   }
 }
@@ -86,7 +87,8 @@ void VertexCache::insert_tag(uint32_t index) {
 const ClipVertex* ShadedVertexMemo::insert(uint32_t index, const ClipVertex& v, uint32_t cache_slot,
                                            const core::WindowVertex& w, uint32_t code) {
   if (!on_ || index >= kMaxIndex) return nullptr;
-  if (index >= e_.size()) e_.resize(std::min<size_t>(std::max<size_t>(size_t{index} + 1, e_.size() * 2), kMaxIndex));
+  if (index >= e_.size()) grow(index);
+  seen_[index] = draw_;
   Entry& e = e_[index];
   e.v = v;
   e.w = w;
@@ -96,9 +98,15 @@ const ClipVertex* ShadedVertexMemo::insert(uint32_t index, const ClipVertex& v, 
   return &e.v;
 }
 
+void ShadedVertexMemo::grow(uint32_t index) {
+  const size_t n = std::min<size_t>(std::max<size_t>(size_t{index} + 1, e_.size() * 2), kMaxIndex);
+  e_.resize(n);
+  seen_.resize(n);
+}
+
 void ShadedVertexMemo::mark_ahead(uint32_t index) {
-  if (index >= e_.size()) e_.resize(std::min<size_t>(std::max<size_t>(size_t{index} + 1, e_.size() * 2), kMaxIndex));
-  e_[index].ahead = draw_;
+  if (index >= e_.size()) grow(index);
+  e_[index].ahead = seen_[index] = draw_;
 }
 
 const ClipVertex* ShadedVertexMemo::commit(uint32_t index, uint32_t cache_slot, const core::WindowVertex& w,
@@ -259,33 +267,40 @@ uint32_t CommandProcessor::shade_ahead(const DrawState& ds, const core::TnlLight
     done += n;
     n = 0;
   };
-  uint32_t pos = from;
-  for (; pos < end && done + n < kWindow; ++pos) {
-    uint32_t index = 0;
-    if (in_place) {
-      if (u32) {
-        std::memcpy(&index, in_place + size_t{pos - from} * 4, 4);
-      } else {
-        uint16_t i16;
-        std::memcpy(&i16, in_place + size_t{pos - from} * 2, 2);
-        index = i16;
-      }
-    } else {
-      const uint32_t at = ib + pos * isize;
-      bool ok;
-      if (u32) {
-        ok = mem_.read32(at, index);
-      } else {
-        uint16_t i16 = 0;
-        ok = mem_.read16(at, i16);
-        index = i16;
-      }
-      if (!ok) continue;
-    }
-    if (!shaded_.keeps(index) || !shaded_.unseen(index) || !fetch_vertex(index, vin[n])) continue;
+  // Every index read goes through `take`; the common case, indices in place, reads them in a
+  // loop of its own per width.
+  auto take = [&](uint32_t index) {
+    if (!shaded_.keeps(index) || !shaded_.unseen(index) || !fetch_vertex(index, vin[n])) return;
     shaded_.mark_ahead(index);
     idx[n++] = index;
     if (n == 4) flush();
+  };
+  uint32_t pos = from;
+  if (in_place && u32) {
+    for (; pos < end && done + n < kWindow; ++pos) {
+      uint32_t index;
+      std::memcpy(&index, in_place + size_t{pos - from} * 4, 4);
+      take(index);
+    }
+  } else if (in_place) {
+    for (; pos < end && done + n < kWindow; ++pos) {
+      uint16_t index;
+      std::memcpy(&index, in_place + size_t{pos - from} * 2, 2);
+      take(index);
+    }
+  } else {
+    for (; pos < end && done + n < kWindow; ++pos) {
+      uint32_t index = 0;
+      bool ok;
+      if (u32) {
+        ok = mem_.read32(ib + pos * isize, index);
+      } else {
+        uint16_t i16 = 0;
+        ok = mem_.read16(ib + pos * isize, i16);
+        index = i16;
+      }
+      if (ok) take(index);
+    }
   }
   if (n > 0) flush();
   return pos;

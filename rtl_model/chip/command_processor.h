@@ -101,10 +101,9 @@ class ShadedVertexMemo {
   // pure function of the draw's state and the vertex, so a vertex shaded ahead and never
   // committed (its triangle faulted first) changes nothing either.
   bool ahead(uint32_t index) const { return on_ && index < e_.size() && e_[index].ahead == draw_; }
-  // Neither find() nor ahead() knows it (for an index keeps() takes).
-  bool unseen(uint32_t index) const {
-    return index >= e_.size() || (e_[index].draw != draw_ && e_[index].ahead != draw_);
-  }
+  // Neither find() nor ahead() knows it (for an index keeps() takes): one look in a dense array
+  // of stamps, since shade_ahead() asks it of every index it reads.
+  bool unseen(uint32_t index) const { return index >= seen_.size() || seen_[index] != draw_; }
   // Marks `index` as shaded ahead (keeps(index) must hold); its vertex is written through
   // ahead_vertex(), which, like vertex(), a later mark_ahead() or insert() may move.
   void mark_ahead(uint32_t index);
@@ -127,7 +126,9 @@ class ShadedVertexMemo {
     uint32_t code = 0;  // its clip outcode
     uint32_t ahead = 0;  // the draw that shaded v ahead of its first miss
   };
+  void grow(uint32_t index);  // to hold `index`
   std::vector<Entry> e_;
+  std::vector<uint32_t> seen_;  // e_[i].draw or e_[i].ahead is draw_ iff seen_[i] is draw_
   uint32_t draw_ = 0;
   bool on_ = false;
 };
