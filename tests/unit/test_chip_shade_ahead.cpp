@@ -21,13 +21,13 @@ namespace {
 
 constexpr uint32_t kMemory = 1u << 20, kVb = 0x10000, kVertices = 400;
 
-struct Run {
+struct Outcome {
   std::vector<uint32_t> counters;
   uint32_t faults = 0;
   std::vector<uint8_t> memory;
 };
 
-Run run(uint32_t seed, uint32_t cache_entries, bool ahead) {
+Outcome draw_sequence(uint32_t seed, uint32_t cache_entries, bool ahead) {
   std::mt19937 rng(seed);
   auto pick = [&](uint32_t n) { return static_cast<uint32_t>(rng() % n); };
   auto uf = [&](float lo, float hi) { return std::uniform_real_distribution<float>(lo, hi)(rng); };
@@ -104,7 +104,7 @@ Run run(uint32_t seed, uint32_t cache_entries, bool ahead) {
     }
     reg(CMD_DRAW, cmd_draw::COUNT.put(count));
   }
-  Run r;
+  Outcome r;
   r.counters.assign(cp.counters().v.begin(), cp.counters().v.end());
   r.faults = cp.memory_faults();
   r.memory.assign(cp.memory().raw(0), cp.memory().raw(0) + 0x8000);  // colour and depth
@@ -117,7 +117,7 @@ TEST(ChipShadeAhead, CountersFaultsAndPixelsAreTheScalarPaths) {
   int drawn = 0;
   for (uint32_t seed = 1; seed <= 60; ++seed)
     for (uint32_t entries : {1u, 2u, 3u, 16u}) {
-      const Run lanes = run(seed, entries, true), scalar = run(seed, entries, false);
+      const Outcome lanes = draw_sequence(seed, entries, true), scalar = draw_sequence(seed, entries, false);
       ASSERT_EQ(lanes.counters, scalar.counters) << "seed " << seed << " cache " << entries;
       ASSERT_EQ(lanes.faults, scalar.faults) << "seed " << seed << " cache " << entries;
       ASSERT_TRUE(lanes.memory == scalar.memory) << "seed " << seed << " cache " << entries;
