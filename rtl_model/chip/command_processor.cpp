@@ -72,7 +72,8 @@ const ClipVertex& VertexCache::insert(uint32_t index, const ClipVertex& v, const
 void ShadedVertexMemo::begin_draw(bool enabled) {
   on_ = enabled;
   if (++draw_ == 0) {  // the stamps wrapped: forget them all
-    for (Entry& e : e_) e.draw = 0;
+    for (Entry& e : e_) e.draw = e.ahead = 0;
+    std::fill(seen_.begin(), seen_.end(), 0u);
     draw_ = 1;
   }
 }
@@ -86,9 +87,31 @@ void VertexCache::insert_tag(uint32_t index) {
 const ClipVertex* ShadedVertexMemo::insert(uint32_t index, const ClipVertex& v, uint32_t cache_slot,
                                            const core::WindowVertex& w, uint32_t code) {
   if (!on_ || index >= kMaxIndex) return nullptr;
-  if (index >= e_.size()) e_.resize(std::min<size_t>(std::max<size_t>(size_t{index} + 1, e_.size() * 2), kMaxIndex));
+  if (index >= e_.size()) grow(index);
+  seen_[index] = draw_;
   Entry& e = e_[index];
   e.v = v;
+  e.w = w;
+  e.draw = draw_;
+  e.slot = cache_slot;
+  e.code = code;
+  return &e.v;
+}
+
+void ShadedVertexMemo::grow(uint32_t index) {
+  const size_t n = std::min<size_t>(std::max<size_t>(size_t{index} + 1, e_.size() * 2), kMaxIndex);
+  e_.resize(n);
+  seen_.resize(n);
+}
+
+void ShadedVertexMemo::mark_ahead(uint32_t index) {
+  if (index >= e_.size()) grow(index);
+  e_[index].ahead = seen_[index] = draw_;
+}
+
+const ClipVertex* ShadedVertexMemo::commit(uint32_t index, uint32_t cache_slot, const core::WindowVertex& w,
+                                           uint32_t code) {
+  Entry& e = e_[index];
   e.w = w;
   e.draw = draw_;
   e.slot = cache_slot;
@@ -221,6 +244,68 @@ bool CommandProcessor::fetch_vertex(uint32_t index, core::VertexIn& v) {
   return true;
 }
 
+uint32_t CommandProcessor::shade_ahead(const DrawState& ds, const core::TnlLighting& lit, uint32_t from, uint32_t end) {
+  // A window of vertices, not the whole draw: their memo entries are still in the cache when the
+  // triangle loop reaches them.
+  constexpr int kWindow = 64;
+  const bool u32 = ib_format::WIDTH.get(reg(IB_FORMAT)) == static_cast<uint32_t>(ib_format::Width::U32);
+  const uint32_t ib = reg(IB_BASE), isize = u32 ? 4 : 2;
+  // The loop reads index i at the 32-bit address ib + i * isize; where the positions from..end
+  // lie in memory without that sum wrapping, they are read in place, else one by one as the
+  // loop does. An index that fails to read, lies past the memo, or whose vertex does not fetch
+  // is left to the loop, which faults or shades it as before.
+  const uint64_t lo = uint64_t{ib} + uint64_t{from} * isize, bytes = uint64_t{end - from} * isize;
+  const uint8_t* in_place = lo + bytes <= mem_.size() ? mem_.raw(static_cast<uint32_t>(lo)) : nullptr;  // position `from`
+  core::VertexIn vin[4];
+  uint32_t idx[4] = {};
+  core::ClipVertex out[4];
+  int n = 0, done = 0;
+  auto flush = [&] {
+    for (int i = n; i < 4; ++i) vin[i] = vin[0];  // padding: results unused
+    core::transform_and_light4(ds.tnl, lit, vin, out);
+    for (int i = 0; i < n; ++i) shaded_.ahead_vertex(idx[i]) = out[i];
+    done += n;
+    n = 0;
+  };
+  // Every index read goes through `take`; the common case, indices in place, reads them in a
+  // loop of its own per width.
+  auto take = [&](uint32_t index) {
+    if (!shaded_.keeps(index) || !shaded_.unseen(index) || !fetch_vertex(index, vin[n])) return;
+    shaded_.mark_ahead(index);
+    idx[n++] = index;
+    if (n == 4) flush();
+  };
+  uint32_t pos = from;
+  if (in_place && u32) {
+    for (; pos < end && done + n < kWindow; ++pos) {
+      uint32_t index;
+      std::memcpy(&index, in_place + size_t{pos - from} * 4, 4);
+      take(index);
+    }
+  } else if (in_place) {
+    for (; pos < end && done + n < kWindow; ++pos) {
+      uint16_t index;
+      std::memcpy(&index, in_place + size_t{pos - from} * 2, 2);
+      take(index);
+    }
+  } else {
+    for (; pos < end && done + n < kWindow; ++pos) {
+      uint32_t index = 0;
+      bool ok;
+      if (u32) {
+        ok = mem_.read32(ib + pos * isize, index);
+      } else {
+        uint16_t i16 = 0;
+        ok = mem_.read16(ib + pos * isize, i16);
+        index = i16;
+      }
+      if (ok) take(index);
+    }
+  }
+  if (n > 0) flush();
+  return pos;
+}
+
 void CommandProcessor::draw(uint32_t count, WorkItem& w) {
   const DrawState ds = decode_draw_state();
   const core::Clipper clipper(ds.setup.width, ds.setup.height);
@@ -250,6 +335,10 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
   // zero 216 bytes per triangle.
   ClipVertex copy[3];
   core::WindowVertex win[3];  // the corners' window transforms, kept by the cache or the memo
+  // Index positions below `ahead` have been read by shade_ahead(); at a miss from there on, the
+  // next window of vertices is shaded in lanes.
+  const uint32_t end = count - count % 3;
+  uint32_t ahead = 0;
   for (uint32_t first = 0; first + 3 <= count; first += 3) {
     TriangleWork tw;
     const TriangleReport report(observer_, tw);
@@ -290,17 +379,27 @@ void CommandProcessor::draw(uint32_t count, WorkItem& w) {
         ++w.cache_hits;
         continue;
       } else {
-        core::VertexIn vin;
-        ok = fetch_vertex(index, vin);
-        if (!ok) break;
-        const ClipVertex v = core::transform_and_light(ds.tnl, lighting, vin);
-        win[k] = core::to_window(v, ds.setup.width, ds.setup.height);
-        const uint32_t slot = cache.next_slot();
-        if (shaded_.insert(index, v, slot, win[k], clipper.outcode(v))) {
+        // From `ahead` on, no position has been read ahead: shade the next window from here.
+        if (first + k >= ahead && shade_ahead_on_ && shaded_.keeps(index)) ahead = shade_ahead(ds, lighting, first + k, end);
+        if (shaded_.ahead(index)) {  // what the scalar T&L below would give, shaded in lanes
+          const ClipVertex& v = shaded_.vertex(index);
+          win[k] = core::to_window(v, ds.setup.width, ds.setup.height);
+          shaded_.commit(index, cache.next_slot(), win[k], clipper.outcode(v));
           in_memo[k] = true;
           cache.insert_tag(index);
         } else {
-          copy[k] = cache.insert(index, v, win[k]);
+          core::VertexIn vin;
+          ok = fetch_vertex(index, vin);
+          if (!ok) break;
+          const ClipVertex v = core::transform_and_light(ds.tnl, lighting, vin);
+          win[k] = core::to_window(v, ds.setup.width, ds.setup.height);
+          const uint32_t slot = cache.next_slot();
+          if (shaded_.insert(index, v, slot, win[k], clipper.outcode(v))) {
+            in_memo[k] = true;
+            cache.insert_tag(index);
+          } else {
+            copy[k] = cache.insert(index, v, win[k]);
+          }
         }
       }
       cnt_.add(Counter::VERTICES_SHADED);
