@@ -57,6 +57,7 @@ void ApproxChip::use_memory(mem::MemCtlModel* model) {
 }
 
 void ApproxChip::record_vcd(const std::string& path) {
+  for (auto& s : stages_) s->wake_at_compute_end(true);
   vcd_ = std::make_unique<VcdTrace>("vcd", path, st_.cycle_ps, [this](VcdProbe& p) {
     p.state[kCp] = cp_.stats().state();
     for (int i = 0; i < kStageCount; ++i) p.state[kFirstStage + i] = stages_[static_cast<size_t>(i)]->stats().state();

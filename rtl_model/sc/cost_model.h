@@ -29,6 +29,20 @@ inline uint64_t div_width(uint64_t a, uint32_t d) {
   return d != 0 && (d & (d - 1)) == 0 ? a >> __builtin_ctz(d) : a / d;
 }
 
+// div_width() by one divisor, its shift found once: for the per-span terms, whose divisors (the
+// pixel pipes, the bus width) stay put for a draw.
+class WidthDivider {
+ public:
+  explicit WidthDivider(uint32_t d = 1)
+      : d_(d), shift_(d != 0 && (d & (d - 1)) == 0 ? __builtin_ctz(d) : -1) {}
+  uint64_t operator()(uint64_t a) const { return shift_ >= 0 ? a >> shift_ : a / d_; }
+  uint32_t divisor() const { return d_; }
+
+ private:
+  uint32_t d_;
+  int shift_;
+};
+
 // Samples spread over the pixel pipes: the busiest pipe sets the time.
 inline uint64_t pipe_cycles(uint64_t per_sample, uint64_t samples, uint32_t pipes) {
   return div_width(per_sample * samples + pipes - 1, pipes);
@@ -51,6 +65,13 @@ inline uint64_t memory_cycles(const MemoryParams& m, const MemTraffic& t) {
   const uint64_t beats = t.words ? t.words : div_width(t.bytes + m.bus_bytes - 1, m.bus_bytes);
   const uint32_t burst = m.burst_length ? m.burst_length : 1;
   return div_width(beats + burst - 1, burst) * burst + t.row_misses * m.row_miss_cycles;
+}
+// pipe_cycles() and bus_words() with their divisions found once.
+inline uint64_t pipe_cycles(const WidthDivider& pipes, uint64_t per_sample, uint64_t samples) {
+  return pipes(per_sample * samples + pipes.divisor() - 1);
+}
+inline uint64_t bus_words(const WidthDivider& bus, uint32_t addr, uint32_t len) {
+  return len == 0 ? 0 : bus(uint64_t{addr} + len - 1) - bus(addr) + 1;
 }
 // Bus words a burst over bytes [addr, addr + len) occupies.
 inline uint64_t bus_words(const MemoryParams& m, uint32_t addr, uint32_t len) {

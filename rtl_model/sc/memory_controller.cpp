@@ -58,8 +58,20 @@ void MemoryController::batch_shares(const std::vector<Client>& clients, const Wo
   if (!m_.request_order || mine == 0) return;
   // Summed per client over the replay and handed to the shares once.
   uint64_t misses[kClientCount] = {};
-  for (const MemRange& r : b.ranges)
-    if (mine >> r.client & 1u) misses[r.client] += pages_.touch(r.addr, r.bytes);
+  if (m_.banks <= RowTracer::kBanks) {
+    // The recorder followed the batch's accesses per unit (RowTracer): the clients asked for must
+    // be exactly one unit's, all of whose accesses are replayed together.
+    const int t = row_trace_of(clients.front());
+    uint32_t unit = 0;
+    for (int c = 0; c < kClientCount; ++c)
+      if (row_trace_of(static_cast<Client>(c)) == t) unit |= 1u << c;
+    if (t < 0 || mine != unit)
+      throw std::invalid_argument("a batch's memory share is replayed for one pipeline unit's clients at a time");
+    pages_.replay(b, t, misses);
+  } else {
+    for (const MemRange& r : b.ranges)
+      if (mine >> r.client & 1u) misses[r.client] += pages_.touch(r.addr, r.bytes);
+  }
   for (Share& s : shares_) s.t.row_misses += misses[s.client];
 }
 

@@ -22,11 +22,20 @@ void PipelineStage::run() {
     const uint64_t start = now_ps();
     const uint64_t compute_end = start + b.cycles[unit_] * cycle_ps_;
     const uint64_t mem_end = mem_.request_batch(clients_, b);
-    if (compute_end > start) wait(sc_time::from_value(compute_end - start));
     if (mem_end > compute_end) {
-      stats_.enter(kMemWait);  // the unit's own work is done; memory is not
-      wait(sc_time::from_value(mem_end - compute_end));
+      // The unit's own work is done at compute_end; memory is not. Nothing else happens at
+      // compute_end, so unless a wave trace samples the state there, the thread sleeps through it.
+      if (compute_end > start && wake_at_compute_end_) {
+        wait(sc_time::from_value(compute_end - start));
+        stats_.enter(kMemWait);
+        wait(sc_time::from_value(mem_end - compute_end));
+      } else {
+        stats_.enter_at(kMemWait, compute_end);
+        wait(sc_time::from_value(mem_end - start));
+      }
       regions_.at(b.region).unit[unit_].mem_wait += (mem_end - compute_end) / cycle_ps_;
+    } else if (compute_end > start) {
+      wait(sc_time::from_value(compute_end - start));
     }
     if (out_) {
       if (out_->full()) {

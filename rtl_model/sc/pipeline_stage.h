@@ -33,6 +33,9 @@ class PipelineStage : public sc_core::sc_module {
   const UnitStats& stats() const { return stats_; }
   UnitStats& stats() { return stats_; }
   bool has_work() const { return stats_.state() != kStarved || !in_.empty(); }
+  // Whether the thread wakes when its compute ends and memory has not: only a wave trace, which
+  // samples every unit's state each cycle in an order of its own, can tell (UnitStats::enter_at).
+  void wake_at_compute_end(bool on) { wake_at_compute_end_ = on; }
 
  private:
   void run();
@@ -46,6 +49,7 @@ class PipelineStage : public sc_core::sc_module {
   BatchSink* sink_;
   RegionLedger& regions_;
   UnitStats stats_;
+  bool wake_at_compute_end_ = false;
 };
 
 }  // namespace rg1::sc

@@ -47,6 +47,28 @@ struct MemRange {
   Client client = kZRead;
 };
 
+// What a request-order page model (DramPages) needs of a memory unit's accesses of one batch to
+// replay them exactly from whatever rows are open then. A bank's misses depend on the rows open
+// before only through the bank's first access: after that, each access that enters another row
+// than the bank's last is a miss in any state. So per unit and bank touched the batch keeps the
+// first row, who opened it and the last row (a BankRows), and per client the misses after the
+// first accesses (WorkBatch::row_changes). DramPages::trace() builds them, replay() plays them.
+struct BankRows {
+  uint32_t first = 0, last = 0;
+  uint8_t unit = 0;  // row_trace_of() of the client
+  uint8_t bank = 0;
+  Client client = kZRead;  // the first access's
+};
+
+// The memory clients of each pipeline unit, numbered: the accesses the unit's share of a batch
+// replays together, in issue order; -1 for a client no pipeline unit issues.
+inline int row_trace_of(Client c) {
+  static const int8_t t[kClientCount] = {1, 1, 2, 2, 0, -1, -1};
+  return t[c];
+}
+inline int row_trace_of_unit(int u) { return u == kTnl ? 0 : u == kZunit ? 1 : u == kColor ? 2 : -1; }
+constexpr int kRowTraces = 3;
+
 struct WorkBatch {
   uint32_t draw = 0;       // 1-based draw number, 0 for clears and resolves
   uint32_t region = 0;     // the command's entry in the region ledger (region_stats.h)
@@ -58,8 +80,11 @@ struct WorkBatch {
   // addresses the units touch, in the order they issue them, port = port_of(client). Empty
   // otherwise, so the arithmetic path copies nothing.
   std::vector<mem::Burst> bursts;
-  // With MemoryParams::request_order: the batch's accesses, for the controller's page model. Empty
-  // otherwise.
+  // With MemoryParams::request_order: the batch's accesses for the controller's page model, per
+  // unit (row_trace_of()), as BankRows and row changes; with more banks than a trace follows
+  // (DramPages::kTraceBanks), each access in `ranges` instead. Empty otherwise.
+  std::vector<BankRows> bank_rows;
+  uint32_t row_changes[kClientCount] = {};
   std::vector<MemRange> ranges;
 };
 

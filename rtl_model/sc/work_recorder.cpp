@@ -15,7 +15,7 @@ uint64_t ceil_div(uint64_t a, uint64_t b) { return (a + b - 1) / b; }
 }  // namespace
 
 WorkRecorder::WorkRecorder(const TimingConfig& cfg, const chip::CommandProcessor& cp)
-    : cfg_(cfg), cp_(cp), pages_(cfg.memory) {}
+    : cfg_(cfg), cp_(cp), pages_(cfg.memory), tracer_(cfg.memory), traces_(tracer_.usable()) {}
 
 void WorkRecorder::record_bursts(const mem::MemCtlConfig* mc) {
   bursts_ = mc != nullptr;
@@ -36,6 +36,7 @@ void WorkRecorder::start_draw(uint32_t draw_number, uint32_t indices) {
   out_.reserve(std::min(batches, kMaxReserved));
   cur_ = WorkBatch{};
   cur_.draw = draw_;
+  tracer_.discard();
 }
 
 void WorkRecorder::draw_begin(const chip::DrawState& ds) {
@@ -51,6 +52,15 @@ void WorkRecorder::draw_begin(const chip::DrawState& ds) {
   walks_ = ds.aa ? static_cast<uint32_t>(ds.pattern.count) : 1;
   zb_ = core::depth_bytes(ds.pixel.z24);
   cb_ = core::color_bytes(ds.pixel.rgb565);
+  pipes_ = WidthDivider(cfg_.pixel_pipes);
+  bus_ = WidthDivider(cfg_.memory.bus_bytes);
+  timed_span_units_ = timed_[kZunit] || timed_[kColor];
+  trace_spans_ = traces_ && cfg_.memory.request_order != 0;
+  auto pow2 = [](uint32_t v) { return v != 0 && (v & (v - 1)) == 0; };
+  fast_span_ = !any_span_only_ && pow2(cfg_.pixel_pipes) && pow2(cfg_.memory.bus_bytes) && !timed_[kRaster] && !timed_span_units_ &&
+               !fog_timed_ && !bursts_ && trace_spans_ && cfg_.memory.span_words != 0;
+  pipe_shift_ = pow2(cfg_.pixel_pipes) ? __builtin_ctz(cfg_.pixel_pipes) : 0;
+  bus_shift_ = pow2(cfg_.memory.bus_bytes) ? __builtin_ctz(cfg_.memory.bus_bytes) : 0;
   for (int u = 0; u < kUnitCount; ++u)
     if (timed_[u]) clocks_seen_[u] = timed_[u]->clocks();
   index_at_ = cp_.reg(IB_BASE);
@@ -59,64 +69,108 @@ void WorkRecorder::draw_begin(const chip::DrawState& ds) {
 }
 
 void WorkRecorder::span(const core::Span& s, const core::PixelState& ps, const chip::SpanWork& w) {
+  if (!fast_span_) return any_span(s, ps, w);
+  // any_span() on the default board's path (draw_begin()): the cost models' cycles, shifts for
+  // the divisions, no unit with its own clocks, the words counted, the accesses followed by the
+  // tracer, no bursts. (The rtl fidelity's units with clocks take any_span().)
   const uint32_t n = static_cast<uint32_t>(s.x1 - s.x0);
-  const uint32_t pipes = cfg_.pixel_pipes;
-  // The cost model's cycles for the span's units, each replaced by the clocks of a unit that
-  // keeps its own time.
-  uint64_t cycles[kUnitCount] = {};
-  // An interpolator that keeps its own time walks the whole triangle before its first span is
-  // shaded: its clocks are read per triangle (triangle()), none here.
-  if (!timed_[kRaster]) cur_.cycles[kRaster] += raster_span_cycles(cfg_.cost, n, pipes);
-  cycles[kZunit] = cfg_.cost.z_per_span + pipe_cycles(cfg_.cost.z_per_sample, n, pipes);
-  if (w.written) cycles[kColor] = cfg_.cost.color_per_span + pipe_cycles(cfg_.cost.color_per_sample, w.written, pipes);
-  for (int u = kZunit; u <= kColor; ++u) {
-    if (const TimedUnit* t = timed_[u]) {
-      const uint64_t now = t->clocks();
-      cycles[u] = now - clocks_seen_[u];
-      clocks_seen_[u] = now;
+  const CostParams& p = cfg_.cost;
+  const int pipe_shift = pipe_shift_;
+  const uint64_t up = cfg_.pixel_pipes - 1;  // rounds up to whole cycles
+  cur_.cycles[kRaster] += p.raster_per_span + ((n + up) >> pipe_shift);
+  uint64_t z = p.z_per_span + ((uint64_t{p.z_per_sample} * n + up) >> pipe_shift);
+  if (w.written) cur_.cycles[kColor] += p.color_per_span + ((uint64_t{p.color_per_sample} * w.written + up) >> pipe_shift);
+  if (ps.fog) {
+    const uint64_t fog = p.fog_per_span + ((uint64_t{p.fog_per_sample} * n + up) >> pipe_shift);
+    fog_busy_ += fog;
+    if (fog > z) z = fog;
+  }
+  cur_.cycles[kZunit] += z;
+  const uint32_t y = static_cast<uint32_t>(s.y), x0 = static_cast<uint32_t>(s.x0);
+  const int bus_shift = bus_shift_;
+  if (depth_read_ || w.z_writes) {
+    const uint32_t zaddr = ps.depth_base + y * ps.depth_pitch + x0 * zb_, zlen = n * zb_;
+    const uint64_t zwords = zlen ? ((uint64_t{zaddr} + zlen - 1) >> bus_shift) - (zaddr >> bus_shift) + 1 : 0;
+    if (depth_read_) {
+      cur_.mem[kZRead].bytes += zlen;
+      if (draw_order_pages_) cur_.mem[kZRead].row_misses += pages_.touch(zaddr, zlen);
+      cur_.mem[kZRead].words += zwords;
+      tracer_.access(1, kZRead, zaddr, zlen);
     }
+    if (w.z_writes) {
+      cur_.mem[kZWrite].bytes += uint64_t{w.z_writes} * zb_;
+      if (draw_order_pages_) cur_.mem[kZWrite].row_misses += pages_.touch(zaddr, zlen);
+      cur_.mem[kZWrite].words += zwords;
+      tracer_.access(1, kZWrite, zaddr, zlen);
+    }
+  }
+  if (w.written) {
+    const uint32_t caddr = ps.color_base + y * ps.color_pitch + x0 * cb_, clen = n * cb_;
+    cur_.mem[kColorWrite].bytes += uint64_t{w.written} * cb_;
+    if (draw_order_pages_) cur_.mem[kColorWrite].row_misses += pages_.touch(caddr, clen);
+    if (clen) cur_.mem[kColorWrite].words += ((uint64_t{caddr} + clen - 1) >> bus_shift) - (caddr >> bus_shift) + 1;
+    tracer_.access(2, kColorWrite, caddr, clen);
+  }
+}
+
+void WorkRecorder::any_span(const core::Span& s, const core::PixelState& ps, const chip::SpanWork& w) {
+  const uint32_t n = static_cast<uint32_t>(s.x1 - s.x0);
+  const CostParams& p = cfg_.cost;
+  // The cost model's cycles for the span's units, each replaced by the clocks of a unit that
+  // keeps its own time. An interpolator that keeps its own time walks the whole triangle before
+  // its first span is shaded: its clocks are read per triangle (triangle()), none here.
+  if (!timed_[kRaster]) cur_.cycles[kRaster] += p.raster_per_span + pipe_cycles(pipes_, 1, n);
+  uint64_t z = p.z_per_span + pipe_cycles(pipes_, p.z_per_sample, n);
+  uint64_t color = w.written ? p.color_per_span + pipe_cycles(pipes_, p.color_per_sample, w.written) : 0;
+  if (timed_span_units_) {
+    if (timed_[kZunit]) z = clocks_since(kZunit);
+    if (timed_[kColor]) color = clocks_since(kColor);
   }
   // The fog unit computes every sample's amount beside the Z unit, in its stage, which takes the
   // longer of the two.
   if (ps.fog) {
-    uint64_t fog = cfg_.cost.fog_per_span + pipe_cycles(cfg_.cost.fog_per_sample, n, pipes);
+    uint64_t fog = p.fog_per_span + pipe_cycles(pipes_, p.fog_per_sample, n);
     if (fog_timed_) {
       const uint64_t now = fog_timed_->clocks();
       fog = now - fog_seen_;
       fog_seen_ = now;
     }
     fog_busy_ += fog;
-    if (fog > cycles[kZunit]) cycles[kZunit] = fog;
+    if (fog > z) z = fog;
   }
-  for (int u = kZunit; u <= kColor; ++u) cur_.cycles[u] += cycles[u];
+  cur_.cycles[kZunit] += z;
+  cur_.cycles[kColor] += color;
   // The span's bursts in the order the back end issues them: read the Z run, write it back,
   // write the colour run. Writes of a partly failing span still open the span's rows.
   const uint32_t y = static_cast<uint32_t>(s.y), x0 = static_cast<uint32_t>(s.x0);
-  const uint32_t zaddr = ps.depth_base + y * ps.depth_pitch + x0 * zb_;
-  const uint32_t caddr = ps.color_base + y * ps.color_pitch + x0 * cb_;
-  // With span_words each burst costs the bus words it covers (a write: the span's whole run).
-  const MemoryParams& m = cfg_.memory;
-  const bool ranges = m.request_order != 0;
-  if (depth_read_) {
-    cur_.mem[kZRead].bytes += uint64_t{n} * zb_;
-    cur_.mem[kZRead].row_misses += touch(zaddr, n * zb_);
-    if (m.span_words) cur_.mem[kZRead].words += bus_words(m, zaddr, n * zb_);
-    if (bursts_) bursts(kZRead, false, zaddr, n * zb_);
-    range(cur_, kZRead, zaddr, n * zb_, ranges);
-  }
-  if (w.z_writes) {
-    cur_.mem[kZWrite].bytes += uint64_t{w.z_writes} * zb_;
-    cur_.mem[kZWrite].row_misses += touch(zaddr, n * zb_);
-    if (m.span_words) cur_.mem[kZWrite].words += bus_words(m, zaddr, n * zb_);
-    if (bursts_) bursts(kZWrite, true, zaddr, n * zb_);
-    range(cur_, kZWrite, zaddr, n * zb_, ranges);
+  // With span_words each burst costs the bus words it covers (a write: the span's whole run);
+  // the Z read and the Z write cover the same run.
+  const bool words = cfg_.memory.span_words != 0;
+  if (depth_read_ || w.z_writes) {
+    const uint32_t zaddr = ps.depth_base + y * ps.depth_pitch + x0 * zb_, zlen = n * zb_;
+    const uint64_t zwords = words ? bus_words(bus_, zaddr, zlen) : 0;
+    if (depth_read_) {
+      cur_.mem[kZRead].bytes += zlen;
+      cur_.mem[kZRead].row_misses += touch(zaddr, zlen);
+      cur_.mem[kZRead].words += zwords;
+      if (bursts_) bursts(kZRead, false, zaddr, zlen);
+      span_range(1, kZRead, zaddr, zlen);
+    }
+    if (w.z_writes) {
+      cur_.mem[kZWrite].bytes += uint64_t{w.z_writes} * zb_;
+      cur_.mem[kZWrite].row_misses += touch(zaddr, zlen);
+      cur_.mem[kZWrite].words += zwords;
+      if (bursts_) bursts(kZWrite, true, zaddr, zlen);
+      span_range(1, kZWrite, zaddr, zlen);
+    }
   }
   if (w.written) {
+    const uint32_t caddr = ps.color_base + y * ps.color_pitch + x0 * cb_, clen = n * cb_;
     cur_.mem[kColorWrite].bytes += uint64_t{w.written} * cb_;
-    cur_.mem[kColorWrite].row_misses += touch(caddr, n * cb_);
-    if (m.span_words) cur_.mem[kColorWrite].words += bus_words(m, caddr, n * cb_);
-    if (bursts_) bursts(kColorWrite, true, caddr, n * cb_);
-    range(cur_, kColorWrite, caddr, n * cb_, ranges);
+    cur_.mem[kColorWrite].row_misses += touch(caddr, clen);
+    if (words) cur_.mem[kColorWrite].words += bus_words(bus_, caddr, clen);
+    if (bursts_) bursts(kColorWrite, true, caddr, clen);
+    span_range(2, kColorWrite, caddr, clen);
   }
 }
 
@@ -158,8 +212,9 @@ void WorkRecorder::close_batch(bool last) {
     bursts(kVertex, false, index_at_, ib);
     bursts(kVertex, false, vertex_at_, vb);
   }
-  range(cur_, kVertex, index_at_, ib, m.request_order != 0);
-  range(cur_, kVertex, vertex_at_, vb, m.request_order != 0);
+  range(cur_, kVertex, index_at_, ib);
+  range(cur_, kVertex, vertex_at_, vb);
+  end_ranges(cur_);
   if (m.span_words) v.words = bus_words(m, index_at_, ib) + bus_words(m, vertex_at_, vb);
   index_at_ += ib;
   vertex_at_ += vb;
@@ -181,6 +236,7 @@ WorkBatch WorkRecorder::clear_batch(uint32_t what) {
   const chip::DrawState ds = cp_.decode_draw_state();
   WorkBatch b;
   b.last = true;
+  tracer_.discard();  // a clear comes between draws: nothing is under way
   const uint32_t w = static_cast<uint32_t>(ds.setup.width), h = static_cast<uint32_t>(ds.setup.height);
   const uint32_t planes = static_cast<uint32_t>(ds.pattern.count);
   // A clear fills whole memory words, one per cycle: the fill rate is the memory's.
@@ -189,15 +245,16 @@ WorkBatch WorkRecorder::clear_batch(uint32_t what) {
     b.mem[kColorWrite] = {bytes, touch(ds.pixel.color_base, bytes), words_of(ds.pixel.color_base, bytes)};
     b.cycles[kColor] = ceil_div(bytes, cfg_.memory.bus_bytes);
     if (bursts_) mem::split_bursts(mem::kPortColorWrite, true, ds.pixel.color_base, bytes, mc_, b.bursts);
-    range(b, kColorWrite, ds.pixel.color_base, bytes, cfg_.memory.request_order != 0);
+    range(b, kColorWrite, ds.pixel.color_base, bytes);
   }
   if (cmd_clear::DEPTH.get(what)) {
     const uint32_t bytes = w * core::depth_bytes(ds.pixel.z24) * h * planes;
     b.mem[kZWrite] = {bytes, touch(ds.pixel.depth_base, bytes), words_of(ds.pixel.depth_base, bytes)};
     b.cycles[kZunit] = ceil_div(bytes, cfg_.memory.bus_bytes);
     if (bursts_) mem::split_bursts(mem::kPortZWrite, true, ds.pixel.depth_base, bytes, mc_, b.bursts);
-    range(b, kZWrite, ds.pixel.depth_base, bytes, cfg_.memory.request_order != 0);
+    range(b, kZWrite, ds.pixel.depth_base, bytes);
   }
+  end_ranges(b);
   return b;
 }
 
@@ -208,6 +265,7 @@ bool WorkRecorder::resolve_batch(const chip::WorkItem& w, WorkBatch& b) {
   const uint64_t samples = uint64_t{w.resolved_pixels} * static_cast<uint64_t>(ds.pattern.count);
   b = WorkBatch{};
   b.last = true;
+  tracer_.discard();  // a resolve comes between draws: nothing is under way
   // Colour write reads one sample a cycle per pipe and writes the pixel; sample planes and the
   // output stream through memory a row at a time. A box filter reads every sample; quincunx
   // reads the centre and two corners a pixel, sharing the other corner pair with the pixel
@@ -238,14 +296,15 @@ bool WorkRecorder::resolve_batch(const chip::WorkItem& w, WorkBatch& b) {
       for (int s = 0; s < ds.pattern.count; ++s) {
         const uint32_t at = ds.pixel.color_base + static_cast<uint32_t>(s) * ds.color_plane_bytes + y * ds.pixel.color_pitch;
         if (bursts_) mem::split_bursts(mem::kPortColorRead, false, at, w_px * cb, mc_, b.bursts);
-        range(b, kColorRead, at, w_px * cb, ranges);
+        range(b, kColorRead, at, w_px * cb);
         b.mem[kColorRead].words += words_of(at, w_px * cb);
       }
       if (bursts_) mem::split_bursts(mem::kPortColorWrite, true, out_base + y * out_pitch, w_px * cb, mc_, b.bursts);
-      range(b, kColorWrite, out_base + y * out_pitch, w_px * cb, ranges);
+      range(b, kColorWrite, out_base + y * out_pitch, w_px * cb);
       b.mem[kColorWrite].words += words_of(out_base + y * out_pitch, w_px * cb);
     }
   }
+  end_ranges(b);
   return true;
 }
 

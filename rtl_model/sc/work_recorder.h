@@ -60,6 +60,10 @@ class WorkRecorder final : public chip::WorkObserver {
   void count_region_memory(bool on) { draw_order_pages_ = on || cfg_.memory.request_order == 0; }
   bool counts_region_memory() const { return draw_order_pages_; }
 
+  // Tests: every span through the general path (any_span()), the one span()'s default-board path
+  // must equal.
+  void use_any_span(bool on) { any_span_only_ = on; }
+
   void draw_begin(const chip::DrawState& ds) override;
   void span(const core::Span& s, const core::PixelState& ps, const chip::SpanWork& w) override;
   void triangle(const chip::TriangleWork& t) override;
@@ -74,15 +78,34 @@ class WorkRecorder final : public chip::WorkObserver {
   uint64_t words_of(uint32_t addr, uint32_t bytes) const {
     return cfg_.memory.span_words ? bus_words(cfg_.memory, addr, bytes) : 0;
   }
-  // An access for the request-order page model (MemoryParams::request_order), else nothing.
-  static void range(WorkBatch& b, Client c, uint32_t addr, uint64_t bytes, bool on) {
-    if (on && bytes) b.ranges.push_back({addr, static_cast<uint32_t>(bytes), c});
+  // An access for the request-order page model (MemoryParams::request_order), else nothing: in
+  // the tracer (WorkBatch::bank_rows, once the batch ends), or with more banks than it follows
+  // as a range of its own.
+  void range(WorkBatch& b, Client c, uint32_t addr, uint64_t bytes) {
+    if (cfg_.memory.request_order == 0 || bytes == 0) return;
+    if (traces_)
+      tracer_.access(c, addr, static_cast<uint32_t>(bytes));
+    else
+      b.ranges.push_back({addr, static_cast<uint32_t>(bytes), c});
+  }
+  // range() of a span's access, for cur_; u = row_trace_of(c).
+  __attribute__((always_inline)) void span_range(int u, Client c, uint32_t addr, uint32_t bytes) {
+    if (trace_spans_)
+      tracer_.access(u, c, addr, bytes);
+    else
+      range(cur_, c, addr, bytes);
+  }
+  // The end of batch b's accesses: what the tracer followed goes into b.
+  void end_ranges(WorkBatch& b) {
+    if (traces_ && cfg_.memory.request_order != 0) tracer_.finish(b);
   }
 
   const TimingConfig& cfg_;
   const chip::CommandProcessor& cp_;
   DramPages pages_;
   bool draw_order_pages_ = true;
+  RowTracer tracer_;
+  const bool traces_;  // tracer_.usable()
   std::vector<WorkBatch> out_;
   WorkBatch cur_;
   uint32_t draw_ = 0;
@@ -92,6 +115,22 @@ class WorkRecorder final : public chip::WorkObserver {
   bool depth_read_ = true;
   uint32_t zb_ = 2, cb_ = 4;
   uint32_t walks_ = 1;  // interpolator walks per piece: the sample offsets under AA
+  // The draw's divisors and whether a span reads any unit's clocks (span()).
+  WidthDivider pipes_, bus_;
+  bool timed_span_units_ = false;
+  bool trace_spans_ = false;  // request_order with the tracer
+  // span() on the default board: powers of two, no unit's clocks, no bursts, request order with
+  // the tracer, words counted; any_span() for everything else.
+  bool fast_span_ = false, any_span_only_ = false;
+  int pipe_shift_ = 0, bus_shift_ = 0;
+  __attribute__((noinline)) void any_span(const core::Span& s, const core::PixelState& ps, const chip::SpanWork& w);
+  // The clocks unit u counted since they were last read.
+  uint64_t clocks_since(int u) {
+    const uint64_t now = timed_[u]->clocks();
+    const uint64_t d = now - clocks_seen_[u];
+    clocks_seen_[u] = now;
+    return d;
+  }
   std::array<const TimedUnit*, kUnitCount> timed_{};
   std::array<uint64_t, kUnitCount> clocks_seen_{};
   const TimedUnit* fog_timed_ = nullptr;

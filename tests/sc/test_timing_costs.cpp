@@ -2,8 +2,14 @@
 // what it should.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <random>
+#include <utility>
+#include <vector>
+
 #include "rtl_model/sc/cost_model.h"
 #include "rtl_model/sc/dram_pages.h"
+#include "rtl_model/sc/work_recorder.h"
 #include "tests/sc/approx_test_util.h"
 
 using namespace rg1;
@@ -97,6 +103,191 @@ TEST(Timing, PagesMissOnceAndBanksKeepTheirRows) {
   EXPECT_EQ(pages.touch(2048, 16), 0u);     // bank 1 kept row 1
   EXPECT_EQ(pages.touch(0, 0), 0u);
   EXPECT_EQ(sc::memory_cycles(m, {800, 2}), 100u + 2 * m.row_miss_cycles);
+}
+
+// A batch's accesses followed by a RowTracer (the recorder) and replayed per unit (the
+// controller) open the same rows and count the same misses per client as touching each access in
+// issue order, as the controller replayed WorkBatch::ranges before: random geometries (rows and
+// banks not powers of two too), random open rows, accesses of one to several rows, touches of
+// other clients (scanout, host) between the units' replays, and batches the tracer discards.
+TEST(Timing, RowTracesReplayAsTheirAccessesTouchedInOrder) {
+  std::mt19937 rng(20261225);
+  auto pick = [&](uint32_t lo, uint32_t hi) { return std::uniform_int_distribution<uint32_t>(lo, hi)(rng); };
+  const uint32_t rows[] = {256, 1000, 2048, 3000, 16384};
+  const sc::Client unit_clients[sc::kRowTraces][2] = {
+      {sc::kVertex, sc::kVertex}, {sc::kZRead, sc::kZWrite}, {sc::kColorRead, sc::kColorWrite}};
+  uint64_t checked = 0, missed = 0;
+  for (int round = 0; round < 400; ++round) {
+    sc::MemoryParams m;
+    m.row_bytes = rows[pick(0, 4)];
+    m.banks = pick(1, sc::RowTracer::kBanks);
+    sc::DramPages ref(m), fast(m);
+    sc::RowTracer tracer(m);
+    ASSERT_TRUE(tracer.usable());
+    // Addresses within a few rows' worth of each other, so rows repeat and banks collide.
+    const uint32_t window = m.row_bytes * m.banks * pick(1, 3);
+    const uint32_t base = pick(0, 1u << 24);
+    auto access = [&](uint32_t max_rows) {
+      const uint32_t addr = base + pick(0, window);
+      return std::pair<uint32_t, uint32_t>(addr, pick(0, m.row_bytes * max_rows));
+    };
+    for (int i = 0; i < 20; ++i) {
+      const auto [a, n] = access(2);
+      ASSERT_EQ(ref.touch(a, n), fast.touch(a, n));
+    }
+    for (int batch = 0; batch < 30; ++batch) {
+      sc::WorkBatch b;
+      std::vector<sc::MemRange> issued;
+      const int accesses = static_cast<int>(pick(0, 60));
+      for (int i = 0; i < accesses; ++i) {
+        const sc::Client c = unit_clients[pick(0, sc::kRowTraces - 1)][pick(0, 1)];
+        const auto [a, n] = access(pick(0, 9) == 0 ? 6 : 1);
+        tracer.access(c, a, n);
+        issued.push_back({a, n, c});
+      }
+      if (pick(0, 15) == 0) {  // dropped, as a draw that never ended
+        tracer.discard();
+        continue;
+      }
+      tracer.finish(b);
+      EXPECT_LE(b.bank_rows.size(), sc::kRowTraces * m.banks);
+      // The units' shares in a random order, a scanout or host access between some of them.
+      int order[sc::kRowTraces] = {0, 1, 2};
+      std::shuffle(order, order + sc::kRowTraces, rng);
+      for (int t : order) {
+        uint64_t want[sc::kClientCount] = {}, got[sc::kClientCount] = {};
+        for (const sc::MemRange& r : issued)
+          if (sc::row_trace_of(r.client) == t) want[r.client] += ref.touch(r.addr, r.bytes);
+        fast.replay(b, t, got);
+        for (int c = 0; c < sc::kClientCount; ++c) {
+          ASSERT_EQ(got[c], want[c]) << "round " << round << " batch " << batch << " unit " << t << " client " << c;
+          missed += got[c];
+        }
+        ++checked;
+        if (pick(0, 1)) {
+          const auto [a, n] = access(2);
+          ASSERT_EQ(ref.touch(a, n), fast.touch(a, n));
+        }
+      }
+    }
+    // Both models end with the same rows open: every bank's row probed in turn.
+    for (uint32_t r = 0; r < 2 * m.banks; ++r) {
+      const uint32_t a = base + r * m.row_bytes;
+      ASSERT_EQ(ref.touch(a, 1), fast.touch(a, 1));
+    }
+  }
+  EXPECT_GT(missed, checked);  // the vectors do miss, often
+}
+
+// span()'s default-board path gives the batches the general path gives: random spans (runs,
+// rows, bases, pitches, Z and colour formats, depth functions, fog, failed and written samples)
+// on random boards (pipes, bus widths, rows and banks; the general path's own boards too), with
+// the draw-order pages kept or not.
+TEST(Timing, SpanFastPathRecordsWhatTheGeneralPathRecords) {
+  std::mt19937 rng(1225);
+  auto pick = [&](uint32_t lo, uint32_t hi) { return std::uniform_int_distribution<uint32_t>(lo, hi)(rng); };
+  const chip::CommandProcessor cp(1u << 20);
+  uint64_t spans = 0;
+  for (int round = 0; round < 600; ++round) {
+    sc::TimingConfig cfg;
+    const uint32_t pipes[] = {1, 2, 3, 4}, bus[] = {2, 4, 8, 16, 32, 12}, rows[] = {256, 2048, 3000, 16384};
+    cfg.pixel_pipes = pipes[pick(0, 3)];
+    cfg.memory.bus_bytes = bus[pick(0, 5)];
+    cfg.memory.row_bytes = rows[pick(0, 3)];
+    cfg.memory.banks = pick(1, 20);  // above 16: every access in WorkBatch::ranges
+    cfg.memory.span_words = pick(0, 3) != 0;
+    cfg.batch_triangles = pick(1, 8);
+    cfg.cost.z_per_sample = pick(1, 3);
+    cfg.cost.color_per_sample = pick(1, 3);
+    cfg.cost.fog_per_sample = pick(1, 3);
+    cfg.cost.raster_per_span = pick(0, 2);
+    sc::WorkRecorder fast(cfg, cp), general(cfg, cp);
+    general.use_any_span(true);
+    const bool regions = pick(0, 1);
+    fast.count_region_memory(regions);
+    general.count_region_memory(regions);
+    chip::DrawState ds;
+    ds.pixel.z24 = pick(0, 1);
+    ds.pixel.rgb565 = pick(0, 1);
+    ds.pixel.depth_test = pick(0, 3) != 0;
+    ds.pixel.depth_func = static_cast<core::DepthFunc>(pick(0, 7));
+    fast.start_draw(1, 300);
+    general.start_draw(1, 300);
+    fast.draw_begin(ds);
+    general.draw_begin(ds);
+    core::PixelState ps = ds.pixel;
+    ps.depth_base = pick(0, 1u << 20) & ~1u;
+    ps.color_base = pick(0, 1u << 20) & ~3u;
+    ps.depth_pitch = pick(1, 1024) * 2;
+    ps.color_pitch = pick(1, 1024) * 4;
+    for (int t = 0; t < 100; ++t) {
+      for (uint32_t k = pick(0, 6); k > 0; --k) {
+        core::Span sp;
+        sp.y = static_cast<int>(pick(0, 479));
+        sp.x0 = static_cast<int>(pick(0, 639));
+        sp.x1 = sp.x0 + static_cast<int>(pick(0, 700));
+        const uint32_t n = static_cast<uint32_t>(sp.x1 - sp.x0);
+        ps.fog = pick(0, 3) == 0;
+        chip::SpanWork w;
+        w.z_failed = pick(0, n);
+        w.z_writes = pick(0, 2) ? n - w.z_failed : 0;
+        w.written = pick(0, 3) ? n - w.z_failed : 0;
+        fast.span(sp, ps, w);
+        general.span(sp, ps, w);
+        ++spans;
+      }
+      chip::TriangleWork tw;
+      tw.indices = 3;
+      tw.shaded = pick(0, 3);
+      tw.assembled = true;
+      tw.pieces = tw.rasterized = 1;
+      fast.triangle(tw);
+      general.triangle(tw);
+    }
+    fast.draw_end();
+    general.draw_end();
+    ASSERT_EQ(fast.fog_busy(), general.fog_busy());
+    const std::vector<sc::WorkBatch>&a = fast.batches(), &b = general.batches();
+    ASSERT_EQ(a.size(), b.size());
+    for (size_t i = 0; i < a.size(); ++i) {
+      for (int u = 0; u < sc::kUnitCount; ++u) ASSERT_EQ(a[i].cycles[u], b[i].cycles[u]) << "round " << round;
+      for (int c = 0; c < sc::kClientCount; ++c) {
+        ASSERT_EQ(a[i].mem[c].bytes, b[i].mem[c].bytes);
+        ASSERT_EQ(a[i].mem[c].words, b[i].mem[c].words);
+        ASSERT_EQ(a[i].mem[c].row_misses, b[i].mem[c].row_misses);
+        ASSERT_EQ(a[i].row_changes[c], b[i].row_changes[c]);
+      }
+      ASSERT_EQ(a[i].bank_rows.size(), b[i].bank_rows.size());
+      for (size_t k = 0; k < a[i].bank_rows.size(); ++k) {
+        const sc::BankRows &x = a[i].bank_rows[k], &y = b[i].bank_rows[k];
+        ASSERT_TRUE(x.first == y.first && x.last == y.last && x.unit == y.unit && x.bank == y.bank && x.client == y.client);
+      }
+      ASSERT_EQ(a[i].ranges.size(), b[i].ranges.size());
+      for (size_t k = 0; k < a[i].ranges.size(); ++k)
+        ASSERT_TRUE(a[i].ranges[k].addr == b[i].ranges[k].addr && a[i].ranges[k].bytes == b[i].ranges[k].bytes &&
+                    a[i].ranges[k].client == b[i].ranges[k].client);
+    }
+  }
+  EXPECT_GT(spans, 150000u);
+}
+
+// The per-span divisions with their shifts found once equal the ones that find them each time.
+TEST(Timing, WidthDividerDividesAsDivWidth) {
+  std::mt19937 rng(7);
+  const uint32_t divisors[] = {1, 2, 3, 4, 5, 7, 8, 12, 16, 32, 64, 100};
+  for (uint32_t d : divisors) {
+    const sc::WidthDivider w(d);
+    sc::MemoryParams m;
+    m.bus_bytes = d;
+    for (int i = 0; i < 20000; ++i) {
+      const uint32_t a = static_cast<uint32_t>(rng()) >> (rng() % 32), len = static_cast<uint32_t>(rng() % 5000);
+      ASSERT_EQ(w(a), sc::div_width(a, d));
+      ASSERT_EQ(sc::pipe_cycles(w, i % 3, len), sc::pipe_cycles(i % 3, len, d));
+      if (uint64_t{a} + len <= 0xFFFFFFFFu) {
+        ASSERT_EQ(sc::bus_words(w, a, len), sc::bus_words(m, a, len));
+      }
+    }
+  }
 }
 
 TEST(Timing, DepthFormatSetsZTraffic) {
