@@ -52,7 +52,7 @@ struct MemRange {
 // before only through the bank's first access: after that, each access that enters another row
 // than the bank's last is a miss in any state. So per unit and bank touched the batch keeps the
 // first row, who opened it and the last row (a BankRows), and per client the misses after the
-// first accesses (WorkBatch::row_changes). DramPages::trace() builds them, replay() plays them.
+// first accesses (WorkBatch::row_changes). RowTracer builds them, DramPages::replay() plays them.
 struct BankRows {
   uint32_t first = 0, last = 0;
   uint8_t unit = 0;  // row_trace_of() of the client
@@ -66,7 +66,6 @@ inline int row_trace_of(Client c) {
   static const int8_t t[kClientCount] = {1, 1, 2, 2, 0, -1, -1};
   return t[c];
 }
-inline int row_trace_of_unit(int u) { return u == kTnl ? 0 : u == kZunit ? 1 : u == kColor ? 2 : -1; }
 constexpr int kRowTraces = 3;
 
 struct WorkBatch {
@@ -82,7 +81,7 @@ struct WorkBatch {
   std::vector<mem::Burst> bursts;
   // With MemoryParams::request_order: the batch's accesses for the controller's page model, per
   // unit (row_trace_of()), as BankRows and row changes; with more banks than a trace follows
-  // (DramPages::kTraceBanks), each access in `ranges` instead. Empty otherwise.
+  // (RowTracer::kBanks), each access in `ranges` instead. Empty otherwise.
   std::vector<BankRows> bank_rows;
   uint32_t row_changes[kClientCount] = {};
   std::vector<MemRange> ranges;
