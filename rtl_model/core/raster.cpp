@@ -36,7 +36,7 @@ void divmod_floor(int64_t n, int64_t d, int64_t& q, int64_t& r) {
 SpanWalker::SpanWalker(const Triangle& t, int ox, int oy) : t_(t), y_(t.bbox.y0) {
   // A flat triangle's colour has no plane: its value is every span's start and is never stepped.
   for (int p = 0; p < t.plane_first; ++p) row_[p] = t.flat_rgb[p];
-  for (int p = t.plane_first; p < t.plane_count; ++p) row_[p] = plane_at(t, p, t.bbox.x0, t.bbox.y0, ox, oy);
+  plane_origins(t, ox, oy, row_);
   const int64_t sy = static_cast<int64_t>(t.bbox.y0) * 16 + oy;
   for (int k = 0; k < 3; ++k) {
     // As in span_extent: inside where A*(16*px + ox) + B*sy + C - bias >= 0.
@@ -58,19 +58,7 @@ SpanWalker::SpanWalker(const Triangle& t, int ox, int oy) : t_(t), y_(t.bbox.y0)
   }
 }
 
-namespace {
-
-// n += dn with both as quotient and remainder by d: the remainder's carry goes to the quotient.
-// The carry is taken from the sign of d − 1 − r (0 <= r < 2d < 2^62) as arithmetic, not a
-// branch: it flips with the edge's slope from row to row and would be mispredicted.
-inline void step_edge(int64_t& q, int64_t& r, int64_t dq, int64_t dr, int64_t d) {
-  r += dr;
-  const int64_t carry = static_cast<int64_t>(static_cast<uint64_t>(d - 1 - r) >> 63);
-  r -= d & -carry;
-  q += dq + carry;
-}
-
-}  // namespace
+using detail::step_edge;
 
 bool SpanWalker::next(Span& s) {
   const int p0 = t_.plane_first, np = t_.plane_count;

@@ -9,9 +9,11 @@ namespace rg1::core {
 namespace {
 
 // Vertex attribute as the integer the plane equation carries (docs/arithmetic.md).
+// color_fixed() and fog_fixed() round half up as floor(x + 0.5) with x >= 0 (clamp01 maps NaN
+// to 0), so the argument is at least 0.5 and truncation towards zero is that floor.
 int64_t color_fixed(float c) {  // 8.8
   const float v = clamp01(c) * 65280.0f + 0.5f;
-  return floor_to_i32(v);
+  return static_cast<int32_t>(v);
 }
 int64_t z_fixed(float zw, bool z24) {
   const float scale = z24 ? 16777215.0f : 65535.0f;
@@ -21,7 +23,7 @@ int64_t z_fixed(float zw, bool z24) {
   return static_cast<int64_t>(v);  // v >= 0.5: truncation is floor
 }
 int64_t fog_fixed(float f) {  // 0.16
-  return floor_to_i32(clamp01(f) * 65536.0f + 0.5f);
+  return static_cast<int32_t>(clamp01(f) * 65536.0f + 0.5f);
 }
 
 }  // namespace
@@ -99,17 +101,18 @@ SetupOutcome setup_geometry(const SetupState& s, const SetupInput& in, Triangle&
   // then decided exactly by the edge functions.
   const int32_t xmin = std::min({t.x[0], t.x[1], t.x[2]}), xmax = std::max({t.x[0], t.x[1], t.x[2]});
   const int32_t ymin = std::min({t.y[0], t.y[1], t.y[2]}), ymax = std::max({t.y[0], t.y[1], t.y[2]});
-  t.bbox.x0 = std::max({floor_div<int32_t>(xmin, 16), 0, s.scissor.x0});
-  t.bbox.y0 = std::max({floor_div<int32_t>(ymin, 16), 0, s.scissor.y0});
-  t.bbox.x1 = std::min({floor_div<int32_t>(xmax, 16) + 1, s.width, s.scissor.x1});
-  t.bbox.y1 = std::min({floor_div<int32_t>(ymax, 16) + 1, s.height, s.scissor.y1});
+  // >> kSubpixelBits is floor division by 16: GCC and Clang shift a negative value arithmetically
+  // (C++20 requires it).
+  t.bbox.x0 = std::max({xmin >> kSubpixelBits, 0, s.scissor.x0});
+  t.bbox.y0 = std::max({ymin >> kSubpixelBits, 0, s.scissor.y0});
+  t.bbox.x1 = std::min({(xmax >> kSubpixelBits) + 1, s.width, s.scissor.x1});
+  t.bbox.y1 = std::min({(ymax >> kSubpixelBits) + 1, s.height, s.scissor.y1});
   if (t.bbox.empty()) return SetupOutcome::Offscreen;
   return SetupOutcome::Ok;
 }
 
-// The rest of setup_fixed(): edge functions, fill-rule bias and the plane equations, from
-// plane `first` on (kPlaneZ leaves the colour planes out, see setup_triangle()).
-void setup_planes(const SetupState& s, const SetupInput& in, const int order[3], int first, Triangle& t) {
+// The edge functions and fill-rule bias of t's oriented vertices.
+void setup_edges(Triangle& t) {
   for (int k = 0; k < 3; ++k) {
     const int a = k, b = (k + 1) % 3;
     t.A[k] = static_cast<int64_t>(t.y[a]) - t.y[b];
@@ -119,34 +122,86 @@ void setup_planes(const SetupState& s, const SetupInput& in, const int order[3],
     const bool top = t.y[b] == t.y[a] && t.x[b] > t.x[a];
     t.bias[k] = (left || top) ? 0 : 1;
   }
+}
 
+// Vertex i's barycentric weight is the edge function of the opposite edge.
+constexpr int kOpposite[3] = {1, 2, 0};
+
+// The bounds the 64-bit plane path rests on. Inside the RTL port's range (|x|, |y| < 2^17, the
+// contract's 2^16 + 2^15 after the guard band included), |A|, |B| < 2^18 and area2 < 2^37;
+// with values in [0, 2^33) (the port's; colour, Z, fog, Q and DQ are all below 2^33), every
+// product v * A or v * B is below 2^51 and the sums nx, ny below 2^53.
+constexpr int64_t kFitCoord = int64_t{1} << 17;
+constexpr int64_t kFitValue = int64_t{1} << 33;
+// A gradient numerator n = nx * 2^20 (16 per pixel, kPlaneExtraBits) divides in 64 bits as
+// round_div(n, area2) = floor((2n + area2) / (2 * area2)) when |nx| < 2^40: then |2n + area2| <
+// 2^61 + 2^37, inside SharedDivisor's 2^62.
+constexpr int64_t kFitGradient = int64_t{1} << 40;
+
+bool coords_fit(const Triangle& t) {
+  bool fit = true;
+  for (int i = 0; i < 3; ++i) fit &= (t.x[i] > -kFitCoord) & (t.x[i] < kFitCoord) & (t.y[i] > -kFitCoord) & (t.y[i] < kFitCoord);
+  return fit;
+}
+bool values_fit(const int64_t v[3]) {
+  return (static_cast<uint64_t>(v[0]) < kFitValue) & (static_cast<uint64_t>(v[1]) < kFitValue) &
+         (static_cast<uint64_t>(v[2]) < kFitValue);
+}
+
+// The constant plane through three equal values v: the A and B of the edges sum to 0, so
+// nx = ny = 0 and nc = v * sum(C), exactly what the general sums give, without their products
+// and divisions.
+void constant_plane(int64_t v, const Triangle& t, Plane& pl) {
+  pl.nx = pl.ny = 0;
+  pl.nc = static_cast<i128>(v) * (t.C[0] + t.C[1] + t.C[2]);
+  pl.dx = pl.dy = 0;
+}
+
+// round_div(n * 2^20, area2), the gradient of numerator n, by the triangle's shared divisor
+// 2 * area2 when |n| < kFitGradient, else in 128 bits.
+int64_t gradient(int64_t n, const Triangle& t, const SharedDivisor& two_area) {
+  if (n > -kFitGradient && n < kFitGradient) return two_area.floor(n * (int64_t{16} << kPlaneExtraBits) * 2 + t.area2);
+  return static_cast<int64_t>(round_div_i128(static_cast<i128>(n) * (int64_t{16} << kPlaneExtraBits), t.area2));
+}
+
+// The plane through values v (t's vertex order) with coords_fit(t) and values_fit(v): nx and ny
+// are exact in 64 bits (the bounds above), nc stays 128 bits (v * C reaches 2^68).
+void plane_fast(const int64_t v[3], const Triangle& t, const SharedDivisor& two_area, Plane& pl) {
+  int64_t nx = 0, ny = 0;
+  i128 nc = 0;
+  for (int i = 0; i < 3; ++i) {
+    nx += v[i] * t.A[kOpposite[i]];
+    ny += v[i] * t.B[kOpposite[i]];
+    nc += static_cast<i128>(v[i]) * t.C[kOpposite[i]];
+  }
+  pl.nx = nx;
+  pl.ny = ny;
+  pl.nc = nc;
+  pl.dx = gradient(nx, t, two_area);
+  pl.dy = gradient(ny, t, two_area);
+}
+
+// The rest of setup_fixed(): edge functions, fill-rule bias and the plane equations, from
+// plane `first` on (kPlaneZ leaves the colour planes out, see setup_triangle()).
+void setup_planes(const SetupState& s, const SetupInput& in, const int order[3], int first, Triangle& t) {
+  setup_edges(t);
   t.plane_count = !kBuildFog ? kPlaneZ + 1 : (s.fog_per_pixel ? kPlaneCount : (s.fog_per_vertex ? kPlaneFog + 1 : kPlaneZ + 1));
   t.plane_first = first;
   t.fog_dmax = in.fog_dmax;
-  // Vertex i's barycentric weight is the edge function of the opposite edge.
-  const int opp[3] = {1, 2, 0};
-  const i128 scale = static_cast<i128>(1) << kPlaneExtraBits;
-  // A plane whose three values are equal (every colour plane of a flat-shaded triangle) is
-  // that value everywhere: the A and B of the edges sum to 0, so nx = ny = 0 and nc = v * sum(C),
-  // exactly what the general sums give, without their products and divisions.
-  const int64_t sum_c = t.C[0] + t.C[1] + t.C[2];
+  // One divisor for every plane's two gradients; its bound (2 * area2 < 2^62) holds with the
+  // coordinates' (area2 < 2^37).
+  const bool fast = coords_fit(t);
+  const SharedDivisor two_area(fast ? 2 * t.area2 : 1);
   for (int p = first; p < t.plane_count; ++p) {
     Plane& pl = t.plane[p];
-    if (in.val[p][0] == in.val[p][1] && in.val[p][1] == in.val[p][2]) {
-      pl.nx = pl.ny = 0;
-      pl.nc = static_cast<i128>(in.val[p][0]) * sum_c;
-      pl.dx = pl.dy = 0;
-      continue;
+    const int64_t v[3] = {in.val[p][order[0]], in.val[p][order[1]], in.val[p][order[2]]};
+    if (v[0] == v[1] && v[1] == v[2]) {
+      constant_plane(v[0], t, pl);
+    } else if (fast && values_fit(v)) {
+      plane_fast(v, t, two_area, pl);
+    } else {
+      plane_reference(t, v, pl);
     }
-    pl.nx = pl.ny = pl.nc = 0;
-    for (int i = 0; i < 3; ++i) {
-      const int64_t v = in.val[p][order[i]];
-      pl.nx += static_cast<i128>(v) * t.A[opp[i]];
-      pl.ny += static_cast<i128>(v) * t.B[opp[i]];
-      pl.nc += static_cast<i128>(v) * t.C[opp[i]];
-    }
-    pl.dx = static_cast<int64_t>(round_div_i128(pl.nx * 16 * scale, t.area2));
-    pl.dy = static_cast<int64_t>(round_div_i128(pl.ny * 16 * scale, t.area2));
   }
 }
 
@@ -216,11 +271,70 @@ SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const Cli
   return SetupOutcome::Ok;
 }
 
-int64_t plane_at(const Triangle& t, int attr, int px, int py, int ox, int oy) {
+void plane_reference(const Triangle& t, const int64_t v[3], Plane& pl) {
+  const i128 scale = static_cast<i128>(1) << kPlaneExtraBits;
+  pl.nx = pl.ny = pl.nc = 0;
+  for (int i = 0; i < 3; ++i) {
+    pl.nx += static_cast<i128>(v[i]) * t.A[kOpposite[i]];
+    pl.ny += static_cast<i128>(v[i]) * t.B[kOpposite[i]];
+    pl.nc += static_cast<i128>(v[i]) * t.C[kOpposite[i]];
+  }
+  pl.dx = static_cast<int64_t>(round_div_i128(pl.nx * 16 * scale, t.area2));
+  pl.dy = static_cast<int64_t>(round_div_i128(pl.ny * 16 * scale, t.area2));
+}
+
+int64_t plane_at_reference(const Triangle& t, int attr, int px, int py, int ox, int oy) {
   const Plane& pl = t.plane[attr];
   const i128 sx = static_cast<i128>(px) * 16 + ox, sy = static_cast<i128>(py) * 16 + oy;
   const i128 n = (pl.nx * sx + pl.ny * sy + pl.nc) * (static_cast<i128>(1) << kPlaneExtraBits);
   return static_cast<int64_t>(round_div_i128(n, t.area2));
+}
+
+namespace {
+
+// The bounds of the 64-bit evaluation: with |nx|, |ny| < 2^40, |sx|, |sy| < 2^21 and |nc| <
+// 2^61, each of nx * sx, ny * sy and nc is below 2^61 and their sum below 2^63. The plane's
+// value then divides in 64 bits when |n| < 2^44 and area2 < 2^60: |2 * n * 2^16 + area2| < 2^62.
+// A triangle of the setup contract meets the first three bounds when its values are small
+// (colour, Z16, fog: nx = sum v * A below 2^24 * 2^19 for edges up to 2^17 / 16 px; nc below
+// 3 * 2^24 * 2^35), and n, the value times area2 at the sample, stays below 2^44 for the
+// triangles that are most of a scene.
+constexpr int64_t kFitN = int64_t{1} << 40, kFitS = int64_t{1} << 21, kFitNc = int64_t{1} << 61;
+constexpr int64_t kFitSum = int64_t{1} << 44, kFitArea = int64_t{1} << 60;
+
+bool within(i128 v, int64_t bound) { return v > -bound && v < bound; }
+bool within(int64_t v, int64_t bound) { return v > -bound && v < bound; }
+
+// The numerator nx * sx + ny * sy + nc of plane `pl` at sample (sx, sy) in 64 bits; false when
+// the bounds above do not hold (the caller then takes the 128-bit path).
+bool numerator64(const Plane& pl, int64_t sx, int64_t sy, int64_t& n) {
+  if (!(within(pl.nx, kFitN) && within(pl.ny, kFitN) && within(pl.nc, kFitNc) && within(sx, kFitS) &&
+        within(sy, kFitS)))
+    return false;
+  n = static_cast<int64_t>(pl.nx) * sx + static_cast<int64_t>(pl.ny) * sy + static_cast<int64_t>(pl.nc);
+  return within(n, kFitSum);
+}
+
+}  // namespace
+
+int64_t plane_at(const Triangle& t, int attr, int px, int py, int ox, int oy) {
+  const int64_t sx = int64_t{px} * 16 + ox, sy = int64_t{py} * 16 + oy;
+  int64_t n;
+  if (t.area2 < kFitArea && numerator64(t.plane[attr], sx, sy, n))
+    return round_div<int64_t>(n * (int64_t{1} << kPlaneExtraBits), t.area2);
+  return plane_at_reference(t, attr, px, py, ox, oy);
+}
+
+void plane_origins(const Triangle& t, int ox, int oy, int64_t out[kPlaneCount]) {
+  const int64_t sx = int64_t{t.bbox.x0} * 16 + ox, sy = int64_t{t.bbox.y0} * 16 + oy;
+  const bool fast = t.area2 > 0 && t.area2 < kFitArea;
+  const SharedDivisor two_area(fast ? 2 * t.area2 : 1);
+  for (int p = t.plane_first; p < t.plane_count; ++p) {
+    int64_t n;
+    out[p] = fast && numerator64(t.plane[p], sx, sy, n)
+                 ? two_area.floor(n * (int64_t{2} << kPlaneExtraBits) + t.area2)
+                 : plane_at_reference(t, p, t.bbox.x0, t.bbox.y0, ox, oy);
+  }
 }
 
 }  // namespace rg1::core

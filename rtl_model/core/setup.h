@@ -101,6 +101,17 @@ SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const Cli
                             SetupInput& scratch);
 
 // The plane's value (with kPlaneExtraBits fraction bits) at the sample (16*px + ox, 16*py + oy).
+// In 64 bits where the plane's numerators fit (setup.cpp says which bounds), else as
+// plane_at_reference().
 int64_t plane_at(const Triangle& t, int attr, int px, int py, int ox, int oy);
+// plane_at(t, p, t.bbox.x0, t.bbox.y0, ox, oy) into out[p] for every built plane p in
+// [plane_first, plane_count), with one shared divisor for the planes' divisions by the area.
+void plane_origins(const Triangle& t, int ox, int oy, int64_t out[kPlaneCount]);
+
+// The definitions the 64-bit paths are held to, bit for bit (Setup.*FastPath* tests): plane_at
+// in 128 bits, and the plane through the values v (in t's vertex order, t's edges set up) with
+// 128-bit sums and divisions. setup_fixed() takes them for what the 64-bit bounds leave out.
+int64_t plane_at_reference(const Triangle& t, int attr, int px, int py, int ox, int oy);
+void plane_reference(const Triangle& t, const int64_t v[3], Plane& out);
 
 }  // namespace rg1::core

@@ -414,8 +414,7 @@ bool SpanShader::shade_triangle(int ox, int oy, VideoMemory& mem, Counters& cnt,
   if (vertex_fog_) clamp_free = clamp_free && box_in(kPlaneFog, kFogFull);
   const PixelState& ps = ps_;
   uint32_t nspans = 0, nsamples = 0, npassed = 0;
-  Span s;
-  while (walker.next(s)) {
+  walker.for_each([&](const Span& s) {
     const uint32_t n = static_cast<uint32_t>(s.x1 - s.x0);
     const uint32_t zaddr = ps.depth_base + static_cast<uint32_t>(s.y) * ps.depth_pitch + static_cast<uint32_t>(s.x0) * zb_;
     const uint32_t caddr = ps.color_base + static_cast<uint32_t>(s.y) * ps.color_pitch + static_cast<uint32_t>(s.x0) * cb_;
@@ -425,7 +424,7 @@ bool SpanShader::shade_triangle(int ox, int oy, VideoMemory& mem, Counters& cnt,
     ++nspans;
     nsamples += n;
     npassed += passed;
-  }
+  });
   // The sums of what run() adds span by span (the counters wrap alike).
   cnt.add(Counter::SAMPLES_RASTERIZED, nsamples);
   cnt.add(Counter::Z_FAILED, need_z_ ? nsamples - npassed : 0);
