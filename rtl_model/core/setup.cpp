@@ -295,10 +295,9 @@ namespace {
 // The bounds of the 64-bit evaluation: with |nx|, |ny| < 2^40, |sx|, |sy| < 2^21 and |nc| <
 // 2^61, each of nx * sx, ny * sy and nc is below 2^61 and their sum below 2^63. The plane's
 // value then divides in 64 bits when |n| < 2^44 and area2 < 2^60: |2 * n * 2^16 + area2| < 2^62.
-// A triangle of the setup contract meets the first three bounds when its values are small
-// (colour, Z16, fog: nx = sum v * A below 2^24 * 2^19 for edges up to 2^17 / 16 px; nc below
-// 3 * 2^24 * 2^35), and n, the value times area2 at the sample, stays below 2^44 for the
-// triangles that are most of a scene.
+// n is the value times area2 at the sample, so a scene's small triangles (area2 below 2^20,
+// values below 2^24) stay well inside; Z24 values (2^32) on large triangles take the 128-bit
+// path.
 constexpr int64_t kFitN = int64_t{1} << 40, kFitS = int64_t{1} << 21, kFitNc = int64_t{1} << 61;
 constexpr int64_t kFitSum = int64_t{1} << 44, kFitArea = int64_t{1} << 60;
 
@@ -326,15 +325,9 @@ int64_t plane_at(const Triangle& t, int attr, int px, int py, int ox, int oy) {
 }
 
 void plane_origins(const Triangle& t, int ox, int oy, int64_t out[kPlaneCount]) {
-  const int64_t sx = int64_t{t.bbox.x0} * 16 + ox, sy = int64_t{t.bbox.y0} * 16 + oy;
-  const bool fast = t.area2 > 0 && t.area2 < kFitArea;
-  const SharedDivisor two_area(fast ? 2 * t.area2 : 1);
-  for (int p = t.plane_first; p < t.plane_count; ++p) {
-    int64_t n;
-    out[p] = fast && numerator64(t.plane[p], sx, sy, n)
-                 ? two_area.floor(n * (int64_t{2} << kPlaneExtraBits) + t.area2)
-                 : plane_at_reference(t, p, t.bbox.x0, t.bbox.y0, ox, oy);
-  }
+  // One idiv per plane: a SharedDivisor for the walker's three or four divisions measured no
+  // faster (its own 128 / 64 divide costs about what it saves here).
+  for (int p = t.plane_first; p < t.plane_count; ++p) out[p] = plane_at(t, p, t.bbox.x0, t.bbox.y0, ox, oy);
 }
 
 }  // namespace rg1::core

@@ -105,7 +105,7 @@ SetupOutcome setup_triangle(const SetupState& s, const ClipVertex& v0, const Cli
 // plane_at_reference().
 int64_t plane_at(const Triangle& t, int attr, int px, int py, int ox, int oy);
 // plane_at(t, p, t.bbox.x0, t.bbox.y0, ox, oy) into out[p] for every built plane p in
-// [plane_first, plane_count), with one shared divisor for the planes' divisions by the area.
+// [plane_first, plane_count): the walker's box origins.
 void plane_origins(const Triangle& t, int ox, int oy, int64_t out[kPlaneCount]);
 
 // The definitions the 64-bit paths are held to, bit for bit (Setup.*FastPath* tests): plane_at
