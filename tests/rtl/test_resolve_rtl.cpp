@@ -20,6 +20,7 @@
 #include "rtl_model/core/color.h"
 #include "rtl_model/core/resolve_unit.h"
 #include "rtl_model/rtl/resolve_rtl.h"
+#include "tests/common/resolve_layout.h"
 #include "tests/rtl/fst_check.h"
 
 namespace {
@@ -32,6 +33,8 @@ using rg1::core::VideoMemory;
 using rg1::rtl::ResolveRtlEnv;
 using rg1::rtl::ResolveRtlStats;
 using rg1::rtl::ResolveUnitRtl;
+using rg1::test::layout;
+using rg1::test::planes_of;
 
 uint64_t g_pixels = 0, g_samples = 0;  // compared over the whole binary
 
@@ -42,32 +45,11 @@ uint64_t random_vector_count() {
   return v ? v : 100000;
 }
 
-uint32_t planes_of(const ResolveJob& j) { return j.mode == AaMode::Quincunx ? 2u : j.count; }
-
 // Sample reads the unit makes: one per sample of a box; quincunx keeps the corner pair it
 // shares with the next pixel, so 3 a pixel and 2 more at each row start.
 uint64_t expected_reads(const ResolveJob& j) {
   const uint64_t px = uint64_t{j.width} * j.height;
   return j.mode == AaMode::Quincunx ? 3 * px + 2 * uint64_t{j.height} : px * j.count;
-}
-
-// A job with the chip's layout: `planes` sample planes of width·height from 64, the output
-// after them, rows padded by `pad` samples. Memory: the job's bytes plus 64 on either side.
-ResolveJob layout(uint32_t w, uint32_t h, AaMode mode, uint32_t count, bool rgb565, bool dither, uint32_t pad = 0) {
-  ResolveJob j;
-  const uint32_t cb = rg1::core::color_bytes(rgb565);
-  j.width = w;
-  j.height = h;
-  j.mode = mode;
-  j.count = mode == AaMode::Quincunx ? 2 : count;
-  j.rgb565 = rgb565;
-  j.dither = dither;
-  j.sample_base = 64;
-  j.sample_pitch = w * cb;
-  j.plane_bytes = j.sample_pitch * h;
-  j.out_base = (j.sample_base + j.plane_bytes * planes_of(j) + 63) / 64 * 64;
-  j.out_pitch = (w + pad) * cb;
-  return j;
 }
 
 uint32_t memory_bytes(const ResolveJob& j) { return j.out_base + j.out_pitch * j.height + 64; }

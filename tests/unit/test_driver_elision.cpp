@@ -11,6 +11,7 @@
 #include "sim/capture/capture.h"
 #include "sim/render/scene_player.h"
 #include "sim/scene/loader.h"
+#include "tests/common/record_scene.h"
 
 using namespace rg1;
 using namespace rg1::regs;
@@ -19,13 +20,8 @@ TEST(DriverElision, AMultiFrameSceneWritesNoUnchangedRegister) {
   scene::Scene s = scene::load_scene(std::string(RG1_SOURCE_DIR) + "/scenes/demo.json");
   s.viewport = {160, 120};
   s.frames = 4;
-  platform::FunctionalBoard board;
-  capture::Capture cap;
-  capture::Recorder rec(board.bus(), cap);
-  driver::Device dev(rec, board.memory_bytes());
-  render::ScenePlayer player(s, dev);
-  player.upload();
-  for (int f = 0; f < s.frames; ++f) player.frame(f);
+  driver::DriverStats st;
+  const capture::Capture cap = test::record_scene(s, &st);
 
   std::map<uint32_t, uint32_t> held;
   uint64_t state_writes = 0;
@@ -41,7 +37,6 @@ TEST(DriverElision, AMultiFrameSceneWritesNoUnchangedRegister) {
     EXPECT_TRUE(it == held.end() || it->second != r.data) << "unchanged state written again: " << capture::describe(i, r);
     held[r.addr] = r.data;
   }
-  const driver::DriverStats st = dev.stats();
   EXPECT_EQ(st.state_writes, state_writes);
   EXPECT_GT(st.writes_skipped, 0u);  // the demo's frames repeat most of their state
 }

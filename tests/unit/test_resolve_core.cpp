@@ -13,8 +13,10 @@
 
 #include "rtl_model/core/color.h"
 #include "rtl_model/core/resolve_unit.h"
+#include "tests/common/resolve_layout.h"
 
 using namespace rg1::core;
+using rg1::test::layout;
 
 namespace {
 
@@ -22,24 +24,6 @@ uint64_t job_count() {
   const char* e = std::getenv("RG1_RESOLVE_JOBS");
   const unsigned long long v = e && *e ? std::strtoull(e, nullptr, 10) : 0;
   return v ? v : 400;
-}
-
-// Planes from 64, the output after them on a 64-byte boundary, its rows `pad` samples longer.
-ResolveJob layout(uint32_t w, uint32_t h, AaMode mode, uint32_t count, bool rgb565, bool dither, uint32_t pad) {
-  ResolveJob j;
-  const uint32_t cb = color_bytes(rgb565);
-  j.width = w;
-  j.height = h;
-  j.mode = mode;
-  j.count = mode == AaMode::Quincunx ? 2 : count;
-  j.rgb565 = rgb565;
-  j.dither = dither;
-  j.sample_base = 64;
-  j.sample_pitch = w * cb;
-  j.plane_bytes = j.sample_pitch * h;
-  j.out_base = (j.sample_base + j.plane_bytes * j.count + 63) / 64 * 64;
-  j.out_pitch = (w + pad) * cb;
-  return j;
 }
 
 // Runs both from the same random memory; the first differing byte, or "".

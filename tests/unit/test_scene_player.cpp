@@ -1,29 +1,13 @@
 // ScenePlayer.*: the scene's client leaves out what the scene does not draw.
 #include <gtest/gtest.h>
 
-#include "driver/device.h"
-#include "platform/functional_board.h"
 #include "sim/capture/capture.h"
-#include "sim/render/scene_player.h"
 #include "sim/scene/loader.h"
+#include "tests/common/record_scene.h"
 
 using namespace rg1;
 
-namespace {
-
-// Every bus access of a run of `s`, in order.
-capture::Capture record_run(const scene::Scene& s) {
-  platform::FunctionalBoard board;
-  capture::Capture cap;
-  capture::Recorder rec(board.bus(), cap);
-  driver::Device dev(rec, board.memory_bytes());
-  render::ScenePlayer player(s, dev);
-  player.upload();
-  for (int f = 0; f < s.frames; ++f) player.frame(f);
-  return cap;
-}
-
-}  // namespace
+using rg1::test::record_scene;
 
 // A mesh no object draws is not uploaded: the run's bus stream, and so the image and every
 // cycle of a timed run, is that of the scene without it, wherever the mesh sits in the list.
@@ -32,7 +16,7 @@ TEST(ScenePlayer, UnusedMeshCostsNothing) {
   s.viewport = {160, 120};
   s.frames = 2;
   ASSERT_FALSE(s.meshes.empty());
-  const capture::Capture base = record_run(s);
+  const capture::Capture base = record_scene(s);
 
   scene::Scene padded = s;
   scene::Mesh unused = s.meshes.front();
@@ -40,7 +24,7 @@ TEST(ScenePlayer, UnusedMeshCostsNothing) {
   padded.meshes.insert(padded.meshes.begin(), unused);  // before the drawn ones: indices shift
   for (scene::Object& o : padded.objects) ++o.mesh;
   padded.meshes.push_back(unused);  // and after them
-  const capture::Capture with_unused = record_run(padded);
+  const capture::Capture with_unused = record_scene(padded);
 
   ASSERT_EQ(with_unused.records.size(), base.records.size());
   for (size_t i = 0; i < base.records.size(); ++i) {
@@ -59,8 +43,8 @@ TEST(ScenePlayer, ASharedMeshIsUploadedOnce) {
   ASSERT_GE(s.objects.size(), 1u);
   scene::Scene twice = s;
   twice.objects.push_back(s.objects.front());  // a second object drawing the first one's mesh
-  const capture::Capture one = record_run(s);
-  const capture::Capture two = record_run(twice);
+  const capture::Capture one = record_scene(s);
+  const capture::Capture two = record_scene(twice);
   uint64_t memory_writes_one = 0, memory_writes_two = 0;
   for (const capture::Record& r : one.records) memory_writes_one += r.op == capture::Op::Write && r.addr >= regs::MEMORY_BASE;
   for (const capture::Record& r : two.records) memory_writes_two += r.op == capture::Op::Write && r.addr >= regs::MEMORY_BASE;
