@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cstring>
 #include <iterator>
+#include <optional>
 #include <stdexcept>
 
 #include "rtl_model/chip/walk_clock.h"
@@ -510,23 +511,41 @@ void CommandProcessor::raster_triangle(const DrawState& ds, const ClipVertex& a,
     return;
   }
   WalkClock clock(t.bbox);  // only an observer reads what it counts
+  // With an observer, the shader still walks the triangle itself and tells this sink of each span:
+  // its clock, and the observer's span with the counter increments run() adds for it.
+  struct ObserverSink final : core::SpanSink {
+    ObserverSink(WorkObserver& o, WalkClock& c, const core::PixelState& p, bool z, bool zw)
+        : observer(o), clock(c), ps(p), need_z(z), z_write(zw) {}
+    void span(const core::Span& s, uint32_t passed) override {
+      clock.span(s);
+      const uint32_t n = static_cast<uint32_t>(s.x1 - s.x0);
+      observer.span(s, ps, {need_z ? n - passed : 0, need_z && z_write ? passed : 0, passed});
+    }
+    WorkObserver& observer;
+    WalkClock& clock;
+    const core::PixelState& ps;
+    bool need_z, z_write;
+  };
   for (int si = 0; si < n; ++si) {
     const core::PixelState ps = sample_state(ds, si);
     const core::SpanShader shader(t, ps, mem_);
-    // Without an observer no one looks between spans: the shader walks the triangle itself.
     uint32_t spans = 0, samples = 0;
-    if (!observer_ && shader.shade_triangle(ds.pattern.s[si].x, ds.pattern.s[si].y, mem_, cnt_, spans, samples)) {
+    clock.begin();
+    std::optional<ObserverSink> sink;
+    if (observer_) sink.emplace(*observer_, clock, ps, shader.needs_z(), ps.depth_write);
+    if (shader.shade_triangle(ds.pattern.s[si].x, ds.pattern.s[si].y, mem_, cnt_, spans, samples, sink ? &*sink : nullptr)) {
       w.spans += spans;
       w.samples += samples;
+      if (observer_) clock.end(tw);
       continue;
     }
+    // for_each gives next()'s spans in next()'s order (Setup.WalkOfTheShapeMatchesNext*), with the loop
+    // specialised on the triangle's edge shape.
     core::SpanWalker walker(t, ds.pattern.s[si].x, ds.pattern.s[si].y);
-    core::Span span;
-    clock.begin();
-    while (walker.next(span)) {
+    walker.for_each([&](const core::Span& span) {
       clock.span(span);
       shade(span, shader, ps);
-    }
+    });
     clock.end(tw);
   }
 }

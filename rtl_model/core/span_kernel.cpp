@@ -390,8 +390,8 @@ void SpanShader::run(const Span& s, VideoMemory& mem, Counters& cnt, uint32_t za
   cnt.add(Counter::SPANS);
 }
 
-bool SpanShader::shade_triangle(int ox, int oy, VideoMemory& mem, Counters& cnt, uint32_t& spans,
-                                uint32_t& samples) const {
+bool SpanShader::shade_triangle(int ox, int oy, VideoMemory& mem, Counters& cnt, uint32_t& spans, uint32_t& samples,
+                                SpanSink* sink) const {
   // Inside the box every walker span goes to run() (shade()'s first test), since rows_ok_.
   if (!fused_ || !rows_ok_) return false;
   SpanWalker walker(t_, ox, oy);
@@ -424,6 +424,7 @@ bool SpanShader::shade_triangle(int ox, int oy, VideoMemory& mem, Counters& cnt,
     ++nspans;
     nsamples += n;
     npassed += passed;
+    if (sink) sink->span(s, passed);
   });
   // The sums of what run() adds span by span (the counters wrap alike).
   cnt.add(Counter::SAMPLES_RASTERIZED, nsamples);

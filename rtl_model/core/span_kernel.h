@@ -56,6 +56,17 @@ SpanKey span_key(const Span& s, const Triangle& t, const PixelState& ps, const F
 // family of the key) is decided once, and a span adds only its addresses, the memory and
 // overlap checks and the clamp test. shade() is shade_span() exactly; shade_span() itself
 // (pixel_pipe.h) is one SpanShader for one span. t and ps must outlive the shader.
+// Told of each span shade_triangle() shades, for a caller that watches span by span (the timed
+// fidelities' work observer): the span and how many of its samples passed the Z test, from which
+// the span's counter increments follow as run() adds them.
+class SpanSink {
+ public:
+  virtual void span(const Span& s, uint32_t passed) = 0;
+
+ protected:
+  ~SpanSink() = default;
+};
+
 class SpanShader {
  public:
   // `mem` is the memory later shade() calls write (its size decides what the checks can skip).
@@ -67,8 +78,12 @@ class SpanShader {
   // bounding box's corners all round into range, no sample of any span needs the clamp (the values
   // are affine over the box). False, with nothing done, when some span could take another path
   // than the fused loop (reference path, or a row the box check did not clear): the caller then
-  // walks span by span. `spans` and `samples` return what was shaded.
-  bool shade_triangle(int ox, int oy, VideoMemory& mem, Counters& cnt, uint32_t& spans, uint32_t& samples) const;
+  // walks span by span. `spans` and `samples` return what was shaded; `sink`, when given, hears
+  // of each span right after it is shaded, in the walker's order.
+  bool shade_triangle(int ox, int oy, VideoMemory& mem, Counters& cnt, uint32_t& spans, uint32_t& samples,
+                      SpanSink* sink = nullptr) const;
+  // Whether the spans read or write Z (depth test or depth write on): a span's Z counters move.
+  bool needs_z() const { return need_z_; }
 
  private:
   void check_rows(const VideoMemory& mem);
