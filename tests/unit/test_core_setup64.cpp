@@ -373,7 +373,7 @@ TEST(Setup, PlaneAtFastPathAtItsBounds) {
             for (const int py : pxs)
               for (const int o : {0, 15}) {
                 // Only where the reference's own value fits its int64 result.
-                const i128 n = (nx * (i128{px} * 16 + o) + ny * (i128{py} * 16 + o) + nc) << 16;
+                const i128 n = (nx * (i128{px} * 16 + o) + ny * (i128{py} * 16 + o) + nc) * 65536;  // a shift of a negative is UB
                 if (n / area >= (i128{1} << 62) || n / area <= -(i128{1} << 62)) continue;
                 ASSERT_EQ(plane_at(t, 0, px, py, o, o), plane_at_reference(t, 0, px, py, o, o))
                     << "nx " << i128_str(nx) << " ny " << i128_str(ny) << " nc " << i128_str(nc) << " area " << area
