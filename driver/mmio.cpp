@@ -55,8 +55,9 @@ uint32_t Mmio::read32(uint32_t addr) {
   return v;
 }
 
-uint32_t Mmio::poll(uint32_t addr, const std::function<bool(uint32_t)>& done, uint64_t deadline_ps,
+uint32_t Mmio::poll(uint32_t addr, uint32_t mask, const std::function<bool(uint32_t)>& done, uint64_t deadline_ps,
                    uint64_t& reads) {
+  (void)mask;
   for (;;) {
     const uint32_t v = read32(addr);
     ++reads;

@@ -65,11 +65,12 @@ class Mmio {
   uint32_t read32(uint32_t addr);
 
   // Reads `addr` (as read32) until `done(value)` holds or the host's time has reached
-  // `deadline_ps`, and returns the last value read; `reads` grows by the reads made. The
+  // `deadline_ps`, and returns the last value read; `reads` grows by the reads made. `done`
+  // looks only at the bits of `mask` (a field, as STATUS.FIFO_FREE for FIFO credit). The
   // default issues every read. A backend may answer a run of reads that cannot see a change
-  // (nothing in the chip can happen before the host's time passes them) without simulating
-  // each one: the values, the count and the host's time and bus time come out the same.
-  virtual uint32_t poll(uint32_t addr, const std::function<bool(uint32_t)>& done, uint64_t deadline_ps,
+  // of those bits without simulating each one: the values, the count and the host's time and
+  // bus time come out the same.
+  virtual uint32_t poll(uint32_t addr, uint32_t mask, const std::function<bool(uint32_t)>& done, uint64_t deadline_ps,
                         uint64_t& reads);
 };
 

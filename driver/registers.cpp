@@ -156,7 +156,8 @@ void Registers::take_credit() {
   const uint64_t start = bus_.now_ps();
   const uint64_t deadline = watchdog_ps_ > UINT64_MAX - start ? UINT64_MAX : start + watchdog_ps_;
   uint64_t polls = 0;
-  const uint32_t s = bus_.poll(STATUS, [](uint32_t v) { return status::FIFO_FREE.get(v) > 0; }, deadline, polls);
+  const uint32_t s =
+      bus_.poll(STATUS, status::FIFO_FREE.mask(), [](uint32_t v) { return status::FIFO_FREE.get(v) > 0; }, deadline, polls);
   stats_.reads += polls;
   stats_.fifo_polls += polls;
   credits_ = status::FIFO_FREE.get(s);

@@ -124,7 +124,7 @@ BusResult ValidatingMmio::read(uint32_t addr, uint32_t& data) {
   return s;
 }
 
-uint32_t ValidatingMmio::poll(uint32_t addr, const std::function<bool(uint32_t)>& done, uint64_t deadline_ps,
+uint32_t ValidatingMmio::poll(uint32_t addr, uint32_t mask, const std::function<bool(uint32_t)>& done, uint64_t deadline_ps,
                               uint64_t& reads) {
   const std::string why = rules_.check_read(addr);  // the same for every read of the poll
   if (!why.empty()) {
@@ -132,7 +132,7 @@ uint32_t ValidatingMmio::poll(uint32_t addr, const std::function<bool(uint32_t)>
     violation(addr, why);
   }
   const uint64_t before = reads;
-  const uint32_t v = inner_.poll(addr, [&](uint32_t value) {
+  const uint32_t v = inner_.poll(addr, mask, [&](uint32_t value) {
     rules_.read_done(addr, value, BusResult::kOk);
     return done(value);
   }, deadline_ps, reads);

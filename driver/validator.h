@@ -51,7 +51,7 @@ class ValidatingMmio final : public Mmio {
   bool wait_interrupt(uint64_t timeout_ps) override { return inner_.wait_interrupt(timeout_ps); }
   void mark(Mark kind, uint32_t number) override { inner_.mark(kind, number); }
   // The inner bus's poll, each read checked and counted as read() does.
-  uint32_t poll(uint32_t addr, const std::function<bool(uint32_t)>& done, uint64_t deadline_ps,
+  uint32_t poll(uint32_t addr, uint32_t mask, const std::function<bool(uint32_t)>& done, uint64_t deadline_ps,
                 uint64_t& reads) override;
 
   uint64_t accesses() const { return accesses_; }

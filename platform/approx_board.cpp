@@ -2,6 +2,7 @@
 
 #include <stdexcept>
 
+#include "rg1/regs.h"
 #include "rtl_model/sc/kernel.h"
 #include "traces/chrome_trace.h"
 
@@ -28,15 +29,20 @@ size_t ApproxMmio::write_words(uint32_t addr, const uint32_t* data, size_t n, dr
 
 driver::BusResult ApproxMmio::read(uint32_t addr, uint32_t& data) { return from_tlm(bus_.read(addr, data)); }
 
-uint32_t ApproxMmio::poll(uint32_t addr, const std::function<bool(uint32_t)>& done, uint64_t deadline_ps,
-                          uint64_t& reads) {
+uint32_t ApproxMmio::poll(uint32_t addr, uint32_t mask, const std::function<bool(uint32_t)>& done,
+                          uint64_t deadline_ps, uint64_t& reads) {
   const bool unchanged_between_events = sc::ApproxChip::read_is_state(addr);
+  const bool fifo_free_only = addr == regs::STATUS && (mask & ~regs::status::FIFO_FREE.mask()) == 0;
+  const auto sleep = [this](uint64_t ps) { chip_.wait_fifo_pop(sc_core::sc_time::from_value(ps)); };
   uint64_t quiet_until_ps = 0;
   for (;;) {
     const uint32_t v = read32(addr);
     ++reads;
     if (done(v) || now_ps() >= deadline_ps) return v;
-    if (unchanged_between_events) reads += bus_.skip_unchanged_reads(deadline_ps, quiet_until_ps);
+    if (fifo_free_only)
+      reads += bus_.sleep_through_reads(deadline_ps, sleep);
+    else if (unchanged_between_events)
+      reads += bus_.skip_unchanged_reads(deadline_ps, quiet_until_ps);
   }
 }
 

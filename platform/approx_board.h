@@ -26,10 +26,11 @@ class ApproxMmio final : public driver::Mmio {
   size_t write_words(uint32_t addr, const uint32_t* data, size_t n, driver::BusResult& failed) override;
   uint64_t now_ps() override { return bus_.now_ps(); }
   bool wait_interrupt(uint64_t timeout_ps) override;
-  // Reads of a register the chip cannot change between its events (a STATUS poll for FIFO
-  // space) are simulated only where the chip does something: the count, the values and the
-  // host's time are those of every read made (HostBus::skip_unchanged_reads).
-  uint32_t poll(uint32_t addr, const std::function<bool(uint32_t)>& done, uint64_t deadline_ps,
+  // Reads of a register the chip cannot change between its events are simulated only where the
+  // chip does something (HostBus::skip_unchanged_reads); a poll of STATUS.FIFO_FREE alone sleeps
+  // until the command FIFO gives up an entry (HostBus::sleep_through_reads). Either way the
+  // count, the values and the host's time are those of every read made.
+  uint32_t poll(uint32_t addr, uint32_t mask, const std::function<bool(uint32_t)>& done, uint64_t deadline_ps,
                 uint64_t& reads) override;
 
  private:

@@ -79,6 +79,12 @@ class BoundedFifo {
     ++read_waiters_;
     sc_core::wait(read_);
   }
+  // wait_read() for at most `timeout`. A timeout leaves the count up, so the next pop notifies
+  // nobody: an immediate notification without a waiter changes nothing.
+  void wait_read_for(const sc_core::sc_time& timeout) {
+    ++read_waiters_;
+    sc_core::wait(timeout, read_);
+  }
 
   // Non-blocking ends, for callers that checked first.
   void push(T v) {

@@ -95,28 +95,54 @@ uint64_t HostBus::skip_unchanged_reads(uint64_t deadline_ps, uint64_t& quiet_unt
   const uint64_t limit = std::min(quiet_until_ps, deadline_ps);
   const uint64_t cost = read_cost_.value();
   // The state access() and the target's wait would leave: the kernel's time as the reads would
-  // have moved it, the keeper's local time and its next sync point (tlm_quantumkeeper's rules,
-  // with tlm_global_quantum's next multiple of the quantum).
+  // have moved it, the keeper's local time and its next sync point.
   uint64_t at = kernel, local = qk_.get_local_time().value(), sync_at = qk_.next_sync_ps();
   uint64_t n = 0;
   while (at + local + cost < limit) {
-    at += local;  // HostTarget::b_transport waits out the annotated delay before it reads
-    local = cost;
+    step_read(at, local, sync_at);
     ++n;
-    if (at + local >= sync_at) {  // need_sync(), then sync()
-      at += local;
-      local = 0;
-      sync_at = at + (quantum_ps_ ? quantum_ps_ - at % quantum_ps_ : 0);
-    }
   }
   if (n == 0) return 0;
-  reads_ += n;
-  skipped_reads_ += n;
-  bus_ps_ += n * cost;
+  account_skipped(n);
   qk_.restore(local, sync_at);
   // Nothing is pending before `at`, so the kernel gets there with nothing to do on the way.
   if (at > kernel) sc_core::wait(sc_time::from_value(at - kernel));
   return n;
+}
+
+uint64_t HostBus::sleep_through_reads(uint64_t deadline_ps, const std::function<void(uint64_t)>& sleep) {
+  const uint64_t kernel = sc::now_ps(), cost = read_cost_.value();
+  uint64_t at = kernel, local = qk_.get_local_time().value(), sync_at = qk_.next_sync_ps();
+  // Read k of those to come is at first + k cost; the poll's last is the first to end at or past
+  // the deadline.
+  const uint64_t first = at + local;
+  const uint64_t last_k = deadline_ps > first ? (deadline_ps - first + cost - 1) / cost - 1 : 0;
+  if (last_k == 0) return 0;
+  sleep(first + last_k * cost - kernel);
+  const uint64_t woke = sc::now_ps();
+  const uint64_t n = woke > first ? (woke - first + cost - 1) / cost : 0;  // the reads before the wake
+  for (uint64_t i = 0; i < n; ++i) step_read(at, local, sync_at);
+  account_skipped(n);
+  // The kernel is at the wake, which may be past where the reads' syncs had taken it: the next
+  // read starts where they would have started it.
+  qk_.restore(at + local - woke, sync_at);
+  return n;
+}
+
+void HostBus::step_read(uint64_t& at, uint64_t& local, uint64_t& sync_at) const {
+  at += local;  // HostTarget::b_transport waits out the annotated delay before it reads
+  local = read_cost_.value();
+  if (at + local >= sync_at) {  // need_sync(), then sync()
+    at += local;
+    local = 0;
+    sync_at = at + (quantum_ps_ ? quantum_ps_ - at % quantum_ps_ : 0);
+  }
+}
+
+void HostBus::account_skipped(uint64_t n) {
+  reads_ += n;
+  skipped_reads_ += n;
+  bus_ps_ += n * read_cost_.value();
 }
 
 void HostBus::wait_until(const sc_core::sc_event& e, const std::function<bool()>& ready) {

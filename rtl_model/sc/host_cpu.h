@@ -77,6 +77,15 @@ class HostBus {
   // call to call, so a sync with nothing on the way does not end the skipping. Returns the reads
   // accounted for.
   uint64_t skip_unchanged_reads(uint64_t deadline_ps, uint64_t& quiet_until_ps);
+  // For a poll whose answer can change only at an event the chip announces (STATUS.FIFO_FREE,
+  // which rises only when the command FIFO gives up an entry): after a read that did not end the
+  // poll, `sleep(ps)` sleeps the host until that event or for `ps`, whichever comes first, to the
+  // poll's last read (the first to end at or past `deadline_ps`). The reads that would have come
+  // before the wake are accounted for as skip_unchanged_reads does; the next read, the first at
+  // or after the wake, is left to the caller, with the keeper as those reads would have left it.
+  // A read sees every change the chip makes at its instant (HostTarget::b_transport), so one at
+  // the event's own time reads the new value. Returns the reads accounted for.
+  uint64_t sleep_through_reads(uint64_t deadline_ps, const std::function<void(uint64_t)>& sleep);
 
   uint64_t writes() const { return writes_; }
   uint64_t reads() const { return reads_; }  // including those skip_unchanged_reads accounted for
@@ -85,6 +94,11 @@ class HostBus {
 
  private:
   tlm::tlm_response_status access(tlm::tlm_command cmd, uint32_t addr, uint32_t& data);
+  // One read of a poll in the keeper's arithmetic: it happens at `at` + `local`, then costs its
+  // bus time, and the keeper syncs when that reaches `sync_at` (tlm_quantumkeeper's rules, with
+  // tlm_global_quantum's next multiple of the quantum). `at` is the kernel's time.
+  void step_read(uint64_t& at, uint64_t& local, uint64_t& sync_at) const;
+  void account_skipped(uint64_t n);
 
   tlm_utils::simple_initiator_socket<HostCpu>& socket_;
   HostQuantumKeeper qk_;

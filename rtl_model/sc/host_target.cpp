@@ -72,6 +72,11 @@ void HostTarget::b_transport(tlm::tlm_generic_payload& t, sc_time& delay) {
   } else {
     wait(delay);
     delay = sc_core::SC_ZERO_TIME;
+    // A read sees everything the chip does at its instant. Which of the processes due at one
+    // time runs first is the kernel's affair (SystemC leaves it open), so the read waits for the
+    // others to finish theirs: its value is then a function of the time alone, which is what lets
+    // a poll sleep through reads (HostBus::sleep_through_reads) and answer as the reads would.
+    while (sc_core::sc_pending_activity_at_current_time()) wait(sc_core::SC_ZERO_TIME);
     if (addr >= MEMORY_BASE && addr - MEMORY_BASE < MEMORY_SIZE) {
       // Reads of video memory see every earlier write drawn, then take their turn at memory.
       wait_quiet();

@@ -1,5 +1,8 @@
 // Timing: the host bus. Every access costs bus time, reads wait for the chip, and a write into
 // a full command FIFO stalls the host and is counted.
+#include <functional>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "driver/device.h"
@@ -169,10 +172,10 @@ class LoggedPolls final : public driver::Mmio {
   driver::BusResult read(uint32_t addr, uint32_t& data) override { return logged_.read(addr, data); }
   uint64_t now_ps() override { return inner_.now_ps(); }
   bool wait_interrupt(uint64_t timeout_ps) override { return inner_.wait_interrupt(timeout_ps); }
-  uint32_t poll(uint32_t addr, const std::function<bool(uint32_t)>& done, uint64_t deadline_ps,
+  uint32_t poll(uint32_t addr, uint32_t mask, const std::function<bool(uint32_t)>& done, uint64_t deadline_ps,
                 uint64_t& reads) override {
     const uint64_t t = inner_.now_ps();
-    const uint32_t v = inner_.poll(addr, done, deadline_ps, reads);
+    const uint32_t v = inner_.poll(addr, mask, done, deadline_ps, reads);
     polls.push_back({t, v});
     return v;
   }
@@ -244,32 +247,97 @@ TEST(HostPoll, SkippedStatusReadsAreTheReadsTheyStandFor) {
 
 TEST(HostPoll, APollThatCannotEndStopsAtItsDeadlineWithTheReadsItWouldHaveMade) {
   // Nothing in the chip is pending (scanout off, no work): every read after the first is
-  // accounted for at once, up to the deadline, as the plain loop would make them.
+  // accounted for at once, up to the deadline, as the plain loop would make them. BUSY takes
+  // the skip over reads with nothing pending; FIFO_FREE alone the sleep until the FIFO gives up
+  // an entry, which an empty FIFO never does.
   sc::TimingConfig cfg;
   cfg.scanout.enabled = false;
-  for (const bool skipping : {false, true}) {
-    test::BareChip b(cfg);
-    uint64_t reads = 0, end_ps = 0, start_ps = 0, skipped = 0;
-    uint32_t last = 0;
-    constexpr uint64_t kDeadline = 20'000'000'000ull;  // 20 ms
-    b.run([&](sc::HostBus& bus) {
-      platform::ApproxMmio mmio(bus, b.chip());
-      Logged plain(mmio);
-      driver::Mmio& m = skipping ? static_cast<driver::Mmio&>(mmio) : plain;
-      start_ps = m.now_ps();
-      last = m.poll(STATUS, [](uint32_t v) { return status::BUSY.get(v) != 0; }, start_ps + kDeadline, reads);
-      end_ps = m.now_ps();
-      skipped = bus.skipped_reads();
-    });
-    const sc::BusParams p;
-    const uint64_t read_ps = bus_ps(p, p.read_clocks);
-    SCOPED_TRACE(skipping ? "skipping" : "every read");
-    EXPECT_EQ(status::BUSY.get(last), 0u);
-    // The loop ends after the first read that ends at or past the deadline.
-    EXPECT_EQ(reads, (kDeadline + read_ps - 1) / read_ps);
-    EXPECT_EQ(end_ps - start_ps, reads * read_ps);
-    // The first read, and the last one before the deadline, reach the chip.
-    EXPECT_EQ(skipped, skipping ? reads - 2 : 0u);
+  struct Poll {
+    const char* name;
+    uint32_t mask;
+    std::function<bool(uint32_t)> done;
+  };
+  const Poll polls[] = {
+      {"BUSY", status::BUSY.mask(), [](uint32_t v) { return status::BUSY.get(v) != 0; }},
+      {"FIFO_FREE", status::FIFO_FREE.mask(), [](uint32_t v) { return status::FIFO_FREE.get(v) == 0; }},
+  };
+  for (const Poll& poll : polls)
+    for (const bool skipping : {false, true}) {
+      test::BareChip b(cfg);
+      uint64_t reads = 0, end_ps = 0, start_ps = 0, skipped = 0, kernel_ps = 0;
+      uint32_t last = 0;
+      constexpr uint64_t kDeadline = 20'000'000'000ull;  // 20 ms
+      b.run([&](sc::HostBus& bus) {
+        platform::ApproxMmio mmio(bus, b.chip());
+        Logged plain(mmio);
+        driver::Mmio& m = skipping ? static_cast<driver::Mmio&>(mmio) : plain;
+        start_ps = m.now_ps();
+        last = m.poll(STATUS, poll.mask, poll.done, start_ps + kDeadline, reads);
+        end_ps = m.now_ps();
+        kernel_ps = sc_core::sc_time_stamp().value();
+        skipped = bus.skipped_reads();
+      });
+      const sc::BusParams p;
+      const uint64_t read_ps = bus_ps(p, p.read_clocks);
+      SCOPED_TRACE(std::string(poll.name) + (skipping ? ", skipping" : ", every read"));
+      EXPECT_FALSE(poll.done(last));
+      // The loop ends after the first read that ends at or past the deadline.
+      EXPECT_EQ(reads, (kDeadline + read_ps - 1) / read_ps);
+      EXPECT_EQ(end_ps - start_ps, reads * read_ps);
+      // The host's keeper syncs once a quantum, skipped reads or not.
+      const uint64_t quantum_ps = static_cast<uint64_t>(p.quantum_ns * 1000);
+      EXPECT_EQ(kernel_ps / quantum_ps, end_ps / quantum_ps);
+      // The first read, and the last one before the deadline, reach the chip.
+      EXPECT_EQ(skipped, skipping ? reads - 2 : 0u);
+    }
+}
+
+// A poll for FIFO space sleeps until the command FIFO gives up an entry; a read at that very
+// instant sees the entry gone, whichever of the host and the command processor the kernel runs
+// first. Against the loop of every read, for read times that fall on the chip's cycles and off
+// them (the bus clock chosen so that every read, or nearly none, lands on a core cycle).
+TEST(HostPoll, AFifoSpacePollSleepsToTheEntryItWaitsFor) {
+  for (const double bus_hz : {33.0e6, 25.0e6, 20.0e6}) {
+    sc::TimingConfig cfg;
+    cfg.bus.clock_hz = bus_hz;
+    PollRun runs[2];
+    for (const bool skipping : {false, true}) {
+      test::BareChip b(cfg);
+      PollRun& r = runs[skipping];
+      b.run([&](sc::HostBus& bus) {
+        platform::ApproxMmio mmio(bus, b.chip());
+        Logged plain(mmio);
+        LoggedPolls passing(mmio);
+        driver::Mmio& m = skipping ? static_cast<driver::Mmio&>(passing) : plain;
+        driver::Device dev(m, 4u << 20);
+        dev.configure({});
+        for (int i = 0; i < 300; ++i) dev.clear(true, i % 3 == 0, 0xFF000000u | static_cast<uint32_t>(i), 0xFFFF);
+        dev.wait_fence(dev.fence());
+        r.stats = dev.stats();
+        r.bus_ps = bus.bus_ps();
+        r.reads = bus.reads();
+        r.skipped = bus.skipped_reads();
+        r.end_ps = bus.now_ps();
+        r.kernel_ps = sc_core::sc_time_stamp().value();
+        for (uint32_t c = 0; c < COUNTER_COUNT; ++c) r.counters.push_back(bus.read32(COUNTER_BASE + 4 * c));
+        r.accesses = skipping ? passing.log() : plain.log;
+      });
+    }
+    SCOPED_TRACE(bus_hz);
+    const PollRun &every = runs[0], &slept = runs[1];
+    ASSERT_GT(every.stats.fifo_polls, 10000u);
+    EXPECT_GT(slept.skipped, every.stats.fifo_polls * 9 / 10);
+    EXPECT_EQ(slept.stats.fifo_polls, every.stats.fifo_polls);
+    EXPECT_EQ(slept.reads, every.reads);
+    EXPECT_EQ(slept.bus_ps, every.bus_ps);
+    EXPECT_EQ(slept.end_ps, every.end_ps);
+    EXPECT_EQ(slept.counters, every.counters);
+    std::vector<Logged::Access> a, b;
+    for (const Logged::Access& x : every.accesses)
+      if (x.write || x.addr != STATUS) a.push_back(x);
+    for (const Logged::Access& x : slept.accesses)
+      if (x.write || x.addr != STATUS) b.push_back(x);
+    EXPECT_EQ(b, a);
   }
 }
 
