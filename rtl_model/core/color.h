@@ -22,6 +22,20 @@ inline uint32_t to_n_bits(uint32_t c8, uint32_t max_n, bool dither, int x, int y
   return (c8 * max_n * 32 + (2 * d + 1) * 255) / 8160;
 }
 
+// to_n_bits() without a division, for loops that can neither divide nor look up (the span lanes,
+// span_simd.h). Dithered, (32 c n + (2 D + 1) 255) / 8160 is floor((c n + b) / 255) with
+// b = floor((2 D + 1) 255 / 32), because 8160 = 32·255 and c n is an integer; undithered,
+// (2 c n + 255) / 510 is the same with b = 127. c n + b < 2^14 for n <= 63, and for every m below
+// 2^14 floor(m / 255) = (m · 16449) >> 22: 16449 = ceil(2^22 / 255) exceeds 2^22 / 255 by
+// 191/255, so m · 16449 / 2^22 exceeds m / 255 by m · 191 / (255 · 2^22), less than the 1/255 a
+// quotient needs to move while m · 191 < 2^22 (Color.ToNBitsByMultiplyIsToNBits checks every input).
+inline constexpr uint32_t kDiv255Mul = 16449;
+inline constexpr int kDiv255Shift = 22;
+constexpr uint32_t dither_bias(bool dither, uint32_t d) { return dither ? (2 * d + 1) * 255 / 32 : 127; }
+inline uint32_t to_n_bits_by_multiply(uint32_t c8, uint32_t max_n, uint32_t bias) {
+  return ((c8 * max_n + bias) * kDiv255Mul) >> kDiv255Shift;
+}
+
 inline uint16_t pack565(uint32_t r, uint32_t g, uint32_t b, bool dither, int x, int y) {
   return static_cast<uint16_t>((to_n_bits(r, 31, dither, x, y) << 11) |
                                (to_n_bits(g, 63, dither, x, y) << 5) | to_n_bits(b, 31, dither, x, y));

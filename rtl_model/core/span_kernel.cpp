@@ -59,15 +59,15 @@ constexpr FogFunc fog_func(SpanFog f) {
 
 // The lane loops (span_simd.h): the baseline's 4 lanes, and 8 then 4 in an AVX2 copy of the same
 // code. Each returns where the scalar loop takes over (fewer than 4 samples before the end).
-template <SpanZ kZ, simd::FogSrc kFog>
+template <SpanZ kZ, simd::FogSrc kFog, bool kRgb565, bool kFlat>
 uint32_t lanes4(const simd::SpanIn& in, uint8_t* zrow, uint8_t* crow, uint32_t& passed) {
-  return simd::span<simd::Lanes4, kZ, kFog>(in, zrow, crow, 0, passed);
+  return simd::span<simd::Lanes4, kZ, kFog, kRgb565, kFlat>(in, zrow, crow, 0, passed);
 }
-template <SpanZ kZ, simd::FogSrc kFog>
+template <SpanZ kZ, simd::FogSrc kFog, bool kRgb565, bool kFlat>
 __attribute__((target("avx2"))) uint32_t lanes8(const simd::SpanIn& in, uint8_t* zrow, uint8_t* crow,
                                                 uint32_t& passed) {
-  const uint32_t i = simd::span<simd::Lanes8, kZ, kFog>(in, zrow, crow, 0, passed);
-  return simd::span<simd::Lanes4, kZ, kFog>(in, zrow, crow, i, passed);
+  const uint32_t i = simd::span<simd::Lanes8, kZ, kFog, kRgb565, kFlat>(in, zrow, crow, 0, passed);
+  return simd::span<simd::Lanes4, kZ, kFog, kRgb565, kFlat>(in, zrow, crow, i, passed);
 }
 
 bool cpu_has_avx2() {
@@ -77,9 +77,10 @@ bool cpu_has_avx2() {
 SpanLanes widest_lanes() { return cpu_has_avx2() ? SpanLanes::k8 : SpanLanes::k4; }
 std::atomic<SpanLanes> g_lanes{widest_lanes()};
 
-template <SpanZ kZ, simd::FogSrc kFog>
+template <SpanZ kZ, simd::FogSrc kFog, bool kRgb565, bool kFlat>
 uint32_t run_lanes(SpanLanes lanes, const simd::SpanIn& in, uint8_t* zrow, uint8_t* crow, uint32_t& passed) {
-  return lanes == SpanLanes::k8 ? lanes8<kZ, kFog>(in, zrow, crow, passed) : lanes4<kZ, kFog>(in, zrow, crow, passed);
+  return lanes == SpanLanes::k8 ? lanes8<kZ, kFog, kRgb565, kFlat>(in, zrow, crow, passed)
+                                : lanes4<kZ, kFog, kRgb565, kFlat>(in, zrow, crow, passed);
 }
 
 // Aligned to a cache line: where a loop this tight starts within its 64-byte line moved its
@@ -153,24 +154,24 @@ __attribute__((aligned(64))) void fused_loop(const Span& s, const Triangle& t, c
     ct = &color_tables();
     for (int k = 0; k < 4; ++k) dither_row[k] = ColorTables::row(dither, k, s.y);
   }
-  // The unclamped, Gouraud RGBA8888 keys run most of a span of 4 or more in lanes; the loop below
-  // does the rest from sample i0 (or everything, with kScalar or a per-pixel fog span out of
-  // range). A flat key stays scalar: the lanes step colour planes, and flat builds none.
+  // The unclamped keys run most of a span of 4 or more in lanes; the loop below does the rest
+  // from sample i0 (or everything, with kScalar or a per-pixel fog span out of range).
   uint32_t i0 = 0, count = 0;
-  if constexpr (!kClamp && !kRgb565 && !kFlat) {
+  if constexpr (!kClamp) {
     const SpanLanes lanes = g_lanes.load(std::memory_order_relaxed);
     if (lanes != SpanLanes::kScalar && n >= 4) {
-      simd::SpanIn in{&s, &t, n, func, zwrite, {ps.fog_rgb[0], ps.fog_rgb[1], ps.fog_rgb[2]}, nullptr, 0};
+      simd::SpanIn in{&s,      &t, n, func, zwrite, {ps.fog_rgb[0], ps.fog_rgb[1], ps.fog_rgb[2]}, nullptr, 0,
+                      {flat_r, flat_g, flat_b}, dither};
       if constexpr (kFog == SpanFog::kNone) {
-        i0 = run_lanes<kZ, simd::FogSrc::kNone>(lanes, in, zrow, crow, count);
+        i0 = run_lanes<kZ, simd::FogSrc::kNone, kRgb565, kFlat>(lanes, in, zrow, crow, count);
       } else if constexpr (kFog == SpanFog::kVertex) {
-        i0 = run_lanes<kZ, simd::FogSrc::kPlane>(lanes, in, zrow, crow, count);
+        i0 = run_lanes<kZ, simd::FogSrc::kPlane, kRgb565, kFlat>(lanes, in, zrow, crow, count);
       } else if (fog_flat) {
         in.flat_f9 = flat_f9;
-        i0 = run_lanes<kZ, simd::FogSrc::kFlat>(lanes, in, zrow, crow, count);
+        i0 = run_lanes<kZ, simd::FogSrc::kFlat, kRgb565, kFlat>(lanes, in, zrow, crow, count);
       } else if (ratio_in_range) {
         in.f9 = f9s;
-        i0 = run_lanes<kZ, simd::FogSrc::kArray>(lanes, in, zrow, crow, count);
+        i0 = run_lanes<kZ, simd::FogSrc::kArray, kRgb565, kFlat>(lanes, in, zrow, crow, count);
       }
       const int64_t k = i0;
       z += k * dz;

@@ -1,4 +1,4 @@
-// The fused span loop in lanes (span_kernel.cpp's fused_loop, for its unclamped RGBA8888 keys):
+// The fused span loop in lanes (span_kernel.cpp's fused_loop, for its unclamped keys):
 // L samples per step with the compiler's vector types, 4 lanes of 32 bits on the x86-64 baseline
 // (SSE2) and 8 with AVX2, picked when the program starts. The scalar fused_loop stays the
 // reference; Pixel.FusedSpan* (at every width) and Pixel.LaneLoopsMatchTheScalarLoopOnDirectedSpans
@@ -10,6 +10,9 @@
 //   floor((B + j·dx) / 2^24) = (B >> 24) + j·D + ((B mod 2^24) + j·d) >> 24
 // exactly; the last term's sum stays below 2^27 for j < 8, and the whole sum, computed modulo
 // 2^32, is the true value because that lies in [0, 2^24].
+//
+// RGB565 packs by to_n_bits_by_multiply() (color.h) rather than color_tables(), whose lookups
+// lanes cannot make.
 #pragma once
 
 #include <cstdint>
@@ -51,6 +54,8 @@ struct SpanIn {
   uint8_t fog_rgb[3];
   const uint16_t* f9;  // FogSrc::kArray: n amounts
   uint32_t flat_f9;    // FogSrc::kFlat
+  uint32_t flat_rgb[3];  // a flat key's colour, rounded
+  bool dither;           // RGB565 keys
 };
 
 #define RG1_SIMD_INLINE inline __attribute__((always_inline))
@@ -76,12 +81,18 @@ struct LanePlane {
   RG1_SIMD_INLINE void next() { b += step; }
 };
 
-// One block of L samples at zrow / crow (kZ's words, RGBA8888); returns the lanes that passed the
-// depth test (all ones).
-template <class W, SpanZ kZ, FogSrc kFog>
+// to_n_bits_by_multiply() of each lane, with b the lanes' dither biases.
+template <class W>
+RG1_SIMD_INLINE typename W::U to_n_bits(typename W::U c, uint32_t n, typename W::U b) {
+  return ((c * n + b) * kDiv255Mul) >> kDiv255Shift;
+}
+
+// One block of L samples at zrow / crow (kZ's words; RGBA8888, or RGB565 with `bias` the lanes'
+// dither biases); returns the lanes that passed the depth test (all ones).
+template <class W, SpanZ kZ, FogSrc kFog, bool kRgb565, bool kFlat>
 RG1_SIMD_INLINE typename W::U block(const SpanIn& in, LanePlane<W>& pz, LanePlane<W>& pr, LanePlane<W>& pg,
                                     LanePlane<W>& pb, LanePlane<W>& pf, uint8_t* zrow,
-                                    uint8_t* crow, const uint16_t* f9) {
+                                    uint8_t* crow, const uint16_t* f9, typename W::U bias) {
   using U = typename W::U;
   U pass = U{} - 1u;
   if constexpr (kZ != SpanZ::kNone) {
@@ -109,10 +120,19 @@ RG1_SIMD_INLINE typename W::U block(const SpanIn& in, LanePlane<W>& pz, LanePlan
     }
     pz.next();
   }
-  U r = pr.values(), g = pg.values(), b = pb.values();
-  pr.next();
-  pg.next();
-  pb.next();
+  U r, g, b;
+  if constexpr (kFlat) {
+    r = U{} + in.flat_rgb[0];
+    g = U{} + in.flat_rgb[1];
+    b = U{} + in.flat_rgb[2];
+  } else {
+    r = pr.values();
+    g = pg.values();
+    b = pb.values();
+    pr.next();
+    pg.next();
+    pb.next();
+  }
   if constexpr (kFog != FogSrc::kNone) {
     U a;
     if constexpr (kFog == FogSrc::kPlane) {
@@ -131,38 +151,63 @@ RG1_SIMD_INLINE typename W::U block(const SpanIn& in, LanePlane<W>& pz, LanePlan
     g = (g * keep + static_cast<uint32_t>(in.fog_rgb[1]) * a + 128u) >> 8;
     b = (b * keep + static_cast<uint32_t>(in.fog_rgb[2]) * a + 128u) >> 8;
   }
-  const U p = r | (g << 8) | (b << 16) | 0xFF000000u;
-  if constexpr (kZ == SpanZ::kNone) {
-    std::memcpy(crow, &p, sizeof p);
+  if constexpr (kRgb565) {
+    using H = typename W::H;
+    const U p = (to_n_bits<W>(r, 31, bias) << 11) | (to_n_bits<W>(g, 63, bias) << 5) | to_n_bits<W>(b, 31, bias);
+    const H h = __builtin_convertvector(p, H);
+    if constexpr (kZ == SpanZ::kNone) {
+      std::memcpy(crow, &h, sizeof h);
+    } else {
+      const H keep = __builtin_convertvector(pass, H);
+      H old;
+      std::memcpy(&old, crow, sizeof old);
+      const H out = (h & keep) | (old & ~keep);
+      std::memcpy(crow, &out, sizeof out);
+    }
   } else {
-    U old;
-    std::memcpy(&old, crow, sizeof old);
-    const U out = (p & pass) | (old & ~pass);
-    std::memcpy(crow, &out, sizeof out);
+    (void)bias;
+    const U p = r | (g << 8) | (b << 16) | 0xFF000000u;
+    if constexpr (kZ == SpanZ::kNone) {
+      std::memcpy(crow, &p, sizeof p);
+    } else {
+      U old;
+      std::memcpy(&old, crow, sizeof old);
+      const U out = (p & pass) | (old & ~pass);
+      std::memcpy(crow, &out, sizeof out);
+    }
   }
   return pass;
 }
 
 // Samples [i0, i) of the span in blocks of L, i the last multiple of L past i0 that fits; the
 // caller's scalar loop does the rest. Adds the samples that passed to `passed`; returns i.
-template <class W, SpanZ kZ, FogSrc kFog>
+template <class W, SpanZ kZ, FogSrc kFog, bool kRgb565, bool kFlat>
 RG1_SIMD_INLINE uint32_t span(const SpanIn& in, uint8_t* zrow, uint8_t* crow, uint32_t i0, uint32_t& passed) {
   using U = typename W::U;
   constexpr int L = W::L;
-  constexpr uint32_t zb = kZ == SpanZ::kZ24 ? 4 : 2;
+  constexpr uint32_t zb = kZ == SpanZ::kZ24 ? 4 : 2, cb = kRgb565 ? 2 : 4;
   if (i0 + L > in.n) return i0;
   const Span& s = *in.s;
   const Triangle& t = *in.t;
   LanePlane<W> pz, pr, pg, pb, pf;
   if constexpr (kZ != SpanZ::kNone) pz.init(s.start[kPlaneZ], t.plane[kPlaneZ].dx, i0);
-  pr.init(s.start[kPlaneR], t.plane[kPlaneR].dx, i0);
-  pg.init(s.start[kPlaneG], t.plane[kPlaneG].dx, i0);
-  pb.init(s.start[kPlaneB], t.plane[kPlaneB].dx, i0);
+  if constexpr (!kFlat) {
+    pr.init(s.start[kPlaneR], t.plane[kPlaneR].dx, i0);
+    pg.init(s.start[kPlaneG], t.plane[kPlaneG].dx, i0);
+    pb.init(s.start[kPlaneB], t.plane[kPlaneB].dx, i0);
+  }
   if constexpr (kFog == FogSrc::kPlane) pf.init(s.start[kPlaneFog], t.plane[kPlaneFog].dx, i0);
+  // The dither repeats every 4 samples and L is a multiple of 4, so every block starts on the
+  // same column of the threshold row.
+  U bias{};
+  if constexpr (kRgb565)
+    for (int j = 0; j < L; ++j)
+      bias[j] = dither_bias(in.dither, kBayer4[s.y & 3][(s.x0 + static_cast<int>(i0) + j) & 3]);
   U count{};
   uint32_t i = i0;
   for (; i + L <= in.n; i += L) {
-    count -= block<W, kZ, kFog>(in, pz, pr, pg, pb, pf, zrow + i * zb, crow + i * 4, in.f9 ? in.f9 + i : nullptr);
+    count -= block<W, kZ, kFog, kRgb565, kFlat>(in, pz, pr, pg, pb, pf, zrow + i * zb, crow + i * cb,
+                                                in.f9 ? in.f9 + i : nullptr, bias);
   }
   for (int j = 0; j < L; ++j) passed += count[j];
   return i;

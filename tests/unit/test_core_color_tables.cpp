@@ -32,3 +32,19 @@ TEST(ColorTables, UnpackEqualsUnpack565ForEveryPixel) {
     for (int k = 0; k < 3; ++k) ASSERT_EQ(got[k], want[k]) << "pixel " << p << " channel " << k;
   }
 }
+
+TEST(Color, ToNBitsByMultiplyIsToNBits) {
+  // Every input the span lanes give it: each channel value, both widths, every dither threshold
+  // and no dither.
+  for (bool dither : {false, true})
+    for (int y = 0; y < 4; ++y)
+      for (int x = 0; x < 4; ++x)
+        for (uint32_t n : {31u, 63u})
+          for (uint32_t c = 0; c < 256; ++c) {
+            const uint32_t b = dither_bias(dither, kBayer4[y & 3][x & 3]);
+            ASSERT_EQ(to_n_bits_by_multiply(c, n, b), to_n_bits(c, n, dither, x, y))
+                << "c " << c << " n " << n << " at (" << x << ", " << y << ") dither " << dither;
+          }
+  // And the division it stands for on the whole range the comment in color.h claims.
+  for (uint32_t m = 0; m < (1u << 14); ++m) ASSERT_EQ((m * kDiv255Mul) >> kDiv255Shift, m / 255) << m;
+}

@@ -216,27 +216,32 @@ TEST(Pixel, FusedSpanLeavesOverlappingRowsAndUnitsToTheReference) {
 }
 
 TEST(Pixel, LaneLoopsMatchTheScalarLoopOnDirectedSpans) {
-  // Every unclamped RGBA8888 key the lanes take (Z none / 16 / 24 with every function and write
-  // enable; fog none, per vertex, per pixel flat and varying) over spans of 1 to 27 samples (every
-  // tail of both widths), with plane ends on 0 and on the format's maximum and steps near the
-  // clamp-free loop's overflow guard; the random stored depths make every outcome occur.
+  // Every unclamped key the lanes take (Z none / 16 / 24 with every function and write enable;
+  // fog none, per vertex, per pixel flat and varying; RGBA8888, RGB565 with and without dither;
+  // Gouraud and flat) over spans of 1 to 27 samples (every tail of both widths, every dither
+  // column), with plane ends on 0 and on the format's maximum and steps near the clamp-free
+  // loop's overflow guard; the random stored depths make every outcome occur.
   ASSERT_TRUE(span_lanes_supported(SpanLanes::k4));
   Harness h(0x1a9e5);
   VideoMemory base(kMem);
   h.fill(base);
   int cases = 0;
+  for (int format = 0; format < 3; ++format)  // RGBA8888, RGB565, RGB565 dithered
+  for (int flat = 0; flat < 2; ++flat)
   for (int zk = 0; zk < 3; ++zk)
     for (uint32_t func = 0; func < 8; ++func)
       for (int fog = 0; fog < 4; ++fog)
         for (int len = 1; len <= 27; ++len) {
           PixelState ps;
+          ps.rgb565 = format != 0;
+          ps.dither = format == 2;
           ps.depth_test = zk != 0;
           ps.depth_write = zk != 0 && (func & 1) == 0;
           ps.depth_func = static_cast<DepthFunc>(func);
           ps.z24 = zk == 2;
           ps.depth_pitch = kWidth * depth_bytes(ps.z24);
           ps.color_base = 1u << 15;
-          ps.color_pitch = kWidth * 4;
+          ps.color_pitch = kWidth * color_bytes(ps.rgb565);
           ps.fog = fog != 0;
           ps.fog_per_pixel = fog >= 2;
           ps.fog_kind = FogKind::Linear;
@@ -259,16 +264,24 @@ TEST(Pixel, LaneLoopsMatchTheScalarLoopOnDirectedSpans) {
             s.start[p] = a;
             t.plane[p].dx = len > 1 ? (up ? span : -span) : static_cast<int64_t>(h.rng() % (int64_t{1} << 47));
           }
+          if (flat) {
+            t.plane_first = kPlaneZ;  // setup's flat triangle: no colour plane, one rounded colour
+            for (int k = 0; k < 3; ++k) {
+              t.flat_rgb[k] = (static_cast<int64_t>(h.u(256)) << 24) + h.u(1u << 23);
+              s.start[kPlaneR + k] = t.flat_rgb[k];  // as the walker starts every span of it
+            }
+          }
           s.start[kPlaneQ] = 1 << 23;
           t.plane[kPlaneQ].dx = fog == 3 ? 1000 : 0;
           s.start[kPlaneDQ] = 1 << 22;
           t.plane[kPlaneDQ].dx = fog == 3 ? 777 : 0;
-          expect_same(s, t, ps, base, "z " + std::to_string(zk) + " func " + std::to_string(func) + " fog " +
+          expect_same(s, t, ps, base, "format " + std::to_string(format) + " flat " + std::to_string(flat) + " z " +
+                                          std::to_string(zk) + " func " + std::to_string(func) + " fog " +
                                           std::to_string(fog) + " length " + std::to_string(len));
           if (HasFatalFailure()) return;
           ++cases;
         }
-  EXPECT_EQ(cases, 3 * 8 * 4 * 27);
+  EXPECT_EQ(cases, 3 * 2 * 3 * 8 * 4 * 27);
 }
 
 TEST(Pixel, TriangleWalkMatchesSpanBySpan) {
