@@ -96,15 +96,16 @@ void SpanWalker::walk_rows(F& f) {
   for (int i = 0; i < kFlat; ++i) flat[i] = flat_[i];
   const int p0 = t_.plane_first, np = t_.plane_count;
   int64_t row[kPlaneCount], dx[kPlaneCount], dy[kPlaneCount];
-  for (int p = 0; p < np; ++p) {
-    const bool built = p >= p0;  // a flat colour (p < p0) is its value everywhere
+  for (int p = p0; p < np; ++p) {
     row[p] = row_[p];
-    dx[p] = built ? t_.plane[p].dx : 0;
-    dy[p] = built ? t_.plane[p].dy : 0;
+    dx[p] = t_.plane[p].dx;
+    dy[p] = t_.plane[p].dy;
   }
   const int64_t x0 = t_.bbox.x0, x1 = t_.bbox.x1;
   const int y1 = t_.bbox.y1;
   Span s;
+  // A flat colour (p < p0) is its value everywhere: every span starts with it, set once.
+  for (int p = 0; p < p0; ++p) s.start[p] = row_[p];
   for (int y = y_; y < y1; ++y) {
     int64_t lo = x0, hi = x1 - 1;
     for (int i = 0; i < kLower; ++i) {
@@ -125,10 +126,10 @@ void SpanWalker::walk_rows(F& f) {
       s.x0 = static_cast<int>(lo);
       s.x1 = static_cast<int>(hi + 1);
       const int64_t di = lo - x0;
-      for (int p = 0; p < np; ++p) s.start[p] = row[p] + di * dx[p];
+      for (int p = p0; p < np; ++p) s.start[p] = row[p] + di * dx[p];
       f(static_cast<const Span&>(s));
     }
-    for (int p = 0; p < np; ++p) row[p] += dy[p];
+    for (int p = p0; p < np; ++p) row[p] += dy[p];
   }
   y_ = y1;
 }

@@ -81,6 +81,21 @@ struct LanePlane {
   RG1_SIMD_INLINE void next() { b += step; }
 };
 
+// Each lane's dither_bias() for a block whose first sample is in column c of threshold row y:
+// v[dither][y][c][j] for the sample in column (c + j) mod 4, for up to 8 lanes.
+struct DitherBiasTable {
+  uint32_t v[2][4][4][8];
+};
+constexpr DitherBiasTable dither_bias_table() {
+  DitherBiasTable t{};
+  for (int d = 0; d < 2; ++d)
+    for (int y = 0; y < 4; ++y)
+      for (int c = 0; c < 4; ++c)
+        for (int j = 0; j < 8; ++j) t.v[d][y][c][j] = dither_bias(d != 0, kBayer4[y][(c + j) & 3]);
+  return t;
+}
+inline constexpr DitherBiasTable kDitherBias = dither_bias_table();
+
 // to_n_bits_by_multiply() of each lane, with b the lanes' dither biases.
 template <class W>
 RG1_SIMD_INLINE typename W::U to_n_bits(typename W::U c, uint32_t n, typename W::U b) {
@@ -201,8 +216,7 @@ RG1_SIMD_INLINE uint32_t span(const SpanIn& in, uint8_t* zrow, uint8_t* crow, ui
   // same column of the threshold row.
   U bias{};
   if constexpr (kRgb565)
-    for (int j = 0; j < L; ++j)
-      bias[j] = dither_bias(in.dither, kBayer4[s.y & 3][(s.x0 + static_cast<int>(i0) + j) & 3]);
+    std::memcpy(&bias, kDitherBias.v[in.dither][s.y & 3][(s.x0 + static_cast<int>(i0)) & 3], sizeof bias);
   U count{};
   uint32_t i = i0;
   for (; i + L <= in.n; i += L) {
