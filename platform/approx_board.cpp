@@ -1,6 +1,5 @@
 #include "platform/approx_board.h"
 
-#include <algorithm>
 #include <stdexcept>
 
 #include "rg1/regs.h"
@@ -34,13 +33,7 @@ uint32_t ApproxMmio::poll(uint32_t addr, uint32_t mask, const std::function<bool
                           uint64_t deadline_ps, uint64_t& reads) {
   const bool unchanged_between_events = sc::ApproxChip::read_is_state(addr);
   const bool fifo_free_only = addr == regs::STATUS && (mask & ~regs::status::FIFO_FREE.mask()) == 0;
-  // A wait the FIFO ends leaves its timeout in the kernel's queue until that time comes, so the
-  // sleep is cut to a millisecond rather than the watchdog's seconds: a long run does not pile up
-  // timeouts, and a sleep that ends early is followed by a read and another sleep, as exact.
-  static constexpr uint64_t kLongestSleepPs = 1'000'000'000;
-  const auto sleep = [this](uint64_t ps) {
-    chip_.wait_fifo_pop(sc_core::sc_time::from_value(std::min(ps, kLongestSleepPs)));
-  };
+  const auto sleep = [this](const sc_core::sc_event& timeout) { chip_.wait_fifo_pop(timeout); };
   uint64_t quiet_until_ps = 0;
   for (;;) {
     const uint32_t v = read32(addr);

@@ -85,9 +85,9 @@ class ApproxChip : public sc_core::sc_module, private chip::ImmediateSource, pri
   // The interrupt line: irq() is its level, irq_event() fires when a cause is raised.
   bool irq() const { return st_.host.irq(); }
   const sc_core::sc_event& irq_event() const { return st_.irq_changed; }
-  // Sleeps the calling thread until the command FIFO next gives up an entry or `timeout` has
-  // passed. STATUS.FIFO_FREE rises only then, since the host is the FIFO's only writer.
-  void wait_fifo_pop(const sc_core::sc_time& timeout) { st_.cmd.wait_read_for(timeout); }
+  // Sleeps the calling thread until the command FIFO next gives up an entry or `other` fires.
+  // STATUS.FIFO_FREE rises only then, since the host is the FIFO's only writer.
+  void wait_fifo_pop(const sc_core::sc_event& other) { st_.cmd.wait_read_or(other); }
   // Nothing queued, decoding or drawing, and no swap waiting: the end of a run's work.
   bool quiet() const { return st_.quiet(); }
   const sc_core::sc_event& quiet_event() const { return st_.quieted; }

@@ -79,11 +79,11 @@ class BoundedFifo {
     ++read_waiters_;
     sc_core::wait(read_);
   }
-  // wait_read() for at most `timeout`. A timeout leaves the count up, so the next pop notifies
-  // nobody: an immediate notification without a waiter changes nothing.
-  void wait_read_for(const sc_core::sc_time& timeout) {
+  // wait_read(), or until `other` fires. Woken by `other`, the count stays up, so the next pop
+  // notifies nobody: an immediate notification without a waiter changes nothing.
+  void wait_read_or(const sc_core::sc_event& other) {
     ++read_waiters_;
-    sc_core::wait(timeout, read_);
+    sc_core::wait(read_ | other);
   }
 
   // Non-blocking ends, for callers that checked first.

@@ -110,7 +110,7 @@ uint64_t HostBus::skip_unchanged_reads(uint64_t deadline_ps, uint64_t& quiet_unt
   return n;
 }
 
-uint64_t HostBus::sleep_through_reads(uint64_t deadline_ps, const std::function<void(uint64_t)>& sleep) {
+uint64_t HostBus::sleep_through_reads(uint64_t deadline_ps, const std::function<void(const sc_core::sc_event&)>& sleep) {
   const uint64_t kernel = sc::now_ps(), cost = read_cost_.value();
   uint64_t at = kernel, local = qk_.get_local_time().value(), sync_at = qk_.next_sync_ps();
   // Read k of those to come is at first + k cost; the poll's last is the first to end at or past
@@ -118,7 +118,8 @@ uint64_t HostBus::sleep_through_reads(uint64_t deadline_ps, const std::function<
   const uint64_t first = at + local;
   const uint64_t last_k = deadline_ps > first ? (deadline_ps - first + cost - 1) / cost - 1 : 0;
   if (last_k == 0) return 0;
-  sleep(first + last_k * cost - kernel);
+  poll_timeout_.notify(sc_time::from_value(first + last_k * cost - kernel));
+  sleep(poll_timeout_);
   const uint64_t woke = sc::now_ps();
   const uint64_t n = woke > first ? (woke - first + cost - 1) / cost : 0;  // the reads before the wake
   for (uint64_t i = 0; i < n; ++i) step_read(at, local, sync_at);

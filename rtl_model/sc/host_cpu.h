@@ -79,13 +79,14 @@ class HostBus {
   uint64_t skip_unchanged_reads(uint64_t deadline_ps, uint64_t& quiet_until_ps);
   // For a poll whose answer can change only at an event the chip announces (STATUS.FIFO_FREE,
   // which rises only when the command FIFO gives up an entry): after a read that did not end the
-  // poll, `sleep(ps)` sleeps the host until that event or for `ps`, whichever comes first, to the
-  // poll's last read (the first to end at or past `deadline_ps`). The reads that would have come
-  // before the wake are accounted for as skip_unchanged_reads does; the next read, the first at
-  // or after the wake, is left to the caller, with the keeper as those reads would have left it.
-  // A read sees every change the chip makes at its instant (HostTarget::b_transport), so one at
-  // the event's own time reads the new value. Returns the reads accounted for.
-  uint64_t sleep_through_reads(uint64_t deadline_ps, const std::function<void(uint64_t)>& sleep);
+  // poll, `sleep(timeout)` sleeps the host until that event or until `timeout` fires, which this
+  // notifies for the poll's last read (the first to end at or past `deadline_ps`). The reads that
+  // would have come before the wake are accounted for as skip_unchanged_reads does; the next
+  // read, the first at or after the wake, is left to the caller, with the keeper as those reads
+  // would have left it. A read sees every change the chip makes at its instant
+  // (HostTarget::b_transport), so one at the event's own time reads the new value. Returns the
+  // reads accounted for.
+  uint64_t sleep_through_reads(uint64_t deadline_ps, const std::function<void(const sc_core::sc_event&)>& sleep);
 
   uint64_t writes() const { return writes_; }
   uint64_t reads() const { return reads_; }  // including those skip_unchanged_reads accounted for
@@ -106,6 +107,12 @@ class HostBus {
   sc_core::sc_time write_cost_, read_cost_;
   uint64_t quantum_ps_;
   uint64_t read_at_ps_ = UINT64_MAX;  // the kernel's time when the last read was answered
+  // sleep_through_reads()'s timeout: one event, so a sleep the FIFO ends leaves nothing in the
+  // kernel's queue of timed events (a wait with a timeout would leave its timeout there until it
+  // came due, and a long poll-bound run kept about a thousand of them, which made every other
+  // timed wait slower). A notification pending for an earlier time stands and wakes the host
+  // early, which only costs one read and another sleep.
+  sc_core::sc_event poll_timeout_;
   uint64_t writes_ = 0, reads_ = 0, skipped_reads_ = 0, bus_ps_ = 0;
 };
 

@@ -252,17 +252,15 @@ TEST(HostPoll, APollThatCannotEndStopsAtItsDeadlineWithTheReadsItWouldHaveMade) 
   // an entry, which an empty FIFO never does.
   sc::TimingConfig cfg;
   cfg.scanout.enabled = false;
-  // The sleep for FIFO space is cut at 1 ms (ApproxMmio::poll), so over the 20 ms it wakes up to
-  // 20 times more, each time for one real read.
   struct Poll {
     const char* name;
     uint32_t mask;
     std::function<bool(uint32_t)> done;
-    uint64_t real_reads_at_most;
+    uint64_t real_reads;
   };
   const Poll polls[] = {
       {"BUSY", status::BUSY.mask(), [](uint32_t v) { return status::BUSY.get(v) != 0; }, 2},
-      {"FIFO_FREE", status::FIFO_FREE.mask(), [](uint32_t v) { return status::FIFO_FREE.get(v) == 0; }, 22},
+      {"FIFO_FREE", status::FIFO_FREE.mask(), [](uint32_t v) { return status::FIFO_FREE.get(v) == 0; }, 2},
   };
   for (const Poll& poll : polls)
     for (const bool skipping : {false, true}) {
@@ -290,14 +288,8 @@ TEST(HostPoll, APollThatCannotEndStopsAtItsDeadlineWithTheReadsItWouldHaveMade) 
       // The host's keeper syncs once a quantum, skipped reads or not.
       const uint64_t quantum_ps = static_cast<uint64_t>(p.quantum_ns * 1000);
       EXPECT_EQ(kernel_ps / quantum_ps, end_ps / quantum_ps);
-      // The first read, and the last one before the deadline, reach the chip (and, for the
-      // sleep, one read per millisecond).
-      if (skipping) {
-        EXPECT_GE(reads - skipped, 2u);
-        EXPECT_LE(reads - skipped, poll.real_reads_at_most);
-      } else {
-        EXPECT_EQ(skipped, 0u);
-      }
+      // The first read, and the last one before the deadline, reach the chip.
+      EXPECT_EQ(skipped, skipping ? reads - poll.real_reads : 0u);
     }
 }
 
