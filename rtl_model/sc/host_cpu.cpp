@@ -95,48 +95,76 @@ uint64_t HostBus::skip_unchanged_reads(uint64_t deadline_ps, uint64_t& quiet_unt
   const uint64_t limit = std::min(quiet_until_ps, deadline_ps);
   const uint64_t cost = read_cost_.value();
   // The state access() and the target's wait would leave: the kernel's time as the reads would
-  // have moved it, the keeper's local time and its next sync point.
-  uint64_t at = kernel, local = qk_.get_local_time().value(), sync_at = qk_.next_sync_ps();
-  uint64_t n = 0;
-  while (at + local + cost < limit) {
-    step_read(at, local, sync_at);
-    ++n;
-  }
+  // have moved it, the keeper's local time and its next sync point. Read i is at first + i cost;
+  // those whose end comes before the limit are skipped.
+  PollReads g = poll_reads();
+  const uint64_t first = g.at + g.local;
+  const uint64_t n = limit > first + cost ? (limit - first - cost + cost - 1) / cost : 0;
   if (n == 0) return 0;
+  g.advance(n, cost, quantum_ps_);
   account_skipped(n);
-  qk_.restore(local, sync_at);
+  qk_.restore(g.local, g.sync_at);
   // Nothing is pending before `at`, so the kernel gets there with nothing to do on the way.
-  if (at > kernel) sc_core::wait(sc_time::from_value(at - kernel));
+  if (g.at > kernel) sc_core::wait(sc_time::from_value(g.at - kernel));
   return n;
 }
 
 uint64_t HostBus::sleep_through_reads(uint64_t deadline_ps, const std::function<void(const sc_core::sc_event&)>& sleep) {
   const uint64_t kernel = sc::now_ps(), cost = read_cost_.value();
-  uint64_t at = kernel, local = qk_.get_local_time().value(), sync_at = qk_.next_sync_ps();
+  PollReads g = poll_reads();
   // Read k of those to come is at first + k cost; the poll's last is the first to end at or past
   // the deadline.
-  const uint64_t first = at + local;
+  const uint64_t first = g.at + g.local;
   const uint64_t last_k = deadline_ps > first ? (deadline_ps - first + cost - 1) / cost - 1 : 0;
   if (last_k == 0) return 0;
   poll_timeout_.notify(sc_time::from_value(first + last_k * cost - kernel));
   sleep(poll_timeout_);
   const uint64_t woke = sc::now_ps();
   const uint64_t n = woke > first ? (woke - first + cost - 1) / cost : 0;  // the reads before the wake
-  for (uint64_t i = 0; i < n; ++i) step_read(at, local, sync_at);
+  g.advance(n, cost, quantum_ps_);
   account_skipped(n);
   // The kernel is at the wake, which may be past where the reads' syncs had taken it: the next
   // read starts where they would have started it.
-  qk_.restore(at + local - woke, sync_at);
+  qk_.restore(g.at + g.local - woke, g.sync_at);
   return n;
 }
 
-void HostBus::step_read(uint64_t& at, uint64_t& local, uint64_t& sync_at) const {
+PollReads HostBus::poll_reads() const {
+  return {sc::now_ps(), qk_.get_local_time().value(), qk_.next_sync_ps()};
+}
+
+void PollReads::step(uint64_t cost, uint64_t quantum) {
   at += local;  // HostTarget::b_transport waits out the annotated delay before it reads
-  local = read_cost_.value();
+  local = cost;
   if (at + local >= sync_at) {  // need_sync(), then sync()
     at += local;
     local = 0;
-    sync_at = at + (quantum_ps_ ? quantum_ps_ - at % quantum_ps_ : 0);
+    sync_at = at + (quantum ? quantum - at % quantum : 0);
+  }
+}
+
+void PollReads::advance(uint64_t n, uint64_t cost, uint64_t quantum) {
+  if (n == 0) return;
+  // Read i ends at e(i) = first + (i + 1) cost. Once a read's end reaches the sync point, the
+  // next one is the multiple of the quantum above that end, so after the reads the sync point
+  // is the multiple above the last end if any read reached the first one, and the last read
+  // synced if its end reached the sync point the reads before it left.
+  const uint64_t first = at + local;
+  auto sync_after = [&](uint64_t reads) {  // the sync point after `reads` reads
+    if (reads == 0) return sync_at;
+    const uint64_t e = first + reads * cost;
+    if (e < sync_at) return sync_at;
+    return quantum ? e - e % quantum + quantum : e;
+  };
+  const uint64_t before_last = sync_after(n - 1), end = first + n * cost;
+  if (end >= before_last) {
+    at = end;
+    local = 0;
+    sync_at = quantum ? end - end % quantum + quantum : end;
+  } else {
+    at = end - cost;
+    local = cost;
+    sync_at = before_last;
   }
 }
 

@@ -20,6 +20,18 @@ namespace rg1::sc {
 
 class HostCpu;
 
+// A run of reads in a poll, as the host's quantum keeper sees it: the kernel's time `at`, the
+// keeper's local time and its next sync point. Read i happens at at + local (HostTarget waits
+// out the annotated delay first), costs `cost`, and the keeper syncs when the read's end reaches
+// sync_at, setting the next sync point to the next multiple of the quantum (tlm_quantumkeeper's
+// rules with tlm_global_quantum's).
+struct PollReads {
+  uint64_t at, local, sync_at;
+  void step(uint64_t cost, uint64_t quantum);
+  // n steps at once: the same state (Timing.PollReadsAdvanceAsTheyStep checks it).
+  void advance(uint64_t n, uint64_t cost, uint64_t quantum);
+};
+
 // tlm_quantumkeeper, with its next sync point open to HostBus, which accounts for reads the
 // kernel did not have to see (HostBus::skip_unchanged_reads) and must leave the keeper as those
 // reads would have.
@@ -95,10 +107,8 @@ class HostBus {
 
  private:
   tlm::tlm_response_status access(tlm::tlm_command cmd, uint32_t addr, uint32_t& data);
-  // One read of a poll in the keeper's arithmetic: it happens at `at` + `local`, then costs its
-  // bus time, and the keeper syncs when that reaches `sync_at` (tlm_quantumkeeper's rules, with
-  // tlm_global_quantum's next multiple of the quantum). `at` is the kernel's time.
-  void step_read(uint64_t& at, uint64_t& local, uint64_t& sync_at) const;
+  // The keeper as it stands, as a run of reads starts from it.
+  PollReads poll_reads() const;
   void account_skipped(uint64_t n);
 
   tlm_utils::simple_initiator_socket<HostCpu>& socket_;

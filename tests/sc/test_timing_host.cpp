@@ -1,6 +1,7 @@
 // Timing: the host bus. Every access costs bus time, reads wait for the chip, and a write into
 // a full command FIFO stalls the host and is counted.
 #include <functional>
+#include <random>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -397,4 +398,29 @@ TEST(Timing, WordRunsAreSingleWritesToTheChip) {
   EXPECT_EQ(single.stalls, runs.stalls);
   EXPECT_EQ(single.errors, runs.errors);
   EXPECT_TRUE(single.mem == runs.mem);
+}
+
+// The quantum keeper's arithmetic for a run of skipped reads in closed form (PollReads::advance)
+// against its read-by-read definition (PollReads::step), on random keeper states, read costs,
+// quanta (zero, shorter and longer than a read) and run lengths.
+TEST(Timing, PollReadsAdvanceAsTheyStep) {
+  std::mt19937_64 rng(0x5eed);
+  auto below = [&](uint64_t n) { return n ? rng() % n : 0; };
+  for (int c = 0; c < 50000; ++c) {
+    const uint64_t quantum = c % 7 == 0 ? 0 : 1 + below(c % 3 == 0 ? 400'000 : 3'000'000);
+    const uint64_t cost = 1 + below(c % 5 == 0 ? 5'000'000 : 300'000);
+    sc::PollReads a;
+    a.at = below(uint64_t{1} << 40);
+    a.local = below(2 * (quantum + cost));
+    // The keeper's sync point: a multiple of the quantum above some earlier time, or anything.
+    a.sync_at = quantum && c % 2 ? (a.at / quantum + below(3)) * quantum : a.at + below(2 * (quantum + cost) + 1);
+    const uint64_t n = c % 101 == 0 ? below(100'000) : below(40);
+    sc::PollReads b = a;
+    for (uint64_t i = 0; i < n; ++i) b.step(cost, quantum);
+    sc::PollReads f = a;
+    f.advance(n, cost, quantum);
+    ASSERT_EQ(f.at, b.at) << "case " << c << " n " << n;
+    ASSERT_EQ(f.local, b.local) << "case " << c;
+    ASSERT_EQ(f.sync_at, b.sync_at) << "case " << c;
+  }
 }
