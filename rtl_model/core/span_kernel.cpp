@@ -160,7 +160,7 @@ __attribute__((aligned(64))) void fused_loop(const Span& s, const Triangle& t, c
   if constexpr (!kClamp) {
     const SpanLanes lanes = g_lanes.load(std::memory_order_relaxed);
     if (lanes != SpanLanes::kScalar && n >= 4) {
-      simd::SpanIn in{&s,      &t, n, func, zwrite, {ps.fog_rgb[0], ps.fog_rgb[1], ps.fog_rgb[2]}, nullptr, 0,
+      simd::SpanIn in{&s, &t, n, func, zwrite, {ps.fog_rgb[0], ps.fog_rgb[1], ps.fog_rgb[2]}, nullptr, 0,
                       {flat_r, flat_g, flat_b}, dither};
       if constexpr (kFog == SpanFog::kNone) {
         i0 = run_lanes<kZ, simd::FogSrc::kNone, kRgb565, kFlat>(lanes, in, zrow, crow, count);

@@ -96,10 +96,10 @@ uint64_t HostBus::skip_unchanged_reads(uint64_t deadline_ps, uint64_t& quiet_unt
   const uint64_t cost = read_cost_.value();
   // The state access() and the target's wait would leave: the kernel's time as the reads would
   // have moved it, the keeper's local time and its next sync point. Read i is at first + i cost;
-  // those whose end comes before the limit are skipped.
+  // those that end before the limit (first + (i + 1) cost < limit) are skipped.
   PollReads g = poll_reads();
   const uint64_t first = g.at + g.local;
-  const uint64_t n = limit > first + cost ? (limit - first - cost + cost - 1) / cost : 0;
+  const uint64_t n = limit > first + cost ? (limit - first - 1) / cost : 0;
   if (n == 0) return 0;
   g.advance(n, cost, quantum_ps_);
   account_skipped(n);
