@@ -98,7 +98,7 @@ inline constexpr DitherBiasTable kDitherBias = dither_bias_table();
 
 // to_n_bits_by_multiply() of each lane, with b the lanes' dither biases.
 template <class W>
-RG1_SIMD_INLINE typename W::U to_n_bits(typename W::U c, uint32_t n, typename W::U b) {
+RG1_SIMD_INLINE typename W::U to_n_bits(const typename W::U& c, uint32_t n, const typename W::U& b) {
   return ((c * n + b) * kDiv255Mul) >> kDiv255Shift;
 }
 
@@ -107,7 +107,7 @@ RG1_SIMD_INLINE typename W::U to_n_bits(typename W::U c, uint32_t n, typename W:
 template <class W, SpanZ kZ, FogSrc kFog, bool kRgb565, bool kFlat>
 RG1_SIMD_INLINE typename W::U block(const SpanIn& in, LanePlane<W>& pz, LanePlane<W>& pr, LanePlane<W>& pg,
                                     LanePlane<W>& pb, LanePlane<W>& pf, uint8_t* zrow,
-                                    uint8_t* crow, const uint16_t* f9, typename W::U bias) {
+                                    uint8_t* crow, const uint16_t* f9, const typename W::U& bias) {
   using U = typename W::U;
   U pass = U{} - 1u;
   if constexpr (kZ != SpanZ::kNone) {
