@@ -22,6 +22,7 @@
 
 #include "rtl_model/core/setup_if.h"
 #include "rtl_model/rtl/setup_rtl.h"
+#include "tests/common/setup_corners.h"
 
 namespace {
 
@@ -29,6 +30,7 @@ using namespace rg1::core;
 using rg1::rtl::SetupRtl;
 using rg1::rtl::SetupRtlEnv;
 using rg1::rtl::SetupRtlStats;
+using rg1::test::tri;
 
 __extension__ typedef unsigned __int128 u128;  // GCC and Clang, as core::i128
 
@@ -135,16 +137,6 @@ void expect_same_stalled(SetupRtl& rtl, const SetupState& s, const std::vector<S
   rtl.set_env({});
 }
 
-SetupInput tri(int32_t x0, int32_t y0, int32_t x1, int32_t y1, int32_t x2, int32_t y2) {
-  SetupInput in;
-  const int32_t x[3] = {x0, x1, x2}, y[3] = {y0, y1, y2};
-  for (int i = 0; i < 3; ++i) {
-    in.xs[i] = x[i];
-    in.ys[i] = y[i];
-  }
-  return in;
-}
-
 // Maximum gradients: vertex `hot` at each plane's largest value (or the port's), the others 0.
 void max_gradient(SetupInput& in, int hot, bool port_max) {
   const int64_t top[kPlaneCount] = {kColorMax, kColorMax, kColorMax, kZ24Max, kFogMax, kQMax, kQMax};
@@ -162,41 +154,9 @@ SetupState state_all_planes(CullFace cull) {
 
 TEST(Rtl, SetupDirectedCornersAgreeWithTheCore) {
   SetupRtl rtl;
-  const int32_t G = 4096 * 16, M = 98304, R = SetupRtl::kMaxCoord;  // guard band, contract, port
-  struct Case {
-    const char* name;
-    SetupInput in;
-  };
-  const Case cases[] = {
-      {"guard band, full", tri(-G, -G, G, -G, -G, G)},
-      {"guard band, far corner", tri(G, G, -G, G, G, -G)},
-      {"guard band, all four corners' half", tri(-G, -G, G, G, G, -G)},
-      {"contract range corners", tri(-M, -M, M, -M, -M, M)},
-      {"port range corners", tri(-R, -R, R, -R, -R, R)},
-      {"port range, opposite", tri(R, R, -R, R, R, -R)},
-      {"vertical sliver 1 x 4096", tri(488, -32000, 504, -32000, 488, 33536)},
-      {"horizontal sliver 4096 x 1", tri(-32000, 328, 33536, 328, -32000, 344)},
-      {"diagonal sliver", tri(-24000, -24000, 41536, 41536, -23984, -24000)},
-      {"sliver 1/16 wide", tri(4800, -32000, 4801, -32000, 4800, 33536)},
-      {"long sliver across the guard band", tri(-G, -G, G, G, G, G + 1)},
-      {"area 1, short", tri(0, 0, 1, 0, 0, 1)},
-      {"area 1, long", tri(0, 0, G, 1, G - 1, 1)},
-      {"area 1, at the port range", tri(-R, -R, R, -R + 1, R - 1, -R + 1)},
-      {"one pixel on pixel edges", tri(160, 160, 176, 160, 160, 176)},
-      {"edges through pixel centres", tri(72, 72, 808, 72, 72, 648)},
-      {"bbox at the origin, negative coordinates", tri(-1, -1, 15, -1, -1, 15)},
-      {"left of the viewport", tri(-200, 10, -17, 10, -200, 300)},
-      {"above the viewport", tri(10, -300, 200, -300, 10, -17)},
-      {"right of the viewport", tri(640 * 16, 10, 650 * 16, 10, 640 * 16, 200)},
-      {"just inside the right edge", tri(640 * 16 - 1, 10, 650 * 16, 10, 640 * 16 - 1, 200)},
-      {"zero area: coincident", tri(100, 100, 100, 100, 100, 100)},
-      {"zero area: two coincident", tri(100, 100, 100, 100, 300, 500)},
-      {"zero area: collinear", tri(0, 0, 1000, 500, 2000, 1000)},
-      {"zero area: collinear, other order", tri(2000, 1000, 1000, 500, 0, 0)},
-      {"zero area: collinear at the port range", tri(-R, -R, 0, 0, R, R)},
-  };
+  const std::vector<rg1::test::CornerTriangle> cases = rg1::test::setup_corner_triangles(SetupRtl::kMaxCoord);
   for (int cull = 0; cull < 4; ++cull) {
-    for (const Case& c : cases) {
+    for (const rg1::test::CornerTriangle& c : cases) {
       for (int order = 0; order < 6; ++order) {
         // Every vertex order: both windings, each vertex first (face, orientation, cull).
         static const int perm[6][3] = {{0, 1, 2}, {1, 2, 0}, {2, 0, 1}, {0, 2, 1}, {2, 1, 0}, {1, 0, 2}};

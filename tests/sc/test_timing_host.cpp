@@ -195,10 +195,11 @@ struct PollRun {
   std::vector<uint32_t> counters;
 };
 
-// A driver whose command FIFO fills: clears of the whole screen, each milliseconds of memory
-// time, then a triangle strip and a fence, so the host spends most of the run polling STATUS.
-PollRun poll_heavy_run(bool skipping) {
-  test::BareChip b;
+// A driver whose command FIFO fills: `clears` clears of the whole screen, each milliseconds of
+// memory time (every `z_every`-th clears Z too), then a fence, so the host spends most of the run
+// polling STATUS. `skipping`: through the approx board's poll, else read by read.
+PollRun poll_heavy_run(bool skipping, const sc::TimingConfig& cfg = {}, int clears = 516, int z_every = 1) {
+  test::BareChip b(cfg);
   PollRun r;
   b.run([&](sc::HostBus& bus) {
     platform::ApproxMmio mmio(bus, b.chip());
@@ -207,7 +208,7 @@ PollRun poll_heavy_run(bool skipping) {
     driver::Mmio& m = skipping ? static_cast<driver::Mmio&>(passing) : plain;
     driver::Device dev(m, 4u << 20);
     dev.configure({});
-    for (int i = 0; i < 516; ++i) dev.clear(true, true, 0xFF000000u | static_cast<uint32_t>(i), 0xFFFF);
+    for (int i = 0; i < clears; ++i) dev.clear(true, i % z_every == 0, 0xFF000000u | static_cast<uint32_t>(i), 0xFFFF);
     dev.wait_fence(dev.fence());
     r.stats = dev.stats();
     r.bus_ps = bus.bus_ps();
@@ -219,6 +220,14 @@ PollRun poll_heavy_run(bool skipping) {
     r.accesses = skipping ? passing.log() : plain.log;
   });
   return r;
+}
+
+// Every write, and every read that is not a STATUS poll (the plain run logs its polls' reads too).
+std::vector<Logged::Access> outside_polls(const PollRun& r) {
+  std::vector<Logged::Access> out;
+  for (const Logged::Access& a : r.accesses)
+    if (a.write || a.addr != STATUS) out.push_back(a);
+  return out;
 }
 }  // namespace
 
@@ -237,13 +246,7 @@ TEST(HostPoll, SkippedStatusReadsAreTheReadsTheyStandFor) {
   EXPECT_EQ(skipped.end_ps, every.end_ps);
   EXPECT_EQ(skipped.kernel_ps, every.kernel_ps);
   EXPECT_EQ(skipped.counters, every.counters);
-  std::vector<Logged::Access> outside_polls;  // the plain run logged its polls' reads too
-  for (const Logged::Access& a : every.accesses)
-    if (a.write || a.addr != STATUS) outside_polls.push_back(a);
-  std::vector<Logged::Access> skipped_outside;
-  for (const Logged::Access& a : skipped.accesses)
-    if (a.write || a.addr != STATUS) skipped_outside.push_back(a);
-  EXPECT_EQ(skipped_outside, outside_polls);
+  EXPECT_EQ(outside_polls(skipped), outside_polls(every));
 }
 
 TEST(HostPoll, APollThatCannotEndStopsAtItsDeadlineWithTheReadsItWouldHaveMade) {
@@ -302,31 +305,8 @@ TEST(HostPoll, AFifoSpacePollSleepsToTheEntryItWaitsFor) {
   for (const double bus_hz : {33.0e6, 25.0e6, 20.0e6}) {
     sc::TimingConfig cfg;
     cfg.bus.clock_hz = bus_hz;
-    PollRun runs[2];
-    for (const bool skipping : {false, true}) {
-      test::BareChip b(cfg);
-      PollRun& r = runs[skipping];
-      b.run([&](sc::HostBus& bus) {
-        platform::ApproxMmio mmio(bus, b.chip());
-        Logged plain(mmio);
-        LoggedPolls passing(mmio);
-        driver::Mmio& m = skipping ? static_cast<driver::Mmio&>(passing) : plain;
-        driver::Device dev(m, 4u << 20);
-        dev.configure({});
-        for (int i = 0; i < 300; ++i) dev.clear(true, i % 3 == 0, 0xFF000000u | static_cast<uint32_t>(i), 0xFFFF);
-        dev.wait_fence(dev.fence());
-        r.stats = dev.stats();
-        r.bus_ps = bus.bus_ps();
-        r.reads = bus.reads();
-        r.skipped = bus.skipped_reads();
-        r.end_ps = bus.now_ps();
-        r.kernel_ps = sc_core::sc_time_stamp().value();
-        for (uint32_t c = 0; c < COUNTER_COUNT; ++c) r.counters.push_back(bus.read32(COUNTER_BASE + 4 * c));
-        r.accesses = skipping ? passing.log() : plain.log;
-      });
-    }
+    const PollRun every = poll_heavy_run(false, cfg, 300, 3), slept = poll_heavy_run(true, cfg, 300, 3);
     SCOPED_TRACE(bus_hz);
-    const PollRun &every = runs[0], &slept = runs[1];
     ASSERT_GT(every.stats.fifo_polls, 10000u);
     EXPECT_GT(slept.skipped, every.stats.fifo_polls * 9 / 10);
     EXPECT_EQ(slept.stats.fifo_polls, every.stats.fifo_polls);
@@ -334,12 +314,8 @@ TEST(HostPoll, AFifoSpacePollSleepsToTheEntryItWaitsFor) {
     EXPECT_EQ(slept.bus_ps, every.bus_ps);
     EXPECT_EQ(slept.end_ps, every.end_ps);
     EXPECT_EQ(slept.counters, every.counters);
-    std::vector<Logged::Access> a, b;
-    for (const Logged::Access& x : every.accesses)
-      if (x.write || x.addr != STATUS) a.push_back(x);
-    for (const Logged::Access& x : slept.accesses)
-      if (x.write || x.addr != STATUS) b.push_back(x);
-    EXPECT_EQ(b, a);
+    EXPECT_EQ(slept.kernel_ps, every.kernel_ps);
+    EXPECT_EQ(outside_polls(slept), outside_polls(every));
   }
 }
 

@@ -19,8 +19,10 @@
 #include "rtl_model/core/fixed.h"
 #include "rtl_model/core/raster.h"
 #include "rtl_model/core/setup.h"
+#include "tests/common/setup_corners.h"
 
 using namespace rg1::core;
+using rg1::test::tri;
 
 namespace {
 
@@ -159,16 +161,6 @@ void expect_walk(const Triangle& t, int ox, int oy, const std::string& what, uin
   ASSERT_FALSE(walk.next(none)) << what << ": for_each left rows";
 }
 
-SetupInput tri(int64_t x0, int64_t y0, int64_t x1, int64_t y1, int64_t x2, int64_t y2) {
-  SetupInput in;
-  const int64_t x[3] = {x0, x1, x2}, y[3] = {y0, y1, y2};
-  for (int i = 0; i < 3; ++i) {
-    in.xs[i] = static_cast<int32_t>(x[i]);
-    in.ys[i] = static_cast<int32_t>(y[i]);
-  }
-  return in;
-}
-
 // Attribute values by kind: 0 the formats' own ranges, 1 the port's whole range, 2 small
 // differences on a large base (Z of a far, nearly flat triangle), 3 one vertex at each plane's
 // maximum and the others 0 (the largest gradients).
@@ -270,27 +262,9 @@ TEST(Setup, FastPathPlanesMatchTheReferenceOnRandomTriangles) {
 }
 
 TEST(Setup, FastPathPlanesMatchTheReferenceOnDirectedCorners) {
-  const int64_t G = 4096 * 16, M = 98304, R = kPortCoord;  // guard band, contract, port
-  std::vector<std::pair<std::string, SetupInput>> cases = {
-      {"guard band, full", tri(-G, -G, G, -G, -G, G)},
-      {"guard band, far corner", tri(G, G, -G, G, G, -G)},
-      {"contract range corners", tri(-M, -M, M, -M, -M, M)},
-      {"port range corners", tri(-R, -R, R, -R, -R, R)},
-      {"port range, opposite", tri(R, R, -R, R, R, -R)},
-      {"beyond the fit bound (2^17)", tri(-131072, -131072, 131072, -131072, -131072, 131072)},
-      {"vertical sliver 1 x 4096", tri(488, -32000, 504, -32000, 488, 33536)},
-      {"horizontal sliver 4096 x 1", tri(-32000, 328, 33536, 328, -32000, 344)},
-      {"diagonal sliver", tri(-24000, -24000, 41536, 41536, -23984, -24000)},
-      {"sliver 1/16 wide", tri(4800, -32000, 4801, -32000, 4800, 33536)},
-      {"long sliver across the guard band", tri(-G, -G, G, G, G, G + 1)},
-      {"area 1, short", tri(0, 0, 1, 0, 0, 1)},
-      {"area 1, long", tri(0, 0, G, 1, G - 1, 1)},
-      {"area 1, at the port range", tri(-R, -R, R, -R + 1, R - 1, -R + 1)},
-      {"one pixel", tri(160, 160, 176, 160, 160, 176)},
-      {"zero area: coincident", tri(100, 100, 100, 100, 100, 100)},
-      {"zero area: collinear", tri(0, 0, 1000, 500, 2000, 1000)},
-      {"zero area: collinear at the port range", tri(-R, -R, 0, 0, R, R)},
-  };
+  std::vector<std::pair<std::string, SetupInput>> cases;
+  for (const rg1::test::CornerTriangle& c : rg1::test::setup_corner_triangles(kPortCoord)) cases.push_back({c.name, c.in});
+  cases.push_back({"beyond the fit bound (2^17)", tri(-131072, -131072, 131072, -131072, -131072, 131072)});
   // nx = V * (y1 - y2) on both sides of the gradient bound 2^40: A = 2^17 (y from -2^16 to 2^16)
   // and V around 2^23, then A = 3 * 2^15 and V around 2^40 / A.
   for (const int64_t a : {int64_t{1} << 17, int64_t{3} << 15, int64_t{1} << 12})
@@ -437,22 +411,10 @@ TEST(Setup, WalkOfTheShapeMatchesNext) {
 }
 
 TEST(Setup, WalkOfTheShapeMatchesNextOnDirectedCorners) {
-  const int64_t G = 4096 * 16, R = kPortCoord;
-  const SetupInput cases[] = {
-      tri(-G, -G, G, -G, -G, G),                        // guard band
-      tri(G, G, -G, G, G, -G),
-      tri(-R, -R, R, -R, -R, R),                        // port range
-      tri(488, -32000, 504, -32000, 488, 33536),        // vertical sliver 1 x 4096
-      tri(-32000, 328, 33536, 328, -32000, 344),        // horizontal sliver
-      tri(-24000, -24000, 41536, 41536, -23984, -24000),  // diagonal sliver
-      tri(4800, -32000, 4801, -32000, 4800, 33536),     // 1/16 wide
-      tri(0, 0, 1, 0, 0, 1),                            // area 1
-      tri(160, 160, 176, 160, 160, 176),                // one pixel
-      tri(72, 72, 808, 72, 72, 648),                    // edges through pixel centres
-      tri(100, 100, 900, 100, 500, 700),                // horizontal top edge
-      tri(100, 700, 900, 700, 500, 100),                // horizontal bottom edge
-      tri(-1, -1, 15, -1, -1, 15),                      // box at the origin
-  };
+  std::vector<SetupInput> cases;
+  for (const rg1::test::CornerTriangle& c : rg1::test::setup_corner_triangles(kPortCoord)) cases.push_back(c.in);
+  cases.push_back(tri(100, 100, 900, 100, 500, 700));  // horizontal top edge
+  cases.push_back(tri(100, 700, 900, 700, 500, 100));  // horizontal bottom edge
   std::mt19937_64 rng(0xc0de);
   uint64_t spans = 0;
   for (const SetupInput& base : cases) {
